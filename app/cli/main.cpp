@@ -1,0 +1,425 @@
+// lpg-cli — LPG's headless runner: plan in, CSV out.
+
+#include "core/messages.h"
+#include "core/numberformat.h"
+#include "io/csvwriter.h"
+#include "io/files.h"
+#include "io/library.h"
+#include "json/jsonwriter.h"
+#include "plan/planjson.h"
+#include "plan/planvalidator.h"
+#include "profile/compute.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#ifndef LPG_VERSION
+#define LPG_VERSION "0.0.0"
+#endif
+
+namespace {
+
+using namespace lpg;
+
+// Exit codes (documented in --help and the README).
+enum Exit : int {
+    kOk = 0,        // success (warnings may have been printed)
+    kPlanError = 1, // the plan or machine has errors; nothing was written
+    kUsage = 2,     // bad command line
+    kIoError = 3    // a file could not be read or written
+};
+
+const char* kUsageText = R"(Usage: lpg-cli COMMAND [ARGUMENTS] [OPTIONS]
+
+LPG — Load Profile Generator for non-road mobile machinery (headless runner).
+
+Commands:
+  run PLAN [--csv FILE] [--dt S] [--repeat N] [--locale de]
+        Compute the plan; print the plan check and a summary; optionally write the
+        time-series CSV (model.md §8 columns).
+  check PLAN
+        Print every adjustment, warning and error of the plan.
+  import LISTING --machine PRESET -o PLAN
+        Convert a paper listing (Python literal 'task_list = [ {...}, ... ]') to a plan file.
+  format PLAN [-o OUT]
+        Rewrite a plan in canonical form (to stdout without -o).
+  presets
+        List the machine presets.
+  examples
+        List the bundled example plans.
+
+PLAN is a *.lpg.json file or the id of a bundled example (e.g. material_handler_cycle).
+
+Options:
+  --csv FILE      write the time series to FILE (written atomically; never partial)
+  --dt S          sample interval in seconds (1e-4 … 1), overrides the plan
+  --repeat N      number of cycles, overrides the plan's cycle_repeats
+  --locale de     CSV with ';' separator and decimal comma (German spreadsheets)
+  -o, --output F  output file of import/format
+  --machine ID    machine preset for import
+  -q, --quiet     print errors only
+  -h, --help      show this help
+  --version       show the version
+
+Exit status: 0 ok (warnings allowed), 1 the plan has errors (nothing written),
+             2 bad command line, 3 a file could not be read or written.
+)";
+
+struct Args {
+    std::string command;
+    std::vector<std::string> positional;
+    std::map<std::string, std::string> options;
+    bool quiet = false;
+};
+
+int usageError(const std::string& why)
+{
+    std::cerr << "lpg-cli: " << why << "\n(try 'lpg-cli --help')\n";
+    return kUsage;
+}
+
+std::optional<Args> parseArgs(int argc, char** argv, int& exitCode)
+{
+    Args a;
+    static const std::vector<std::string> withValue = {"--csv", "--dt", "--repeat", "--locale",
+                                                       "-o", "--output", "--machine"};
+    for (int i = 1; i < argc; ++i) {
+        std::string s = argv[i];
+        if (s == "-h" || s == "--help") {
+            std::cout << kUsageText;
+            exitCode = kOk;
+            return std::nullopt;
+        }
+        if (s == "--version") {
+            std::cout << "lpg-cli " << LPG_VERSION << "\n";
+            exitCode = kOk;
+            return std::nullopt;
+        }
+        if (s == "-q" || s == "--quiet") {
+            a.quiet = true;
+            continue;
+        }
+        if (s.size() > 1 && s[0] == '-') {
+            std::string value;
+            const auto eq = s.find('=');
+            if (eq != std::string::npos) {
+                value = s.substr(eq + 1);
+                s = s.substr(0, eq);
+            }
+            if (std::find(withValue.begin(), withValue.end(), s) == withValue.end()) {
+                exitCode = usageError("unknown option '" + s + "'");
+                return std::nullopt;
+            }
+            if (eq == std::string::npos) {
+                if (i + 1 >= argc) {
+                    exitCode = usageError("option '" + s + "' needs a value");
+                    return std::nullopt;
+                }
+                value = argv[++i];
+            }
+            if (s == "-o")
+                s = "--output";
+            a.options[s] = value;
+            continue;
+        }
+        if (a.command.empty())
+            a.command = s;
+        else
+            a.positional.push_back(s);
+    }
+    if (a.command.empty()) {
+        exitCode = usageError("no command given");
+        return std::nullopt;
+    }
+    return a;
+}
+
+void printMessages(const Messages& m, bool quiet)
+{
+    for (const Message& msg : m.items()) {
+        if (quiet && msg.severity != Severity::Error)
+            continue;
+        std::ostream& os = msg.severity == Severity::Error ? std::cerr : std::cout;
+        os << severityName(msg.severity) << ": " << msg.text << "\n";
+    }
+}
+
+std::string countsLine(const Messages& m)
+{
+    return std::to_string(m.count(Severity::Adjustment)) + " adjustment(s), " +
+           std::to_string(m.count(Severity::Warning)) + " warning(s), " +
+           std::to_string(m.count(Severity::Error)) + " error(s)";
+}
+
+//! Resolves PLAN: an existing file, or the id of a bundled example.
+std::string resolvePlanPath(const std::string& arg)
+{
+    std::error_code ec;
+    if (std::filesystem::exists(arg, ec))
+        return arg;
+    const std::string example = io::examplePlanPath(arg);
+    return example.empty() ? arg : example;
+}
+
+struct Loaded {
+    io::LoadedPlan plan;
+    PresetCatalog presets;
+    int exitCode = kOk;
+};
+
+//! Loads presets and the plan; prints errors. exitCode != 0 on failure.
+Loaded loadPlan(const std::string& arg)
+{
+    Loaded l;
+    Messages presetMessages;
+    l.presets = io::loadPresets(presetMessages);
+    if (presetMessages.hasErrors()) {
+        printMessages(presetMessages, false);
+        l.exitCode = kIoError;
+        return l;
+    }
+    const std::string path = resolvePlanPath(arg);
+    l.plan = io::loadPlanFile(path, l.presets);
+    if (!l.plan.ok()) {
+        printMessages(l.plan.messages, false);
+        const bool io = !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
+        l.exitCode = io ? kIoError : kPlanError;
+    }
+    return l;
+}
+
+bool parseNumber(const std::string& s, double& out)
+{
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end && *end == '\0' && !s.empty();
+}
+
+void printScheduleSummary(const Plan& plan, const Computation& c)
+{
+    const Schedule& s = c.schedule;
+    std::cout << "plan: " << plan.name << "\n";
+    std::cout << "machine: " << plan.machine.machine->id << " (" << plan.machine.machine->type().name << ")\n";
+    std::cout << "cycle time: " << formatRounded(s.cycle_time_s, 6) << " s, " << s.cycles << " cycle(s), "
+              << "end " << formatRounded(s.end_time_s, 6) << " s, " << s.samples << " samples at "
+              << formatNumber(s.dt) << " s\n";
+    std::cout << "tasks (cycle 1):\n";
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        const Task& t = plan.tasks[i];
+        const ScheduledTask& st = s.tasks[i];
+        std::cout << "  " << (i + 1) << " " << t.name << ": " << formatRounded(st.first_start_s) << " s → "
+                  << formatRounded(st.last_end_s) << " s (duration " << formatRounded(st.duration_s) << " s";
+        if (st.dof >= 0 && st.motion.profile.velocity > 0)
+            std::cout << ", v " << formatRounded(st.motion.profile.velocity) << ", ramp "
+                      << formatRounded(st.motion.profile.rampFraction(), 4);
+        if (t.repeats > 1)
+            std::cout << ", ×" << t.repeats;
+        std::cout << ")\n";
+    }
+}
+
+int cmdRun(const Args& a, bool checkOnly)
+{
+    if (a.positional.size() != 1)
+        return usageError(std::string(checkOnly ? "check" : "run") + " needs exactly one PLAN");
+    ComputeOptions opt;
+    if (auto it = a.options.find("--dt"); it != a.options.end()) {
+        double dt = 0;
+        if (!parseNumber(it->second, dt))
+            return usageError("--dt needs a number of seconds, got '" + it->second + "'");
+        opt.schedule.sample_interval_s = dt;
+    }
+    if (auto it = a.options.find("--repeat"); it != a.options.end()) {
+        double n = 0;
+        if (!parseNumber(it->second, n) || n != static_cast<int>(n))
+            return usageError("--repeat needs a whole number, got '" + it->second + "'");
+        opt.schedule.cycle_repeats = static_cast<int>(n);
+    }
+    io::CsvFormat format;
+    if (auto it = a.options.find("--locale"); it != a.options.end()) {
+        if (it->second == "de")
+            format = io::CsvFormat::german();
+        else if (it->second != "en" && it->second != "C")
+            return usageError("--locale must be 'de' or 'en', got '" + it->second + "'");
+    }
+    std::string csvPath;
+    if (auto it = a.options.find("--csv"); it != a.options.end()) {
+        if (checkOnly)
+            return usageError("check does not write files; use run --csv");
+        csvPath = it->second;
+        std::string error;
+        if (!io::checkWritable(csvPath, error)) {
+            std::cerr << "error: " << error << "\n";
+            return kIoError;
+        }
+    }
+    Loaded l = loadPlan(a.positional[0]);
+    if (l.exitCode != kOk)
+        return l.exitCode;
+    const Plan& plan = l.plan.plan;
+    printMessages(l.plan.messages, a.quiet);
+
+    Computation c;
+    if (!csvPath.empty()) {
+        opt.keep_profile = false;
+        std::string error;
+        bool computed = false;
+        const bool written = io::writeFileAtomically(
+            csvPath,
+            [&](const io::ChunkWriter& w) {
+                io::CsvWriter csv(w, format);
+                c = compute(plan, opt, &csv);
+                computed = true;
+                if (!c.ok())
+                    return false;
+                if (!csv.finish()) {
+                    error = csv.error();
+                    return false;
+                }
+                return true;
+            },
+            error);
+        printMessages(c.messages, a.quiet);
+        if (computed && !c.ok()) {
+            std::cerr << countsLine(c.messages) << "; no file was written\n";
+            return kPlanError;
+        }
+        if (!written) {
+            std::cerr << "error: " << error << "\n";
+            return kIoError;
+        }
+    } else {
+        opt.keep_profile = false;
+        c = compute(plan, opt);
+        printMessages(c.messages, a.quiet);
+        if (!c.ok()) {
+            std::cerr << countsLine(c.messages) << "\n";
+            return kPlanError;
+        }
+    }
+    if (!a.quiet) {
+        if (!checkOnly)
+            printScheduleSummary(plan, c);
+        std::cout << countsLine(c.messages) << "\n";
+        if (!csvPath.empty())
+            std::cout << "wrote " << csvPath << " (" << c.schedule.samples << " rows)\n";
+    }
+    return kOk;
+}
+
+int cmdImport(const Args& a)
+{
+    if (a.positional.size() != 1)
+        return usageError("import needs exactly one LISTING file");
+    auto machine = a.options.find("--machine");
+    auto output = a.options.find("--output");
+    if (machine == a.options.end())
+        return usageError("import needs --machine PRESET (see 'lpg-cli presets')");
+    if (output == a.options.end())
+        return usageError("import needs -o PLAN.lpg.json");
+    std::string error;
+    if (!io::checkWritable(output->second, error)) {
+        std::cerr << "error: " << error << "\n";
+        return kIoError;
+    }
+    Messages presetMessages;
+    PresetCatalog presets = io::loadPresets(presetMessages);
+    if (presetMessages.hasErrors()) {
+        printMessages(presetMessages, false);
+        return kIoError;
+    }
+    io::LoadedPlan l = io::importListingFile(a.positional[0], machine->second, presets);
+    if (!l.ok()) {
+        printMessages(l.messages, false);
+        const bool io = !l.messages.items().empty() && l.messages.items().front().code == "io.read";
+        return io ? kIoError : kPlanError;
+    }
+    Messages check = validatePlan(l.plan);
+    printMessages(l.messages, a.quiet);
+    printMessages(check, a.quiet);
+    if (check.hasErrors()) {
+        std::cerr << countsLine(check) << "; no file was written\n";
+        return kPlanError;
+    }
+    if (!io::savePlanFile(output->second, l.plan, error)) {
+        std::cerr << "error: " << error << "\n";
+        return kIoError;
+    }
+    if (!a.quiet)
+        std::cout << "wrote " << output->second << " (" << l.plan.tasks.size() << " tasks)\n";
+    return kOk;
+}
+
+int cmdFormat(const Args& a)
+{
+    if (a.positional.size() != 1)
+        return usageError("format needs exactly one PLAN");
+    Loaded l = loadPlan(a.positional[0]);
+    if (l.exitCode != kOk)
+        return l.exitCode;
+    const std::string text = io::planText(l.plan.plan);
+    auto output = a.options.find("--output");
+    if (output == a.options.end()) {
+        std::cout << text;
+        return kOk;
+    }
+    std::string error;
+    if (!io::savePlanFile(output->second, l.plan.plan, error)) {
+        std::cerr << "error: " << error << "\n";
+        return kIoError;
+    }
+    return kOk;
+}
+
+int cmdPresets()
+{
+    Messages m;
+    PresetCatalog presets = io::loadPresets(m);
+    printMessages(m, false);
+    if (m.hasErrors())
+        return kIoError;
+    for (const std::string& id : presets.ids()) {
+        auto machine = presets.find(id);
+        std::cout << id << "\t" << machine->type().id << "\t" << machine->name << "\n";
+    }
+    return kOk;
+}
+
+int cmdExamples()
+{
+    for (const std::string& p : io::examplePlanPaths())
+        std::cout << std::filesystem::path(p).filename().string().substr(
+                         0, std::filesystem::path(p).filename().string().size() - 9)
+                  << "\t" << p << "\n";
+    return kOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    int exitCode = kOk;
+    auto args = parseArgs(argc, argv, exitCode);
+    if (!args)
+        return exitCode;
+    const std::string& cmd = args->command;
+    if (cmd == "run")
+        return cmdRun(*args, false);
+    if (cmd == "check")
+        return cmdRun(*args, true);
+    if (cmd == "import")
+        return cmdImport(*args);
+    if (cmd == "format")
+        return cmdFormat(*args);
+    if (cmd == "presets")
+        return cmdPresets();
+    if (cmd == "examples")
+        return cmdExamples();
+    return usageError("unknown command '" + cmd + "'");
+}

@@ -1,0 +1,49 @@
+# lpg::model — the computation core: plain C++20 + Eigen, no Qt.
+add_library(lpg_model STATIC
+    core/messages.cpp core/messages.h
+    core/numberformat.cpp core/numberformat.h
+    core/parallel.h
+    core/suggest.cpp core/suggest.h
+    core/text.cpp core/text.h
+    json/jsonparser.cpp json/jsonparser.h
+    json/jsonvalue.cpp json/jsonvalue.h
+    json/jsonwriter.cpp json/jsonwriter.h
+    machines/boomarmcrane.cpp machines/boomarmcrane.h
+    machines/boomarmmechanics.cpp
+    machines/forestforwarder.cpp
+    machines/machine.cpp machines/machine.h
+    machines/machinebase.h
+    machines/machinejson.cpp machines/machinejson.h
+    machines/machinetypes.cpp machines/machinetypes.h
+    machines/materialhandler.cpp
+    machines/parameters.cpp machines/parameters.h
+    motion/motionprofile.cpp motion/motionprofile.h
+    plan/listingimport.cpp plan/listingimport.h
+    plan/plan.h
+    plan/planjson.cpp plan/planjson.h
+    plan/planvalidator.cpp plan/planvalidator.h
+    profile/channel.h
+    profile/compute.cpp profile/compute.h
+    profile/profile.cpp profile/profile.h
+    schedule/scheduler.cpp schedule/scheduler.h
+)
+add_library(lpg::model ALIAS lpg_model)
+target_include_directories(lpg_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(lpg_model PUBLIC cxx_std_20)
+target_link_libraries(lpg_model PUBLIC Eigen3::Eigen Threads::Threads)
+set_target_properties(lpg_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+lpg_set_warnings(lpg_model)
+
+# lpg::io — files, data directory, CSV/JSON on disk. The only part of model/ that uses QtCore.
+add_library(lpg_io STATIC
+    io/csvwriter.cpp io/csvwriter.h
+    io/files.cpp io/files.h
+    io/library.cpp io/library.h
+)
+add_library(lpg::io ALIAS lpg_io)
+target_link_libraries(lpg_io PUBLIC lpg::model Qt6::Core)
+target_compile_definitions(lpg_io PRIVATE
+    LPG_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lpg")
+set_target_properties(lpg_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+lpg_set_warnings(lpg_io)
+lpg_qt_defines(lpg_io)

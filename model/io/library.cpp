@@ -1,0 +1,188 @@
+#include "library.h"
+
+#include "core/text.h"
+#include "io/files.h"
+#include "json/jsonparser.h"
+#include "json/jsonwriter.h"
+#include "plan/listingimport.h"
+#include "plan/planjson.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#ifndef LPG_INSTALL_DATA_DIR
+#define LPG_INSTALL_DATA_DIR ""
+#endif
+
+namespace fs = std::filesystem;
+
+namespace lpg::io {
+
+namespace {
+
+bool isDataDir(const fs::path& p)
+{
+    std::error_code ec;
+    return fs::is_directory(p / "machines", ec);
+}
+
+std::vector<std::string> listFiles(const fs::path& dir, const std::string& suffix)
+{
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (e.is_regular_file(ec) && name.size() > suffix.size() &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            out.push_back(e.path().string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+std::string dataDirectory()
+{
+    if (const char* env = std::getenv("LPG_DATA_DIR"); env && *env && isDataDir(env))
+        return env;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const fs::path candidate = exe.parent_path().parent_path() / "share" / "lpg";
+        if (isDataDir(candidate))
+            return candidate.string();
+    }
+    if (isDataDir(LPG_INSTALL_DATA_DIR))
+        return LPG_INSTALL_DATA_DIR;
+    return {};
+}
+
+std::vector<std::string> examplePlanPaths()
+{
+    const std::string dir = dataDirectory();
+    if (dir.empty())
+        return {};
+    return listFiles(fs::path(dir) / "examples", ".lpg.json");
+}
+
+std::string examplePlanPath(const std::string& id)
+{
+    for (const std::string& p : examplePlanPaths())
+        if (fs::path(p).filename().string() == id + ".lpg.json")
+            return p;
+    return {};
+}
+
+PresetCatalog loadPresets(Messages& messages)
+{
+    PresetCatalog catalog;
+    const std::string dir = dataDirectory();
+    if (dir.empty()) {
+        messages.add({Severity::Error,
+                      translate("Files", "LPG's data directory (share/lpg with machines/ and examples/) was not "
+                                         "found; set LPG_DATA_DIR"),
+                      -1, "", std::nullopt, "io.data_dir"});
+        return catalog;
+    }
+    for (const std::string& path : listFiles(fs::path(dir) / "machines", ".json")) {
+        std::string error;
+        auto text = readFile(path, error);
+        if (!text) {
+            messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+            continue;
+        }
+        json::ParseResult r = json::parse(*text);
+        if (!r) {
+            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt, "io.syntax"});
+            continue;
+        }
+        catalog.add(r.value, messages, path);
+    }
+    return catalog;
+}
+
+LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName, const PresetCatalog& presets)
+{
+    LoadedPlan out;
+    json::ParseResult r = json::parse(text);
+    if (!r) {
+        std::string hint;
+        // A paper listing handed to the JSON reader: say what to do instead.
+        if (text.find("task_list") != std::string::npos && text.find('\'') != std::string::npos)
+            hint = translate("Files", " — this looks like a paper listing; import it with "
+                                      "'lpg-cli import' or File → Import paper listing");
+        out.messages.add({Severity::Error, sourceName + ": " + r.error->toString() + hint, -1, "",
+                          std::nullopt, "io.syntax"});
+        return out;
+    }
+    out.plan = planFromJson(r.value, presets, out.messages);
+    return out;
+}
+
+LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets)
+{
+    std::string error;
+    auto text = readFile(path, error);
+    if (!text) {
+        LoadedPlan out;
+        out.messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+        return out;
+    }
+    return parsePlanText(*text, path, presets);
+}
+
+LoadedPlan importListingFile(const std::string& path, const std::string& presetId, const PresetCatalog& presets)
+{
+    LoadedPlan out;
+    std::string error;
+    auto text = readFile(path, error, 16u << 20);
+    if (!text) {
+        out.messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+        return out;
+    }
+    json::Value ref{json::Object{}};
+    ref.set("preset", json::Value(presetId));
+    MachineRef machine = resolveMachine(ref, presets, out.messages);
+    if (!machine.machine)
+        return out;
+    const std::string name = fs::path(path).stem().string();
+    Messages m;
+    out.plan = importListing(*text, machine, name, m);
+    for (const Message& msg : m.items()) {
+        Message copy = msg;
+        if (copy.code == "listing.syntax")
+            copy.text = path + ": " + copy.text;
+        out.messages.add(std::move(copy));
+    }
+    return out;
+}
+
+std::string planText(const Plan& plan)
+{
+    return json::write(planToJson(plan));
+}
+
+bool savePlanFile(const std::string& path, const Plan& plan, std::string& error)
+{
+    return writeFileAtomically(path, planText(plan), error);
+}
+
+std::shared_ptr<const Machine> loadMachineFile(const std::string& path, Messages& messages)
+{
+    std::string error;
+    auto text = readFile(path, error, 16u << 20);
+    if (!text) {
+        messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+        return nullptr;
+    }
+    json::ParseResult r = json::parse(*text);
+    if (!r) {
+        messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt, "io.syntax"});
+        return nullptr;
+    }
+    return machineFromJson(r.value, messages, path);
+}
+
+} // namespace lpg::io

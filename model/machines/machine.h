@@ -1,0 +1,170 @@
+#pragma once
+
+// The machine interface: the one seam where machine types differ (ARCHITECTURE.md).
+//
+// A machine type declares its degrees of freedom, the task kinds that move them, its
+// parameters (typed struct + ParamSpec table), its actuators and channels, and evaluates the
+// channels from the sampled kinematics. Scheduler, CLI, CSV and GUI iterate over what the
+// machine declares; none of them names a machine type.
+
+#include "machines/parameters.h"
+#include "profile/channel.h"
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lpg {
+
+class Messages;
+
+//! Physical kind of a degree of freedom; fixes its plan unit and its SI unit.
+enum class DofKind {
+    Angle,  //!< plan: deg, deg/s, deg/s²; SI: rad
+    Length, //!< plan: m, m/s, m/s²; SI: m
+    Speed   //!< plan: rpm, rpm/s; SI: rad/s (a PTO shaft's speed)
+};
+
+//! Plan-unit value × factor = SI value.
+double dofToSI(DofKind kind);
+//! Plan unit of the value, its rate and its acceleration: "deg", "deg/s", "deg/s²".
+std::string_view dofUnit(DofKind kind, int derivative = 0);
+//! Unit spelled for CSV column names: "deg", "deg_s", "deg_s2", "m", "m_s", "m_s2".
+std::string_view dofCsvUnit(DofKind kind, int derivative = 0);
+
+struct DofInfo {
+    std::string_view id;     //!< "boom", "arm", "swing", "travel" — CSV prefix and plan key
+    std::string_view label;  //!< "Boom"
+    std::string_view symbol; //!< "θ1"
+    DofKind kind = DofKind::Angle;
+    //! CSV column names of value, rate and acceleration (model.md §8 naming pattern).
+    std::string_view value_name, rate_name, accel_name;
+};
+
+//! Type of an extra (machine-specific) task parameter.
+enum class TaskParamType { Number, String, Bool };
+
+struct TaskParamSpec {
+    std::string_view key;   //!< JSON key inside "params"
+    TaskParamType type = TaskParamType::Number;
+    std::string_view unit;  //!< display unit
+    double min = -std::numeric_limits<double>::infinity();
+    double max = std::numeric_limits<double>::infinity();
+    bool min_open = false;
+    std::vector<std::string_view> choices; //!< allowed strings of a String parameter (empty = any)
+    std::string_view help;
+};
+
+//! One operational function of a machine ("boom_lift", "rotate", "wait").
+struct TaskKind {
+    std::string_view name;                  //!< canonical task name
+    std::vector<std::string_view> aliases;  //!< accepted spellings ("arm_lift_mh")
+    int dof = -1;                           //!< index into dofs() it moves; -1 = holds all (wait)
+    int direction = 0;                      //!< +1 value should increase, -1 decrease, 0 either
+    bool values_optional = false;           //!< value_ini/value_fin may be omitted (drive)
+    std::vector<TaskParamSpec> params;      //!< extra keys this task accepts
+    std::string_view label;                 //!< "Boom lift" for the task selector
+    std::string_view help;                  //!< one-sentence description
+};
+
+//! A paper context key ("boom_fin_ang") and the DOF whose tracked value it repeats.
+struct ContextKey {
+    std::string_view key;
+    int dof = -1;
+};
+
+//! The selector categories of the paper's Fig. 2 / machines.md §5.
+enum class Category { Construction, Industry, Forestry, Agriculture };
+std::string_view categoryName(Category c);
+
+class Machine;
+
+//! Static description and factory of a machine type.
+struct MachineType {
+    std::string_view id;                   //!< "material_handler" (the "type" key of machine files)
+    std::string_view name;                 //!< "Material handler"
+    Category category = Category::Construction;
+    std::vector<std::string_view> variants; //!< selector sub-entries, e.g. "crawler", "wheeled"
+    std::string_view default_preset;       //!< preset chosen when the user picks this type
+    std::unique_ptr<Machine> (*create)() = nullptr; //!< a machine with all parameters zero
+};
+
+//! A block of consecutive grid samples handed to Machine::evaluate. Every pointer addresses
+//! `size` values in SI units.
+struct SampleBlock {
+    std::size_t first = 0; //!< grid index of the first sample
+    std::size_t size = 0;  //!< number of samples
+    double dt = 0;         //!< grid spacing [s]
+    const double* time = nullptr;            //!< [s]
+    std::vector<const double*> q;            //!< per DOF: value
+    std::vector<const double*> qd;           //!< per DOF: rate
+    std::vector<const double*> qdd;          //!< per DOF: acceleration
+    double* payload = nullptr;               //!< [kg]; a machine may change it (dig, dump)
+    std::vector<const double*> task_params;  //!< reserved for per-sample task parameters
+    std::vector<double*> out;                //!< one per channel of Machine::channels()
+};
+
+//! A machine = a type plus its parameter values.
+class Machine {
+public:
+    virtual ~Machine() = default;
+
+    virtual const MachineType& type() const = 0;
+    virtual std::unique_ptr<Machine> clone() const = 0;
+
+    std::string id;   //!< preset id this machine came from ("material_handler_35t"), or a user id
+    std::string name; //!< display name
+
+    // --- degrees of freedom and tasks --------------------------------------------------
+    virtual std::span<const DofInfo> dofs() const = 0;
+    virtual std::span<const TaskKind> taskKinds() const = 0;
+    virtual std::span<const ContextKey> contextKeys() const { return {}; }
+    //! Task kind by canonical name or alias, or nullptr.
+    const TaskKind* findTaskKind(std::string_view name) const;
+    int findDof(std::string_view id) const;
+
+    //! Pose used when neither the plan nor a task sets a DOF [plan units].
+    virtual double defaultPose(int dof) const = 0;
+    //! Acceleration limit of a DOF [plan units/s²], 0 = none.
+    virtual double accelLimit(int dof) const = 0;
+    //! Operating mass [kg] — the reference for scaling.
+    virtual double operatingMass() const = 0;
+
+    // --- parameters --------------------------------------------------------------------
+    virtual std::span<const ParamSpec> parameterSpecs() const = 0;
+    virtual double number(std::size_t param) const = 0;
+    virtual void setNumber(std::size_t param, double value) = 0;
+    virtual std::string choice(std::size_t param) const = 0;
+    virtual void setChoice(std::size_t param, std::string_view value) = 0;
+    virtual std::vector<Box> boxes(std::size_t param) const = 0;
+    virtual void setBoxes(std::size_t param, std::vector<Box> value) = 0;
+    //! Index of a parameter by JSON path, or -1.
+    int findParameter(std::string_view key) const;
+
+    //! Checks every parameter against its range and the cross-parameter rules (rod < bore …).
+    //! Messages name the parameter by its JSON key.
+    void validate(Messages& out) const;
+
+    // --- mechanics ---------------------------------------------------------------------
+    //! The machine's channels, appended after the kinematic ones (model.md §8 order).
+    virtual std::vector<ChannelSpec> channels() const = 0;
+    //! True if evaluate() carries state from one block to the next (blocks must then be
+    //! evaluated in order on one thread).
+    virtual bool sequential() const { return false; }
+    //! Fills block.out for every channel. Must be a pure function of the block's inputs
+    //! unless sequential().
+    virtual void evaluate(const SampleBlock& block) const = 0;
+
+protected:
+    //! Cross-parameter checks beyond the per-parameter ranges.
+    virtual void validateExtra(Messages& out) const;
+};
+
+//! Every machine type LPG knows — the one list (machinetypes.cpp).
+std::span<const MachineType* const> machineTypes();
+const MachineType* findMachineType(std::string_view id);
+
+} // namespace lpg

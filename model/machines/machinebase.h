@@ -1,0 +1,108 @@
+#pragma once
+
+// MachineBase<Derived, Params>: implements the generic parameter access of Machine from a
+// table that binds each ParamSpec to one member of the machine's typed parameter struct.
+
+#include "machines/machine.h"
+
+#include <string>
+#include <vector>
+
+namespace lpg {
+
+template <class P>
+struct ParamBinding {
+    ParamSpec spec;
+    double& (*number)(P&) = nullptr;                          //!< Number parameters
+    std::string (*getChoice)(const P&) = nullptr;             //!< Choice parameters
+    void (*setChoice)(P&, std::string_view) = nullptr;        //!< Choice parameters
+    std::vector<Box>& (*boxes)(P&) = nullptr;                 //!< Boxes parameters
+};
+
+//! `Derived` provides `static const std::vector<ParamBinding<P>>& bindings()` and implements
+//! the rest of Machine (type, DOFs, tasks, mechanics).
+template <class Derived, class P>
+class MachineBase : public Machine {
+public:
+    P params; //!< the typed parameter values
+
+    std::unique_ptr<Machine> clone() const override
+    {
+        return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+    }
+
+    std::span<const ParamSpec> parameterSpecs() const override
+    {
+        static const std::vector<ParamSpec> specs = [] {
+            std::vector<ParamSpec> s;
+            for (const auto& b : Derived::bindings())
+                s.push_back(b.spec);
+            return s;
+        }();
+        return specs;
+    }
+
+    double number(std::size_t i) const override
+    {
+        const auto& b = Derived::bindings().at(i);
+        return b.number ? b.number(const_cast<P&>(params)) : 0.0;
+    }
+    void setNumber(std::size_t i, double v) override
+    {
+        const auto& b = Derived::bindings().at(i);
+        if (b.number)
+            b.number(params) = v;
+    }
+    std::string choice(std::size_t i) const override
+    {
+        const auto& b = Derived::bindings().at(i);
+        return b.getChoice ? b.getChoice(params) : std::string();
+    }
+    void setChoice(std::size_t i, std::string_view v) override
+    {
+        const auto& b = Derived::bindings().at(i);
+        if (b.setChoice)
+            b.setChoice(params, v);
+    }
+    std::vector<Box> boxes(std::size_t i) const override
+    {
+        const auto& b = Derived::bindings().at(i);
+        return b.boxes ? b.boxes(const_cast<P&>(params)) : std::vector<Box>{};
+    }
+    void setBoxes(std::size_t i, std::vector<Box> v) override
+    {
+        const auto& b = Derived::bindings().at(i);
+        if (b.boxes)
+            b.boxes(params) = std::move(v);
+    }
+};
+
+//! Binds a Number parameter: LPG_NUMBER(Params, boom_cylinder.l_AB, specExpression).
+#define LPG_NUMBER(P, member, ...)                                                               \
+    ::lpg::ParamBinding<P>                                                                       \
+    {                                                                                            \
+        __VA_ARGS__, [](P& p) -> double& { return p.member; }                                    \
+    }
+
+//! Helpers that build the common kinds of ParamSpec.
+namespace spec {
+ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
+                 std::string_view symbol, std::string_view help);
+ParamSpec coordinate(std::string_view key, std::string_view group, std::string_view label,
+                     std::string_view symbol, std::string_view help);
+ParamSpec mass(std::string_view key, std::string_view group, std::string_view label,
+               std::string_view symbol, std::string_view help);
+ParamSpec count(std::string_view key, std::string_view group, std::string_view label,
+                std::string_view help);
+ParamSpec diameter(std::string_view key, std::string_view group, std::string_view label,
+                   std::string_view symbol, std::string_view help);
+ParamSpec number(std::string_view key, std::string_view group, std::string_view label,
+                 std::string_view symbol, std::string_view unit, double min, double max,
+                 bool minOpen, ScaleLaw law, std::string_view help);
+ParamSpec choice(std::string_view key, std::string_view group, std::string_view label,
+                 std::vector<std::string_view> choices, std::string_view help);
+ParamSpec boxes(std::string_view key, std::string_view group, std::string_view label,
+                std::string_view help);
+} // namespace spec
+
+} // namespace lpg

@@ -1,0 +1,25 @@
+#include "machines/machinetypes.h"
+
+#include <array>
+
+namespace lpg {
+
+std::span<const MachineType* const> machineTypes()
+{
+    // The one list of machine types. A new type adds its descriptor here and nowhere else.
+    static const std::array<const MachineType*, 2> types = {
+        &materialHandlerType(),
+        &forestForwarderType(),
+    };
+    return types;
+}
+
+const MachineType* findMachineType(std::string_view id)
+{
+    for (const MachineType* t : machineTypes())
+        if (t->id == id)
+            return t;
+    return nullptr;
+}
+
+} // namespace lpg

@@ -1,0 +1,12 @@
+#pragma once
+
+// Declarations of each machine type's descriptor. Only machinetypes.cpp lists them all.
+
+#include "machines/machine.h"
+
+namespace lpg {
+
+const MachineType& materialHandlerType();
+const MachineType& forestForwarderType();
+
+} // namespace lpg

@@ -1,0 +1,173 @@
+#include "parameters.h"
+
+#include "core/numberformat.h"
+
+#include <cmath>
+
+namespace lpg {
+
+double scaleFactor(ScaleLaw law, double k)
+{
+    switch (law) {
+    case ScaleLaw::None:
+        return 1.0;
+    case ScaleLaw::Mass:
+        return k;
+    case ScaleLaw::Length:
+        return std::cbrt(k);
+    case ScaleLaw::Area:
+        return std::pow(k, 2.0 / 3.0);
+    case ScaleLaw::Bore:
+        return std::sqrt(k);
+    }
+    return 1.0;
+}
+
+bool ParamSpec::accepts(double v) const
+{
+    if (!std::isfinite(v))
+        return false;
+    if (min_open ? !(v > min) : !(v >= min))
+        return false;
+    if (max_open ? !(v < max) : !(v <= max))
+        return false;
+    if (integer && v != std::floor(v))
+        return false;
+    return true;
+}
+
+std::string ParamSpec::rangeText() const
+{
+    std::string s = min_open || !std::isfinite(min) ? "(" : "[";
+    s += std::isfinite(min) ? formatNumber(min) : "-inf";
+    s += ", ";
+    s += std::isfinite(max) ? formatNumber(max) : "inf";
+    s += max_open || !std::isfinite(max) ? ")" : "]";
+    return s;
+}
+
+} // namespace lpg
+
+#include "machines/machinebase.h"
+
+namespace lpg::spec {
+
+ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
+                 std::string_view symbol, std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.symbol = symbol;
+    s.unit = "m";
+    s.min = 0;
+    s.min_open = true;
+    s.max = 1000;
+    s.scale = ScaleLaw::Length;
+    s.help = help;
+    return s;
+}
+
+ParamSpec coordinate(std::string_view key, std::string_view group, std::string_view label,
+                     std::string_view symbol, std::string_view help)
+{
+    ParamSpec s = length(key, group, label, symbol, help);
+    s.min = -1000;
+    s.min_open = false;
+    return s;
+}
+
+ParamSpec mass(std::string_view key, std::string_view group, std::string_view label,
+               std::string_view symbol, std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.symbol = symbol;
+    s.unit = "kg";
+    s.min = 0;
+    s.max = 1e7;
+    s.scale = ScaleLaw::Mass;
+    s.help = help;
+    return s;
+}
+
+ParamSpec count(std::string_view key, std::string_view group, std::string_view label,
+                std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.symbol = "n";
+    s.min = 1;
+    s.max = 16;
+    s.integer = true;
+    s.help = help;
+    return s;
+}
+
+ParamSpec diameter(std::string_view key, std::string_view group, std::string_view label,
+                   std::string_view symbol, std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.symbol = symbol;
+    s.unit = "mm";
+    s.min = 0;
+    s.min_open = true;
+    s.max = 2000;
+    s.scale = ScaleLaw::Bore;
+    s.help = help;
+    return s;
+}
+
+ParamSpec number(std::string_view key, std::string_view group, std::string_view label,
+                 std::string_view symbol, std::string_view unit, double min, double max,
+                 bool minOpen, ScaleLaw law, std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.symbol = symbol;
+    s.unit = unit;
+    s.min = min;
+    s.max = max;
+    s.min_open = minOpen;
+    s.scale = law;
+    s.help = help;
+    return s;
+}
+
+ParamSpec choice(std::string_view key, std::string_view group, std::string_view label,
+                 std::vector<std::string_view> choices, std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.type = ParamType::Choice;
+    s.choices = std::move(choices);
+    s.help = help;
+    return s;
+}
+
+ParamSpec boxes(std::string_view key, std::string_view group, std::string_view label,
+                std::string_view help)
+{
+    ParamSpec s;
+    s.key = key;
+    s.group = group;
+    s.label = label;
+    s.type = ParamType::Boxes;
+    s.scale = ScaleLaw::Mass; // masses × k, sizes and offsets × k^(1/3)
+    s.help = help;
+    return s;
+}
+
+} // namespace lpg::spec

@@ -1,0 +1,246 @@
+#include "compute.h"
+
+#include "core/numberformat.h"
+#include "core/parallel.h"
+#include "core/text.h"
+#include "plan/planvalidator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace lpg {
+
+namespace {
+
+//! Warns where a paper context angle (boom_fin_ang, ang_arm …) disagrees with the tracked pose.
+void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out)
+{
+    const Machine& m = *plan.machine.machine;
+    const auto keys = m.contextKeys();
+    if (keys.empty())
+        return;
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        const Task& t = plan.tasks[i];
+        for (const TaskParam& e : t.extra) {
+            const ContextKey* key = nullptr;
+            for (const ContextKey& k : keys)
+                if (k.key == e.key)
+                    key = &k;
+            const double* value = std::get_if<double>(&e.value);
+            if (!key || !value)
+                continue;
+            const DofTimeline& tl = s.timelines[static_cast<std::size_t>(key->dof)];
+            const ScheduledTask& st = s.tasks[i];
+            const double a = st.first_start_s;
+            const double b = st.last_end_s;
+            // The tracked value is piecewise monotone: its extremes in [a, b] lie at a, b or at
+            // segment boundaries inside.
+            std::vector<double> times{a, b};
+            for (const Segment& seg : tl.segments) {
+                if (seg.start_s > b)
+                    break;
+                if (seg.start_s >= a)
+                    times.push_back(seg.start_s);
+                if (seg.end_s >= a && seg.end_s <= b)
+                    times.push_back(seg.end_s);
+            }
+            double worst = 0;
+            double worstValue = *value;
+            double worstTime = a;
+            for (double tt : times) {
+                const double q = tl.valueAt(tt);
+                if (std::fabs(q - *value) > worst) {
+                    worst = std::fabs(q - *value);
+                    worstValue = q;
+                    worstTime = tt;
+                }
+            }
+            if (worst > 0.5) {
+                const DofInfo& dof = m.dofs()[static_cast<std::size_t>(key->dof)];
+                out.add({Severity::Warning,
+                         taskLabel(static_cast<int>(i), t.name) + ": " +
+                             substitute(translate("Check", "\"%1\" says the %2 is at %3 %4, but it is at %5 %4 "
+                                                           "(t = %6 s); LPG uses the tracked pose"),
+                                        {e.key, dof.id, formatRounded(*value), dofUnit(dof.kind),
+                                         formatRounded(worstValue), formatRounded(worstTime)}),
+                         static_cast<int>(i), e.key, worstTime, "check.context"});
+            }
+        }
+    }
+}
+
+} // namespace
+
+void evaluateBlock(const Machine& machine, const Schedule& s, const ChannelLayout& layout, std::size_t k0,
+                   std::size_t n, const std::vector<double*>& cols)
+{
+    double* time = cols[layout.time];
+    for (std::size_t i = 0; i < n; ++i)
+        time[i] = static_cast<double>(k0 + i) * s.dt;
+    SampleBlock block;
+    block.first = k0;
+    block.size = n;
+    block.dt = s.dt;
+    block.time = time;
+    for (std::size_t d = 0; d < s.timelines.size(); ++d) {
+        double* q = cols[layout.first_dof + 3 * d];
+        double* qd = cols[layout.first_dof + 3 * d + 1];
+        double* qdd = cols[layout.first_dof + 3 * d + 2];
+        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd);
+        block.q.push_back(q);
+        block.qd.push_back(qd);
+        block.qdd.push_back(qdd);
+    }
+    block.payload = cols[layout.payload];
+    s.payload.sample(k0, n, s.dt, block.payload);
+    for (std::size_t c = 0; c < layout.machine_count; ++c)
+        block.out.push_back(cols[layout.first_machine + c]);
+    machine.evaluate(block);
+    if (!layout.hasTotals())
+        return;
+    double* dem = cols[layout.total_demand];
+    double* rec = cols[layout.total_recoverable];
+    std::fill(dem, dem + n, 0.0);
+    std::fill(rec, rec + n, 0.0);
+    for (std::size_t c : layout.demands) {
+        const double* p = cols[c];
+        for (std::size_t i = 0; i < n; ++i)
+            dem[i] += p[i];
+    }
+    for (std::size_t c : layout.recoverables) {
+        const double* p = cols[c];
+        for (std::size_t i = 0; i < n; ++i)
+            rec[i] += p[i];
+    }
+    double* e = cols[layout.energy];
+    e[0] = 0;
+    const double h = 0.5 * s.dt;
+    for (std::size_t i = 1; i < n; ++i)
+        e[i] = e[i - 1] + h * (dem[i - 1] + dem[i]);
+}
+
+Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink)
+{
+    Computation out;
+    out.messages = validatePlan(plan);
+    if (options.schedule.sample_interval_s) {
+        const double dt = *options.schedule.sample_interval_s;
+        if (!std::isfinite(dt) || dt < 1e-4 || dt > 1)
+            out.messages.add({Severity::Error,
+                              substitute(translate("Plan", "the sample interval must be in [0.0001, 1] s, got %1"),
+                                         {formatNumber(dt)}),
+                              -1, "sample_interval_s", std::nullopt, "plan.range"});
+    }
+    if (options.schedule.cycle_repeats && (*options.schedule.cycle_repeats < 1 || *options.schedule.cycle_repeats > 1'000'000))
+        out.messages.add({Severity::Error,
+                          substitute(translate("Plan", "the number of cycles must be in [1, 1000000], got %1"),
+                                     {std::to_string(*options.schedule.cycle_repeats)}),
+                          -1, "cycle_repeats", std::nullopt, "plan.range"});
+    if (out.messages.hasErrors())
+        return out;
+    out.schedule = schedulePlan(plan, options.schedule);
+    out.messages.append(out.schedule.messages);
+    if (out.messages.hasErrors())
+        return out;
+    checkContextAngles(plan, out.schedule, out.messages);
+
+    const Machine& machine = *plan.machine.machine;
+    const Schedule& s = out.schedule;
+    ChannelLayout layout = channelLayout(machine);
+    const std::size_t N = s.samples;
+    const std::size_t B = std::max<std::size_t>(64, options.block_size);
+    const std::size_t blocks = (N + B - 1) / B;
+    const std::size_t channels = layout.specs.size();
+    if (sink)
+        sink->begin(layout, s);
+
+    if (options.keep_profile) {
+        Profile& p = out.profile;
+        p.dt = s.dt;
+        p.size = N;
+        p.columns.resize(channels);
+        for (auto& c : p.columns)
+            c.resize(static_cast<Eigen::Index>(N));
+        const unsigned threads = machine.sequential() ? 1 : workerCount(blocks, options.threads);
+        parallelFor(blocks, threads, [&](std::size_t b) {
+            const std::size_t k0 = b * B;
+            const std::size_t n = std::min(B, N - k0);
+            std::vector<double*> cols(channels);
+            for (std::size_t c = 0; c < channels; ++c)
+                cols[c] = p.columns[c].data() + k0;
+            evaluateBlock(machine, s, layout, k0, n, cols);
+        });
+        if (layout.hasTotals()) {
+            // Join the per-block cumulative energies.
+            double* e = p.columns[layout.energy].data();
+            const double* dem = p.columns[layout.total_demand].data();
+            double offset = 0;
+            for (std::size_t b = 0; b < blocks; ++b) {
+                const std::size_t k0 = b * B;
+                const std::size_t n = std::min(B, N - k0);
+                if (b > 0)
+                    offset = e[k0 - 1] + 0.5 * s.dt * (dem[k0 - 1] + dem[k0]);
+                if (offset != 0)
+                    for (std::size_t i = 0; i < n; ++i)
+                        e[k0 + i] += offset;
+            }
+        }
+        p.active = s.activeTasks();
+        p.layout = std::move(layout);
+        if (sink) {
+            std::vector<const double*> cols(channels);
+            for (std::size_t b = 0; b < blocks; ++b) {
+                const std::size_t k0 = b * B;
+                for (std::size_t c = 0; c < channels; ++c)
+                    cols[c] = p.columns[c].data() + k0;
+                sink->consume(k0, std::min(B, N - k0), cols);
+            }
+        }
+        return out;
+    }
+
+    // Streaming: blocks in order through scratch buffers, two at a time on two cores.
+    const unsigned threads = machine.sequential() ? 1 : workerCount(blocks, options.threads);
+    std::vector<std::vector<double>> scratch(static_cast<std::size_t>(threads) * channels, std::vector<double>(B));
+    double offset = 0;
+    double lastDemand = 0;
+    double lastEnergy = 0;
+    for (std::size_t b0 = 0; b0 < blocks; b0 += threads) {
+        const std::size_t group = std::min<std::size_t>(threads, blocks - b0);
+        parallelFor(group, static_cast<unsigned>(group), [&](std::size_t g) {
+            const std::size_t k0 = (b0 + g) * B;
+            const std::size_t n = std::min(B, N - k0);
+            std::vector<double*> cols(channels);
+            for (std::size_t c = 0; c < channels; ++c)
+                cols[c] = scratch[g * channels + c].data();
+            evaluateBlock(machine, s, layout, k0, n, cols);
+        });
+        for (std::size_t g = 0; g < group; ++g) {
+            const std::size_t k0 = (b0 + g) * B;
+            const std::size_t n = std::min(B, N - k0);
+            std::vector<const double*> cols(channels);
+            for (std::size_t c = 0; c < channels; ++c)
+                cols[c] = scratch[g * channels + c].data();
+            if (layout.hasTotals()) {
+                double* e = scratch[g * channels + layout.energy].data();
+                const double* dem = scratch[g * channels + layout.total_demand].data();
+                if (k0 > 0)
+                    offset = lastEnergy + 0.5 * s.dt * (lastDemand + dem[0]);
+                for (std::size_t i = 0; i < n; ++i)
+                    e[i] += offset;
+                lastEnergy = e[n - 1];
+                lastDemand = dem[n - 1];
+            }
+            if (sink)
+                sink->consume(k0, n, cols);
+        }
+    }
+    out.profile.dt = s.dt;
+    out.profile.size = N;
+    out.profile.layout = std::move(layout);
+    out.profile.active = s.activeTasks();
+    return out;
+}
+
+} // namespace lpg

@@ -1,0 +1,21 @@
+# Machine presets and example plans, copied to <build>/share/lpg and installed to share/lpg.
+set(LPG_PRESETS
+    machines/forest_forwarder_crane.json
+    machines/material_handler_35t.json
+)
+set(LPG_EXAMPLES
+    examples/forest_forwarder_cycle.lpg.json
+    examples/forest_forwarder_listing3.lpg.json
+    examples/material_handler_cycle.lpg.json
+    examples/material_handler_listing2.lpg.json
+)
+set(LPG_LISTINGS
+    listings/paper_listing2.txt
+    listings/paper_listing3.txt
+)
+foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_LISTINGS)
+    configure_file(${f} ${LPG_BUILD_DATA_DIR}/${f} COPYONLY)
+endforeach()
+install(FILES ${LPG_PRESETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/machines)
+install(FILES ${LPG_EXAMPLES} DESTINATION ${LPG_INSTALL_DATA_DIR}/examples)
+install(FILES ${LPG_LISTINGS} DESTINATION ${LPG_INSTALL_DATA_DIR}/listings)

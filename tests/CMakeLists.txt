@@ -1,0 +1,24 @@
+# One Qt Test executable per unit; every test sees the build tree's data directory.
+function(lpg_add_test name source)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
+    target_compile_definitions(${name} PRIVATE
+        LPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        LPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        LPG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    lpg_set_warnings(${name})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LPG_DATA_DIR=${LPG_BUILD_DATA_DIR}"
+        TIMEOUT 300)
+endfunction()
+
+set(LPG_MODEL_TESTS
+    json
+    motionprofile
+)
+foreach(t IN LISTS LPG_MODEL_TESTS)
+    lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
+endforeach()
