@@ -25,6 +25,7 @@ add_library(lpg_model STATIC
     profile/channel.h
     profile/compute.cpp profile/compute.h
     profile/profile.cpp profile/profile.h
+    profile/summary.cpp profile/summary.h
     schedule/scheduler.cpp schedule/scheduler.h
 )
 add_library(lpg::model ALIAS lpg_model)
@@ -39,6 +40,7 @@ add_library(lpg_io STATIC
     io/csvwriter.cpp io/csvwriter.h
     io/files.cpp io/files.h
     io/library.cpp io/library.h
+    io/summarywriter.cpp io/summarywriter.h
 )
 add_library(lpg::io ALIAS lpg_io)
 target_link_libraries(lpg_io PUBLIC lpg::model Qt6::Core)

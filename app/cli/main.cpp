@@ -5,11 +5,14 @@
 #include "io/csvwriter.h"
 #include "io/files.h"
 #include "io/library.h"
-#include "json/jsonwriter.h"
+#include "io/summarywriter.h"
+#include "machines/machinejson.h"
 #include "plan/planjson.h"
 #include "plan/planvalidator.h"
 #include "profile/compute.h"
+#include "json/jsonwriter.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -40,13 +43,16 @@ const char* kUsageText = R"(Usage: lpg-cli COMMAND [ARGUMENTS] [OPTIONS]
 LPG — Load Profile Generator for non-road mobile machinery (headless runner).
 
 Commands:
-  run PLAN [--csv FILE] [--dt S] [--repeat N] [--locale de]
+  run PLAN [--csv FILE] [--summary FILE] [--dt S] [--repeat N] [--locale de]
         Compute the plan; print the plan check and a summary; optionally write the
-        time-series CSV (model.md §8 columns).
+        time-series CSV (model.md §8 columns) and the summary (CSV, or JSON if FILE
+        ends in .json).
   check PLAN
         Print every adjustment, warning and error of the plan.
   import LISTING --machine PRESET -o PLAN
         Convert a paper listing (Python literal 'task_list = [ {...}, ... ]') to a plan file.
+  scale PRESET --mass KG -o MACHINE
+        Derive a machine from a preset for a new operating mass (model.md §5).
   format PLAN [-o OUT]
         Rewrite a plan in canonical form (to stdout without -o).
   presets
@@ -58,6 +64,8 @@ PLAN is a *.lpg.json file or the id of a bundled example (e.g. material_handler_
 
 Options:
   --csv FILE      write the time series to FILE (written atomically; never partial)
+  --summary FILE  write the summary: per actuator, per task (energy ledger), per plan
+  --mass KG       operating mass for scale
   --dt S          sample interval in seconds (1e-4 … 1), overrides the plan
   --repeat N      number of cycles, overrides the plan's cycle_repeats
   --locale de     CSV with ';' separator and decimal comma (German spreadsheets)
@@ -78,17 +86,16 @@ struct Args {
     bool quiet = false;
 };
 
-int usageError(const std::string& why)
-{
+int usageError(const std::string& why) {
     std::cerr << "lpg-cli: " << why << "\n(try 'lpg-cli --help')\n";
     return kUsage;
 }
 
-std::optional<Args> parseArgs(int argc, char** argv, int& exitCode)
-{
+std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
     Args a;
-    static const std::vector<std::string> withValue = {"--csv", "--dt", "--repeat", "--locale",
-                                                       "-o", "--output", "--machine"};
+    static const std::vector<std::string> withValue = {"--csv",    "--summary", "--dt",
+                                                       "--repeat", "--locale",  "-o",
+                                                       "--output", "--machine", "--mass"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -140,8 +147,7 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode)
     return a;
 }
 
-void printMessages(const Messages& m, bool quiet)
-{
+void printMessages(const Messages& m, bool quiet) {
     for (const Message& msg : m.items()) {
         if (quiet && msg.severity != Severity::Error)
             continue;
@@ -150,16 +156,14 @@ void printMessages(const Messages& m, bool quiet)
     }
 }
 
-std::string countsLine(const Messages& m)
-{
+std::string countsLine(const Messages& m) {
     return std::to_string(m.count(Severity::Adjustment)) + " adjustment(s), " +
            std::to_string(m.count(Severity::Warning)) + " warning(s), " +
            std::to_string(m.count(Severity::Error)) + " error(s)";
 }
 
 //! Resolves PLAN: an existing file, or the id of a bundled example.
-std::string resolvePlanPath(const std::string& arg)
-{
+std::string resolvePlanPath(const std::string& arg) {
     std::error_code ec;
     if (std::filesystem::exists(arg, ec))
         return arg;
@@ -174,8 +178,7 @@ struct Loaded {
 };
 
 //! Loads presets and the plan; prints errors. exitCode != 0 on failure.
-Loaded loadPlan(const std::string& arg)
-{
+Loaded loadPlan(const std::string& arg) {
     Loaded l;
     Messages presetMessages;
     l.presets = io::loadPresets(presetMessages);
@@ -188,33 +191,35 @@ Loaded loadPlan(const std::string& arg)
     l.plan = io::loadPlanFile(path, l.presets);
     if (!l.plan.ok()) {
         printMessages(l.plan.messages, false);
-        const bool io = !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
+        const bool io =
+            !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
         l.exitCode = io ? kIoError : kPlanError;
     }
     return l;
 }
 
-bool parseNumber(const std::string& s, double& out)
-{
+bool parseNumber(const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end && *end == '\0' && !s.empty();
 }
 
-void printScheduleSummary(const Plan& plan, const Computation& c)
-{
+void printScheduleSummary(const Plan& plan, const Computation& c) {
     const Schedule& s = c.schedule;
     std::cout << "plan: " << plan.name << "\n";
-    std::cout << "machine: " << plan.machine.machine->id << " (" << plan.machine.machine->type().name << ")\n";
-    std::cout << "cycle time: " << formatRounded(s.cycle_time_s, 6) << " s, " << s.cycles << " cycle(s), "
+    std::cout << "machine: " << plan.machine.machine->id << " ("
+              << plan.machine.machine->type().name << ")\n";
+    std::cout << "cycle time: " << formatRounded(s.cycle_time_s, 6) << " s, " << s.cycles
+              << " cycle(s), "
               << "end " << formatRounded(s.end_time_s, 6) << " s, " << s.samples << " samples at "
               << formatNumber(s.dt) << " s\n";
     std::cout << "tasks (cycle 1):\n";
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
         const Task& t = plan.tasks[i];
         const ScheduledTask& st = s.tasks[i];
-        std::cout << "  " << (i + 1) << " " << t.name << ": " << formatRounded(st.first_start_s) << " s → "
-                  << formatRounded(st.last_end_s) << " s (duration " << formatRounded(st.duration_s) << " s";
+        std::cout << "  " << (i + 1) << " " << t.name << ": " << formatRounded(st.first_start_s)
+                  << " s → " << formatRounded(st.last_end_s) << " s (duration "
+                  << formatRounded(st.duration_s) << " s";
         if (st.dof >= 0 && st.motion.profile.velocity > 0)
             std::cout << ", v " << formatRounded(st.motion.profile.velocity) << ", ramp "
                       << formatRounded(st.motion.profile.rampFraction(), 4);
@@ -224,8 +229,7 @@ void printScheduleSummary(const Plan& plan, const Computation& c)
     }
 }
 
-int cmdRun(const Args& a, bool checkOnly)
-{
+int cmdRun(const Args& a, bool checkOnly) {
     if (a.positional.size() != 1)
         return usageError(std::string(checkOnly ? "check" : "run") + " needs exactly one PLAN");
     ComputeOptions opt;
@@ -255,6 +259,17 @@ int cmdRun(const Args& a, bool checkOnly)
         csvPath = it->second;
         std::string error;
         if (!io::checkWritable(csvPath, error)) {
+            std::cerr << "error: " << error << "\n";
+            return kIoError;
+        }
+    }
+    std::string summaryPath;
+    if (auto it = a.options.find("--summary"); it != a.options.end()) {
+        if (checkOnly)
+            return usageError("check does not write files; use run --summary");
+        summaryPath = it->second;
+        std::string error;
+        if (!io::checkWritable(summaryPath, error)) {
             std::cerr << "error: " << error << "\n";
             return kIoError;
         }
@@ -303,18 +318,30 @@ int cmdRun(const Args& a, bool checkOnly)
             return kPlanError;
         }
     }
+    if (!summaryPath.empty()) {
+        std::string error;
+        Messages all = l.plan.messages;
+        all.append(c.messages);
+        if (!io::writeSummary(summaryPath, plan, c.summary, all, format, error)) {
+            std::cerr << "error: " << error << "\n";
+            return kIoError;
+        }
+    }
     if (!a.quiet) {
-        if (!checkOnly)
+        if (!checkOnly) {
             printScheduleSummary(plan, c);
+            std::cout << io::summaryText(plan, c.summary);
+        }
         std::cout << countsLine(c.messages) << "\n";
         if (!csvPath.empty())
             std::cout << "wrote " << csvPath << " (" << c.schedule.samples << " rows)\n";
+        if (!summaryPath.empty())
+            std::cout << "wrote " << summaryPath << "\n";
     }
     return kOk;
 }
 
-int cmdImport(const Args& a)
-{
+int cmdImport(const Args& a) {
     if (a.positional.size() != 1)
         return usageError("import needs exactly one LISTING file");
     auto machine = a.options.find("--machine");
@@ -356,8 +383,7 @@ int cmdImport(const Args& a)
     return kOk;
 }
 
-int cmdFormat(const Args& a)
-{
+int cmdFormat(const Args& a) {
     if (a.positional.size() != 1)
         return usageError("format needs exactly one PLAN");
     Loaded l = loadPlan(a.positional[0]);
@@ -377,8 +403,60 @@ int cmdFormat(const Args& a)
     return kOk;
 }
 
-int cmdPresets()
-{
+int cmdScale(const Args& a) {
+    if (a.positional.size() != 1)
+        return usageError("scale needs exactly one PRESET (see 'lpg-cli presets')");
+    auto mass = a.options.find("--mass");
+    auto output = a.options.find("--output");
+    if (mass == a.options.end())
+        return usageError("scale needs --mass KG");
+    if (output == a.options.end())
+        return usageError("scale needs -o MACHINE.json");
+    double m = 0;
+    if (!parseNumber(mass->second, m))
+        return usageError("--mass needs a number of kilograms, got '" + mass->second + "'");
+    if (!std::isfinite(m) || m <= 0 || m > 1e7) {
+        std::cerr << "error: the operating mass must be in (0, 1e7] kg, got " << mass->second
+                  << "\n";
+        return kPlanError;
+    }
+    std::string error;
+    if (!io::checkWritable(output->second, error)) {
+        std::cerr << "error: " << error << "\n";
+        return kIoError;
+    }
+    Messages msgs;
+    PresetCatalog presets = io::loadPresets(msgs);
+    if (msgs.hasErrors()) {
+        printMessages(msgs, false);
+        return kIoError;
+    }
+    auto ref = presets.find(a.positional[0]);
+    if (!ref) {
+        std::string known;
+        for (const auto& id : presets.ids())
+            known += (known.empty() ? "" : ", ") + id;
+        std::cerr << "error: unknown machine preset \"" << a.positional[0]
+                  << "\"; available: " << known << "\n";
+        return kPlanError;
+    }
+    auto scaled = scaleMachine(*ref, m);
+    Messages check;
+    scaled->validate(check);
+    printMessages(check, a.quiet);
+    if (check.hasErrors())
+        return kPlanError;
+    if (!io::writeFileAtomically(output->second, json::write(machineToJson(*scaled)), error)) {
+        std::cerr << "error: " << error << "\n";
+        return kIoError;
+    }
+    if (!a.quiet)
+        std::cout << "wrote " << output->second << " (" << scaled->name
+                  << ", k = " << formatRounded(m / ref->operatingMass(), 6) << ")\n";
+    return kOk;
+}
+
+int cmdPresets() {
     Messages m;
     PresetCatalog presets = io::loadPresets(m);
     printMessages(m, false);
@@ -391,8 +469,7 @@ int cmdPresets()
     return kOk;
 }
 
-int cmdExamples()
-{
+int cmdExamples() {
     for (const std::string& p : io::examplePlanPaths())
         std::cout << std::filesystem::path(p).filename().string().substr(
                          0, std::filesystem::path(p).filename().string().size() - 9)
@@ -402,8 +479,7 @@ int cmdExamples()
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     int exitCode = kOk;
     auto args = parseArgs(argc, argv, exitCode);
     if (!args)
@@ -417,6 +493,8 @@ int main(int argc, char** argv)
         return cmdImport(*args);
     if (cmd == "format")
         return cmdFormat(*args);
+    if (cmd == "scale")
+        return cmdScale(*args);
     if (cmd == "presets")
         return cmdPresets();
     if (cmd == "examples")

@@ -17,11 +17,11 @@ enum class Severity {
 //! GUI select the task or time the message is about.
 struct Message {
     Severity severity = Severity::Error;
-    std::string text;                 //!< e.g. task 4 (rotate): "ramp %" must be in (0, 0.5], got 0.7
-    int task = -1;                    //!< 0-based index into task_list, -1 = the plan as a whole
-    std::string field;                //!< offending key ("ramp %", "machine.L_boom"), may be empty
-    std::optional<double> time_s;     //!< time the message refers to [s]
-    std::string code;                 //!< stable identifier for scripts, e.g. "motion.extend"
+    std::string text;             //!< e.g. task 4 (rotate): "ramp %" must be in (0, 0.5], got 0.7
+    int task = -1;                //!< 0-based index into task_list, -1 = the plan as a whole
+    std::string field;            //!< offending key ("ramp %", "machine.L_boom"), may be empty
+    std::optional<double> time_s; //!< time the message refers to [s]
+    std::string code;             //!< stable identifier for scripts, e.g. "motion.extend"
 };
 
 //! An ordered list of messages with helpers.

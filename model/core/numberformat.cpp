@@ -6,8 +6,7 @@
 
 namespace lpg {
 
-void appendShortest(std::string& out, double value)
-{
+void appendShortest(std::string& out, double value) {
     if (value == 0.0) {
         out += '0';
         return;
@@ -17,8 +16,7 @@ void appendShortest(std::string& out, double value)
     out.append(buf, res.ptr);
 }
 
-std::string formatNumber(double value)
-{
+std::string formatNumber(double value) {
     if (std::isnan(value))
         return "nan";
     if (std::isinf(value))
@@ -28,8 +26,7 @@ std::string formatNumber(double value)
     return s;
 }
 
-std::string formatRounded(double value, int significant)
-{
+std::string formatRounded(double value, int significant) {
     if (!std::isfinite(value))
         return formatNumber(value);
     if (value == 0.0)

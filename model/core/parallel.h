@@ -9,8 +9,7 @@
 namespace lpg {
 
 //! Number of worker threads to use for `work` items (at least 1, at most the hardware threads).
-inline unsigned workerCount(std::size_t work, unsigned requested = 0)
-{
+inline unsigned workerCount(std::size_t work, unsigned requested = 0) {
     unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     unsigned n = requested ? requested : hw;
     return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(n, work)));
@@ -18,8 +17,7 @@ inline unsigned workerCount(std::size_t work, unsigned requested = 0)
 
 //! Runs fn(i) for i in [0, count) on `threads` threads (interleaved), the calling thread included.
 template <class Fn>
-void parallelFor(std::size_t count, unsigned threads, Fn&& fn)
-{
+void parallelFor(std::size_t count, unsigned threads, Fn&& fn) {
     threads = workerCount(count, threads);
     if (threads <= 1) {
         for (std::size_t i = 0; i < count; ++i)

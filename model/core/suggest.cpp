@@ -7,8 +7,7 @@
 namespace lpg {
 
 namespace {
-std::size_t editDistance(std::string_view a, std::string_view b)
-{
+std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j)
         prev[j] = j;
@@ -24,8 +23,7 @@ std::size_t editDistance(std::string_view a, std::string_view b)
 }
 } // namespace
 
-std::string closestMatch(std::string_view word, const std::vector<std::string_view>& candidates)
-{
+std::string closestMatch(std::string_view word, const std::vector<std::string_view>& candidates) {
     std::string best;
     std::size_t bestDist = std::max<std::size_t>(2, word.size() / 3) + 1;
     for (const auto& c : candidates) {
@@ -38,8 +36,7 @@ std::string closestMatch(std::string_view word, const std::vector<std::string_vi
     return best;
 }
 
-std::string didYouMean(std::string_view word, const std::vector<std::string_view>& candidates)
-{
+std::string didYouMean(std::string_view word, const std::vector<std::string_view>& candidates) {
     const std::string m = closestMatch(word, candidates);
     if (m.empty())
         return {};

@@ -9,20 +9,17 @@ namespace {
 std::atomic<TranslateHook> g_hook{nullptr};
 }
 
-void setTranslateHook(TranslateHook hook)
-{
+void setTranslateHook(TranslateHook hook) {
     g_hook.store(hook);
 }
 
-std::string translate(const char* context, const char* source)
-{
+std::string translate(const char* context, const char* source) {
     if (const TranslateHook hook = g_hook.load())
         return hook(context, source);
     return source;
 }
 
-std::string substitute(std::string_view pattern, std::initializer_list<std::string_view> args)
-{
+std::string substitute(std::string_view pattern, std::initializer_list<std::string_view> args) {
     const std::vector<std::string_view> a(args);
     std::string out;
     out.reserve(pattern.size() + 16);

@@ -8,8 +8,7 @@
 
 namespace lpg::io {
 
-bool appendCsvNumber(std::string& out, double v, char decimal)
-{
+bool appendCsvNumber(std::string& out, double v, char decimal) {
     if (v == 0.0) {
         out += '0';
         return true;
@@ -26,8 +25,7 @@ bool appendCsvNumber(std::string& out, double v, char decimal)
     return true;
 }
 
-std::string csvHeader(const ChannelLayout& layout, char separator)
-{
+std::string csvHeader(const ChannelLayout& layout, char separator) {
     std::string h;
     for (std::size_t i = 0; i < layout.specs.size(); ++i) {
         if (i > 0)
@@ -42,13 +40,13 @@ std::string csvHeader(const ChannelLayout& layout, char separator)
 }
 
 CsvWriter::CsvWriter(ChunkWriter out, CsvFormat format, const ActiveTasks* active)
-    : out_(std::move(out)), format_(format), active_(active)
-{
+    : out_(std::move(out))
+    , format_(format)
+    , active_(active) {
     buffer_.reserve(1u << 22);
 }
 
-void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule)
-{
+void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
     if (!active_) {
         ownActive_ = schedule.activeTasks();
         active_ = &ownActive_;
@@ -63,8 +61,7 @@ void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule)
     buffer_ += "\r\n";
 }
 
-void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols)
-{
+void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols) {
     if (failed_)
         return;
     const char sep = format_.separator;
@@ -93,8 +90,10 @@ void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const d
                 buffer_ += sep;
             if (!appendCsvNumber(buffer_, cols[c][i] * scales_[c], dec)) {
                 failed_ = true;
-                error_ = substitute(translate("Csv", "channel %1 is not finite (%2) at t = %3 s; no file was written"),
-                                    {names_[c], formatNumber(cols[c][i]), formatRounded(cols[0][i])});
+                error_ = substitute(
+                    translate("Csv",
+                              "channel %1 is not finite (%2) at t = %3 s; no file was written"),
+                    {names_[c], formatNumber(cols[c][i]), formatRounded(cols[0][i])});
                 return;
             }
             if (c == 0) {
@@ -109,8 +108,7 @@ void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const d
     }
 }
 
-void CsvWriter::flush()
-{
+void CsvWriter::flush() {
     if (failed_ || buffer_.empty())
         return;
     if (!out_(buffer_.data(), buffer_.size())) {
@@ -121,14 +119,13 @@ void CsvWriter::flush()
     buffer_.clear();
 }
 
-bool CsvWriter::finish()
-{
+bool CsvWriter::finish() {
     flush();
     return !failed_;
 }
 
-bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format, std::string& error)
-{
+bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format,
+                     std::string& error) {
     return writeFileAtomically(
         path,
         [&](const ChunkWriter& w) {

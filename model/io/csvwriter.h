@@ -48,6 +48,7 @@ private:
 std::string csvHeader(const ChannelLayout& layout, char separator);
 
 //! Writes a computed profile as CSV, atomically.
-bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format, std::string& error);
+bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format,
+                     std::string& error);
 
 } // namespace lpg::io

@@ -10,18 +10,16 @@
 namespace lpg::io {
 
 namespace {
-QString q(const std::string& s)
-{
+QString q(const std::string& s) {
     return QString::fromStdString(s);
 }
-std::string s(const QString& q)
-{
+std::string s(const QString& q) {
     return q.toStdString();
 }
 } // namespace
 
-std::optional<std::string> readFile(const std::string& path, std::string& error, std::size_t maxBytes)
-{
+std::optional<std::string> readFile(const std::string& path, std::string& error,
+                                    std::size_t maxBytes) {
     QFileInfo info(q(path));
     if (!info.exists()) {
         error = substitute(translate("Files", "%1: no such file"), {path});
@@ -49,8 +47,7 @@ std::optional<std::string> readFile(const std::string& path, std::string& error,
     return std::string(data.constData(), static_cast<std::size_t>(data.size()));
 }
 
-bool checkWritable(const std::string& path, std::string& error)
-{
+bool checkWritable(const std::string& path, std::string& error) {
     const QFileInfo info(q(path));
     const QDir dir = info.absoluteDir();
     if (!dir.exists()) {
@@ -65,9 +62,9 @@ bool checkWritable(const std::string& path, std::string& error)
     return true;
 }
 
-bool writeFileAtomically(const std::string& path, const std::function<bool(const ChunkWriter&)>& produce,
-                         std::string& error)
-{
+bool writeFileAtomically(const std::string& path,
+                         const std::function<bool(const ChunkWriter&)>& produce,
+                         std::string& error) {
     if (!checkWritable(path, error))
         return false;
     QSaveFile f(q(path));
@@ -88,7 +85,8 @@ bool writeFileAtomically(const std::string& path, const std::function<bool(const
     const bool produced = produce(writer);
     if (!produced || writeFailed) {
         if (writeFailed)
-            error = substitute(translate("Files", "cannot write %1: %2"), {path, s(f.errorString())});
+            error =
+                substitute(translate("Files", "cannot write %1: %2"), {path, s(f.errorString())});
         else if (error.empty())
             error = substitute(translate("Files", "writing %1 was aborted"), {path});
         f.cancelWriting();
@@ -101,8 +99,7 @@ bool writeFileAtomically(const std::string& path, const std::function<bool(const
     return true;
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& content, std::string& error)
-{
+bool writeFileAtomically(const std::string& path, const std::string& content, std::string& error) {
     return writeFileAtomically(
         path, [&](const ChunkWriter& w) { return w(content.data(), content.size()); }, error);
 }

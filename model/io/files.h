@@ -19,7 +19,8 @@ using ChunkWriter = std::function<bool(const char* data, std::size_t size)>;
 //! through the ChunkWriter it is given and returns false to abort. Returns false with a
 //! one-line reason on failure; the previous file, if any, is then unchanged and no partial
 //! file exists under `path`.
-bool writeFileAtomically(const std::string& path, const std::function<bool(const ChunkWriter&)>& produce,
+bool writeFileAtomically(const std::string& path,
+                         const std::function<bool(const ChunkWriter&)>& produce,
                          std::string& error);
 
 //! Convenience: writes `content` atomically.

@@ -2,10 +2,10 @@
 
 #include "core/text.h"
 #include "io/files.h"
-#include "json/jsonparser.h"
-#include "json/jsonwriter.h"
 #include "plan/listingimport.h"
 #include "plan/planjson.h"
+#include "json/jsonparser.h"
+#include "json/jsonwriter.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -21,14 +21,12 @@ namespace lpg::io {
 
 namespace {
 
-bool isDataDir(const fs::path& p)
-{
+bool isDataDir(const fs::path& p) {
     std::error_code ec;
     return fs::is_directory(p / "machines", ec);
 }
 
-std::vector<std::string> listFiles(const fs::path& dir, const std::string& suffix)
-{
+std::vector<std::string> listFiles(const fs::path& dir, const std::string& suffix) {
     std::vector<std::string> out;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
@@ -43,8 +41,7 @@ std::vector<std::string> listFiles(const fs::path& dir, const std::string& suffi
 
 } // namespace
 
-std::string dataDirectory()
-{
+std::string dataDirectory() {
     if (const char* env = std::getenv("LPG_DATA_DIR"); env && *env && isDataDir(env))
         return env;
     std::error_code ec;
@@ -59,31 +56,30 @@ std::string dataDirectory()
     return {};
 }
 
-std::vector<std::string> examplePlanPaths()
-{
+std::vector<std::string> examplePlanPaths() {
     const std::string dir = dataDirectory();
     if (dir.empty())
         return {};
     return listFiles(fs::path(dir) / "examples", ".lpg.json");
 }
 
-std::string examplePlanPath(const std::string& id)
-{
+std::string examplePlanPath(const std::string& id) {
     for (const std::string& p : examplePlanPaths())
         if (fs::path(p).filename().string() == id + ".lpg.json")
             return p;
     return {};
 }
 
-PresetCatalog loadPresets(Messages& messages)
-{
+PresetCatalog loadPresets(Messages& messages) {
     PresetCatalog catalog;
     const std::string dir = dataDirectory();
     if (dir.empty()) {
-        messages.add({Severity::Error,
-                      translate("Files", "LPG's data directory (share/lpg with machines/ and examples/) was not "
-                                         "found; set LPG_DATA_DIR"),
-                      -1, "", std::nullopt, "io.data_dir"});
+        messages.add(
+            {Severity::Error,
+             translate("Files",
+                       "LPG's data directory (share/lpg with machines/ and examples/) was not "
+                       "found; set LPG_DATA_DIR"),
+             -1, "", std::nullopt, "io.data_dir"});
         return catalog;
     }
     for (const std::string& path : listFiles(fs::path(dir) / "machines", ".json")) {
@@ -95,7 +91,8 @@ PresetCatalog loadPresets(Messages& messages)
         }
         json::ParseResult r = json::parse(*text);
         if (!r) {
-            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt, "io.syntax"});
+            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
+                          "io.syntax"});
             continue;
         }
         catalog.add(r.value, messages, path);
@@ -103,8 +100,8 @@ PresetCatalog loadPresets(Messages& messages)
     return catalog;
 }
 
-LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName, const PresetCatalog& presets)
-{
+LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
+                         const PresetCatalog& presets) {
     LoadedPlan out;
     json::ParseResult r = json::parse(text);
     if (!r) {
@@ -121,8 +118,7 @@ LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
     return out;
 }
 
-LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets)
-{
+LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets) {
     std::string error;
     auto text = readFile(path, error);
     if (!text) {
@@ -133,8 +129,8 @@ LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets)
     return parsePlanText(*text, path, presets);
 }
 
-LoadedPlan importListingFile(const std::string& path, const std::string& presetId, const PresetCatalog& presets)
-{
+LoadedPlan importListingFile(const std::string& path, const std::string& presetId,
+                             const PresetCatalog& presets) {
     LoadedPlan out;
     std::string error;
     auto text = readFile(path, error, 16u << 20);
@@ -159,18 +155,15 @@ LoadedPlan importListingFile(const std::string& path, const std::string& presetI
     return out;
 }
 
-std::string planText(const Plan& plan)
-{
+std::string planText(const Plan& plan) {
     return json::write(planToJson(plan));
 }
 
-bool savePlanFile(const std::string& path, const Plan& plan, std::string& error)
-{
+bool savePlanFile(const std::string& path, const Plan& plan, std::string& error) {
     return writeFileAtomically(path, planText(plan), error);
 }
 
-std::shared_ptr<const Machine> loadMachineFile(const std::string& path, Messages& messages)
-{
+std::shared_ptr<const Machine> loadMachineFile(const std::string& path, Messages& messages) {
     std::string error;
     auto text = readFile(path, error, 16u << 20);
     if (!text) {
@@ -179,7 +172,8 @@ std::shared_ptr<const Machine> loadMachineFile(const std::string& path, Messages
     }
     json::ParseResult r = json::parse(*text);
     if (!r) {
-        messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt, "io.syntax"});
+        messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
+                      "io.syntax"});
         return nullptr;
     }
     return machineFromJson(r.value, messages, path);

@@ -32,10 +32,12 @@ struct LoadedPlan {
 //! Reads and parses a plan file (*.lpg.json). Syntax errors carry the file name, line and column.
 LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets);
 //! Parses plan text (same messages as loadPlanFile, prefixed with `sourceName`).
-LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName, const PresetCatalog& presets);
+LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
+                         const PresetCatalog& presets);
 
 //! Imports a paper listing file onto a preset machine.
-LoadedPlan importListingFile(const std::string& path, const std::string& presetId, const PresetCatalog& presets);
+LoadedPlan importListingFile(const std::string& path, const std::string& presetId,
+                             const PresetCatalog& presets);
 
 //! Writes the plan in canonical JSON, atomically.
 bool savePlanFile(const std::string& path, const Plan& plan, std::string& error);

@@ -7,8 +7,7 @@
 
 namespace lpg::json {
 
-std::string ParseError::toString() const
-{
+std::string ParseError::toString() const {
     if (location.line <= 0)
         return message;
     return "line " + std::to_string(location.line) + ", column " + std::to_string(location.column) +
@@ -18,8 +17,7 @@ std::string ParseError::toString() const
 namespace {
 
 //! Length of the valid UTF-8 sequence starting at s[i], or 0 if it is invalid.
-std::size_t utf8SequenceLength(std::string_view s, std::size_t i)
-{
+std::size_t utf8SequenceLength(std::string_view s, std::size_t i) {
     const auto c = static_cast<unsigned char>(s[i]);
     if (c < 0x80)
         return 1;
@@ -54,8 +52,7 @@ std::size_t utf8SequenceLength(std::string_view s, std::size_t i)
     return len;
 }
 
-void appendUtf8(std::string& out, unsigned cp)
-{
+void appendUtf8(std::string& out, unsigned cp) {
     if (cp < 0x80) {
         out += static_cast<char>(cp);
     } else if (cp < 0x800) {
@@ -80,12 +77,11 @@ struct Failure {
 class Parser {
 public:
     Parser(std::string_view text, Syntax syntax, ParseLimits limits)
-        : s_(text), syntax_(syntax), limits_(limits)
-    {
-    }
+        : s_(text)
+        , syntax_(syntax)
+        , limits_(limits) {}
 
-    Value parseDocument()
-    {
+    Value parseDocument() {
         checkUtf8();
         skipBom();
         skipSpace();
@@ -98,8 +94,7 @@ public:
         return v;
     }
 
-    Value parseListingDocument(std::string* prefixName)
-    {
+    Value parseListingDocument(std::string* prefixName) {
         checkUtf8();
         skipBom();
         skipSpace();
@@ -147,13 +142,11 @@ public:
 private:
     [[noreturn]] void fail(std::string message) const { failAt(pos_, std::move(message)); }
 
-    [[noreturn]] void failAt(std::size_t offset, std::string message) const
-    {
+    [[noreturn]] void failAt(std::size_t offset, std::string message) const {
         throw Failure{ParseError{locationOf(offset), std::move(message)}};
     }
 
-    Location locationOf(std::size_t offset) const
-    {
+    Location locationOf(std::size_t offset) const {
         if (lineStarts_.empty()) {
             lineStarts_.push_back(0);
             for (std::size_t i = 0; i < s_.size(); ++i)
@@ -169,8 +162,7 @@ private:
         return loc;
     }
 
-    void checkUtf8() const
-    {
+    void checkUtf8() const {
         for (std::size_t i = 0; i < s_.size();) {
             const std::size_t len = utf8SequenceLength(s_, i);
             if (len == 0)
@@ -182,15 +174,13 @@ private:
         }
     }
 
-    static std::string hexByte(char c)
-    {
+    static std::string hexByte(char c) {
         static const char digits[] = "0123456789ABCDEF";
         const auto u = static_cast<unsigned char>(c);
         return {digits[u >> 4], digits[u & 0xF]};
     }
 
-    void skipBom()
-    {
+    void skipBom() {
         if (s_.substr(0, 3) == "\xEF\xBB\xBF")
             pos_ = 3;
     }
@@ -199,22 +189,19 @@ private:
     char peek() const { return atEnd() ? '\0' : s_[pos_]; }
     char peekAt(std::size_t k) const { return pos_ + k < s_.size() ? s_[pos_ + k] : '\0'; }
 
-    static bool isIdentStart(char c)
-    {
+    static bool isIdentStart(char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
     }
     static bool isIdentChar(char c) { return isIdentStart(c) || (c >= '0' && c <= '9'); }
 
-    std::string readIdentifier()
-    {
+    std::string readIdentifier() {
         const std::size_t b = pos_;
         while (!atEnd() && isIdentChar(peek()))
             ++pos_;
         return std::string(s_.substr(b, pos_ - b));
     }
 
-    void skipSpace()
-    {
+    void skipSpace() {
         while (!atEnd()) {
             const char c = peek();
             if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
@@ -230,8 +217,7 @@ private:
         }
     }
 
-    std::string describeHere() const
-    {
+    std::string describeHere() const {
         if (atEnd())
             return "end of file";
         std::size_t len = 0;
@@ -243,14 +229,12 @@ private:
         return out;
     }
 
-    void countValue()
-    {
+    void countValue() {
         if (++values_ > limits_.max_values)
             fail("the document has more than " + std::to_string(limits_.max_values) + " values");
     }
 
-    Value parseValue(int depth)
-    {
+    Value parseValue(int depth) {
         countValue();
         const std::size_t start = pos_;
         Value v;
@@ -274,8 +258,7 @@ private:
         return v;
     }
 
-    Value parseWord()
-    {
+    Value parseWord() {
         const std::size_t start = pos_;
         const std::string w = readIdentifier();
         if (syntax_ == Syntax::Json) {
@@ -288,8 +271,9 @@ private:
             if (w == "NaN" || w == "nan" || w == "Infinity" || w == "inf")
                 failAt(start, "'" + w + "' is not a valid JSON number; values must be finite");
             if (w == "True" || w == "False" || w == "None")
-                failAt(start, "'" + w + "' is Python syntax; JSON uses true, false and null "
-                                        "(use Import paper listing for Python-style text)");
+                failAt(start, "'" + w +
+                                  "' is Python syntax; JSON uses true, false and null "
+                                  "(use Import paper listing for Python-style text)");
             failAt(start, "expected a value, found '" + w + "'");
         }
         if (w == "True")
@@ -300,12 +284,12 @@ private:
             return Value(nullptr);
         if (w == "nan" || w == "inf" || w == "float")
             failAt(start, "'" + w + "' is not allowed: values must be finite numbers");
-        failAt(start, "'" + w + "' is not a literal value (a listing may contain only numbers, "
-                                "strings, lists and dicts, not variables or code)");
+        failAt(start, "'" + w +
+                          "' is not a literal value (a listing may contain only numbers, "
+                          "strings, lists and dicts, not variables or code)");
     }
 
-    Value parseNumber()
-    {
+    Value parseNumber() {
         const std::size_t start = pos_;
         bool plus = false;
         if (peek() == '+') {
@@ -371,15 +355,15 @@ private:
         return Value(value);
     }
 
-    Value parseString()
-    {
+    Value parseString() {
         const char quote = peek();
         const std::size_t start = pos_;
         ++pos_;
         std::string out;
         while (true) {
             if (atEnd())
-                failAt(start, "unterminated string (missing closing " + std::string(1, quote) + ")");
+                failAt(start,
+                       "unterminated string (missing closing " + std::string(1, quote) + ")");
             const char c = s_[pos_];
             if (c == quote) {
                 ++pos_;
@@ -453,8 +437,7 @@ private:
         return Value(std::move(out));
     }
 
-    unsigned readHex4()
-    {
+    unsigned readHex4() {
         unsigned v = 0;
         for (int k = 0; k < 4; ++k) {
             const char c = peek();
@@ -473,14 +456,12 @@ private:
         return v;
     }
 
-    void checkDepth(int depth) const
-    {
+    void checkDepth(int depth) const {
         if (depth > limits_.max_depth)
             fail("nesting is deeper than " + std::to_string(limits_.max_depth) + " levels");
     }
 
-    Value parseArray(int depth)
-    {
+    Value parseArray(int depth) {
         checkDepth(depth);
         const char open = peek();
         const char close = open == '(' ? ')' : ']';
@@ -517,13 +498,13 @@ private:
             if (atEnd())
                 failAt(start, "unexpected end of file: the list opened here is not closed with '" +
                                   std::string(1, close) + "'");
-            fail("expected ',' or '" + std::string(1, close) + "' in a list, found " + describeHere());
+            fail("expected ',' or '" + std::string(1, close) + "' in a list, found " +
+                 describeHere());
         }
         return Value(std::move(arr));
     }
 
-    Value parseObject(int depth)
-    {
+    Value parseObject(int depth) {
         checkDepth(depth);
         const std::size_t start = pos_;
         ++pos_;
@@ -536,7 +517,8 @@ private:
         while (true) {
             skipSpace();
             if (atEnd())
-                failAt(start, "unexpected end of file: the object opened here is not closed with '}'");
+                failAt(start,
+                       "unexpected end of file: the object opened here is not closed with '}'");
             const char q = peek();
             if (!(q == '"' || (syntax_ == Syntax::PythonLiteral && q == '\''))) {
                 if (syntax_ == Syntax::Json && q == '\'')
@@ -548,7 +530,8 @@ private:
             Value key = parseString();
             skipSpace();
             if (peek() != ':')
-                fail("expected ':' after the key \"" + key.toString() + "\", found " + describeHere());
+                fail("expected ':' after the key \"" + key.toString() + "\", found " +
+                     describeHere());
             ++pos_;
             skipSpace();
             if (obj.find(key.toString()))
@@ -573,7 +556,8 @@ private:
                 break;
             }
             if (atEnd())
-                failAt(start, "unexpected end of file: the object opened here is not closed with '}'");
+                failAt(start,
+                       "unexpected end of file: the object opened here is not closed with '}'");
             fail("expected ',' or '}' after the value of \"" + key.toString() + "\", found " +
                  describeHere());
         }
@@ -590,8 +574,7 @@ private:
 
 } // namespace
 
-ParseResult parse(std::string_view text, Syntax syntax, ParseLimits limits)
-{
+ParseResult parse(std::string_view text, Syntax syntax, ParseLimits limits) {
     ParseResult r;
     try {
         Parser p(text, syntax, limits);
@@ -603,8 +586,7 @@ ParseResult parse(std::string_view text, Syntax syntax, ParseLimits limits)
     return r;
 }
 
-ParseResult parseListing(std::string_view text, std::string* prefixName)
-{
+ParseResult parseListing(std::string_view text, std::string* prefixName) {
     ParseResult r;
     try {
         Parser p(text, Syntax::PythonLiteral, ParseLimits{});

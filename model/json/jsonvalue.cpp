@@ -4,8 +4,7 @@
 
 namespace lpg::json {
 
-const Value* Value::find(std::string_view key) const
-{
+const Value* Value::find(std::string_view key) const {
     if (!isObject())
         return nullptr;
     for (const auto& [k, v] : toObject())
@@ -14,13 +13,11 @@ const Value* Value::find(std::string_view key) const
     return nullptr;
 }
 
-Value* Value::find(std::string_view key)
-{
+Value* Value::find(std::string_view key) {
     return const_cast<Value*>(static_cast<const Value*>(this)->find(key));
 }
 
-void Value::set(std::string_view key, Value v)
-{
+void Value::set(std::string_view key, Value v) {
     if (Value* existing = find(key)) {
         *existing = std::move(v);
         return;
@@ -28,17 +25,16 @@ void Value::set(std::string_view key, Value v)
     toObject().emplace_back(std::string(key), std::move(v));
 }
 
-void Value::remove(std::string_view key)
-{
+void Value::remove(std::string_view key) {
     if (!isObject())
         return;
     auto& obj = toObject();
-    obj.erase(std::remove_if(obj.begin(), obj.end(), [&](const Member& m) { return m.first == key; }),
-              obj.end());
+    obj.erase(
+        std::remove_if(obj.begin(), obj.end(), [&](const Member& m) { return m.first == key; }),
+        obj.end());
 }
 
-bool operator==(const Value& a, const Value& b)
-{
+bool operator==(const Value& a, const Value& b) {
     if (a.type() != b.type())
         return false;
     switch (a.type()) {
@@ -68,8 +64,7 @@ bool operator==(const Value& a, const Value& b)
     return false;
 }
 
-std::string_view typeName(Type t)
-{
+std::string_view typeName(Type t) {
     switch (t) {
     case Type::Null:
         return "null";
@@ -87,8 +82,7 @@ std::string_view typeName(Type t)
     return "?";
 }
 
-void deepMerge(Value& base, const Value& overlay)
-{
+void deepMerge(Value& base, const Value& overlay) {
     if (!base.isObject() || !overlay.isObject()) {
         base = overlay;
         return;
@@ -101,8 +95,7 @@ void deepMerge(Value& base, const Value& overlay)
     }
 }
 
-Value diff(const Value& value, const Value& base)
-{
+Value diff(const Value& value, const Value& base) {
     Value out{Object{}};
     if (!value.isObject() || !base.isObject())
         return value == base ? out : value;

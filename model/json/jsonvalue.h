@@ -34,13 +34,20 @@ class Value {
 public:
     Value() = default;
     Value(std::nullptr_t) {}
-    Value(bool b) : data_(b) {}
-    Value(double d) : data_(d) {}
-    Value(int i) : data_(static_cast<double>(i)) {}
-    Value(std::string s) : data_(std::move(s)) {}
-    Value(const char* s) : data_(std::string(s)) {}
-    Value(Array a) : data_(std::move(a)) {}
-    Value(Object o) : data_(std::move(o)) {}
+    Value(bool b)
+        : data_(b) {}
+    Value(double d)
+        : data_(d) {}
+    Value(int i)
+        : data_(static_cast<double>(i)) {}
+    Value(std::string s)
+        : data_(std::move(s)) {}
+    Value(const char* s)
+        : data_(std::string(s)) {}
+    Value(Array a)
+        : data_(std::move(a)) {}
+    Value(Object o)
+        : data_(std::move(o)) {}
 
     Type type() const { return static_cast<Type>(data_.index()); }
     bool isNull() const { return type() == Type::Null; }

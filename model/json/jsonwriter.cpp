@@ -6,8 +6,7 @@ namespace lpg::json {
 
 namespace {
 
-void writeString(std::string& out, const std::string& s)
-{
+void writeString(std::string& out, const std::string& s) {
     out += '"';
     for (const char c : s) {
         switch (c) {
@@ -46,8 +45,7 @@ void writeString(std::string& out, const std::string& s)
     out += '"';
 }
 
-void writeCompactTo(std::string& out, const Value& v)
-{
+void writeCompactTo(std::string& out, const Value& v) {
     switch (v.type()) {
     case Type::Null:
         out += "null";
@@ -90,8 +88,7 @@ void writeCompactTo(std::string& out, const Value& v)
     }
 }
 
-void writePretty(std::string& out, const Value& v, int level, const WriteOptions& o)
-{
+void writePretty(std::string& out, const Value& v, int level, const WriteOptions& o) {
     const bool container = v.isArray() || v.isObject();
     if (!container) {
         writeCompactTo(out, v);
@@ -100,7 +97,8 @@ void writePretty(std::string& out, const Value& v, int level, const WriteOptions
     std::string compact;
     writeCompactTo(compact, v);
     const bool empty = v.isArray() ? v.toArray().empty() : v.toObject().empty();
-    if (empty || (level > 0 && static_cast<int>(compact.size()) + level * o.indent <= o.inline_width)) {
+    if (empty ||
+        (level > 0 && static_cast<int>(compact.size()) + level * o.indent <= o.inline_width)) {
         out += compact;
         return;
     }
@@ -137,16 +135,14 @@ void writePretty(std::string& out, const Value& v, int level, const WriteOptions
 
 } // namespace
 
-std::string write(const Value& value, WriteOptions options)
-{
+std::string write(const Value& value, WriteOptions options) {
     std::string out;
     writePretty(out, value, 0, options);
     out += '\n';
     return out;
 }
 
-std::string writeCompact(const Value& value)
-{
+std::string writeCompact(const Value& value) {
     std::string out;
     writeCompactTo(out, value);
     return out;

@@ -7,7 +7,7 @@
 namespace lpg::json {
 
 struct WriteOptions {
-    int indent = 2;        //!< spaces per nesting level [-]
+    int indent = 2;         //!< spaces per nesting level [-]
     int inline_width = 160; //!< a list or object whose one-line form fits in this many columns
                             //!< (after its indentation) is written on one line [-]
 };

@@ -12,13 +12,12 @@ namespace {
 
 using P = BoomArmParams;
 
-ParamBinding<P> layoutBinding()
-{
+ParamBinding<P> layoutBinding() {
     ParamBinding<P> b;
-    b.spec = spec::choice("arm_cylinder.layout", "Cylinders", "Arm cylinder layout",
-                          {"direct", "lever"},
-                          "direct: arm pin beyond the boom tip (angle B'DC' = θ2, material handler); "
-                          "lever: arm pin on a lever behind the boom tip (angle 180° − θ2, forwarder).");
+    b.spec =
+        spec::choice("arm_cylinder.layout", "Cylinders", "Arm cylinder layout", {"direct", "lever"},
+                     "direct: arm pin beyond the boom tip (angle B'DC' = θ2, material handler); "
+                     "lever: arm pin on a lever behind the boom tip (angle 180° − θ2, forwarder).");
     b.getChoice = [](const P& p) -> std::string {
         return p.arm_cylinder.layout == ArmLayout::Direct ? "direct" : "lever";
     };
@@ -28,8 +27,7 @@ ParamBinding<P> layoutBinding()
     return b;
 }
 
-ParamBinding<P> undercarriageBinding()
-{
+ParamBinding<P> undercarriageBinding() {
     ParamBinding<P> b;
     b.spec = spec::choice("undercarriage", "Drive", "Undercarriage", {"wheels", "tracks"},
                           "Wheels or tracks; sets the usual rotating-mass factor δ (1.05 / 1.10).");
@@ -42,8 +40,7 @@ ParamBinding<P> undercarriageBinding()
     return b;
 }
 
-ParamBinding<P> boxesBinding()
-{
+ParamBinding<P> boxesBinding() {
     ParamBinding<P> b;
     b.spec = spec::boxes("boxes", "Upper carriage", "Upper-carriage blocks",
                          "Rigid blocks that slew with the boom (frame, cab, counterweight): mass, "
@@ -53,15 +50,13 @@ ParamBinding<P> boxesBinding()
     return b;
 }
 
-ParamSpec accelSpec(std::string_view key, std::string_view label, std::string_view unit)
-{
+ParamSpec accelSpec(std::string_view key, std::string_view label, std::string_view unit) {
     return spec::number(key, "Limits", label, "a_max", unit, 0, 1e4, false, ScaleLaw::None,
                         "Acceleration limit of the joint for the motion profile (0 = no limit).");
 }
 
 ParamSpec poseSpec(std::string_view key, std::string_view label, std::string_view unit,
-                   std::string_view symbol)
-{
+                   std::string_view symbol) {
     return spec::number(key, "Default pose", label, symbol, unit, -360, 360, false,
                         unit == "m" ? ScaleLaw::Length : ScaleLaw::None,
                         "Value of the joint when neither initial_pose nor a task sets it.");
@@ -69,16 +64,16 @@ ParamSpec poseSpec(std::string_view key, std::string_view label, std::string_vie
 
 } // namespace
 
-const std::vector<ParamBinding<P>>& BoomArmCrane::bindings()
-{
+const std::vector<ParamBinding<P>>& BoomArmCrane::bindings() {
     static const std::vector<ParamBinding<P>> table = {
         LPG_NUMBER(P, operating_mass,
                    spec::mass("operating_mass", "Masses", "Operating mass", "m",
                               "Mass of the whole machine; the reference for scaling and for the "
                               "drive.")),
-        LPG_NUMBER(P, L_boom,
-                   spec::length("L_boom", "Geometry", "Boom length", "L_b",
-                                "Boom chord from the foot pin A to the boom tip D (paper L_boom).")),
+        LPG_NUMBER(
+            P, L_boom,
+            spec::length("L_boom", "Geometry", "Boom length", "L_b",
+                         "Boom chord from the foot pin A to the boom tip D (paper L_boom).")),
         LPG_NUMBER(P, L_arm,
                    spec::length("L_arm", "Geometry", "Arm length", "L_a",
                                 "Arm from the boom tip D to the tool point E (paper L_arm).")),
@@ -118,8 +113,9 @@ const std::vector<ParamBinding<P>>& BoomArmCrane::bindings()
         layoutBinding(),
         LPG_NUMBER(P, arm_cylinder.l_BD,
                    spec::length("arm_cylinder.l_BD", "Cylinders", "Arm cylinder base pin B'–D",
-                                "l_BD", "Distance of the arm cylinder's base pin on the boom from "
-                                        "the boom tip D.")),
+                                "l_BD",
+                                "Distance of the arm cylinder's base pin on the boom from "
+                                "the boom tip D.")),
         LPG_NUMBER(P, arm_cylinder.l_DC,
                    spec::length("arm_cylinder.l_DC", "Cylinders", "Arm cylinder arm pin D–C'",
                                 "l_DC", "Distance of the arm cylinder's pin on the arm from D.")),
@@ -167,7 +163,8 @@ const std::vector<ParamBinding<P>>& BoomArmCrane::bindings()
                                 "From the traction power to the drive's demand.")),
         LPG_NUMBER(P, c_dA,
                    spec::number("c_dA", "Drive", "Drag area", "c_d·A", "m²", 0, 1000, false,
-                                ScaleLaw::Area, "Aerodynamic drag coefficient times frontal area.")),
+                                ScaleLaw::Area,
+                                "Aerodynamic drag coefficient times frontal area.")),
         LPG_NUMBER(P, f,
                    spec::number("f", "Drive", "Rolling resistance", "f", "", 0, 1, false,
                                 ScaleLaw::None,
@@ -181,8 +178,7 @@ const std::vector<ParamBinding<P>>& BoomArmCrane::bindings()
     return table;
 }
 
-std::span<const DofInfo> BoomArmCrane::dofs() const
-{
+std::span<const DofInfo> BoomArmCrane::dofs() const {
     static const DofInfo d[] = {
         {"boom", "Boom", "θ1", DofKind::Angle, "boom_angle_deg", "boom_rate_deg_s",
          "boom_accel_deg_s2"},
@@ -195,26 +191,60 @@ std::span<const DofInfo> BoomArmCrane::dofs() const
     return d;
 }
 
-std::span<const TaskKind> BoomArmCrane::taskKinds() const
-{
+std::span<const TaskKind> BoomArmCrane::taskKinds() const {
     static const std::vector<TaskKind> kinds = [] {
-        const TaskParamSpec grade{"grade_percent", TaskParamType::Number, "%", -100, 100, false,
-                                  {}, "Slope along +x in percent (default 0)."};
-        const TaskParamSpec surface{"surface", TaskParamType::String, "", 0, 0, false,
+        const TaskParamSpec grade{"grade_percent",
+                                  TaskParamType::Number,
+                                  "%",
+                                  -100,
+                                  100,
+                                  false,
+                                  {},
+                                  "Slope along +x in percent (default 0)."};
+        const TaskParamSpec surface{"surface",
+                                    TaskParamType::String,
+                                    "",
+                                    0,
+                                    0,
+                                    false,
                                     {"asphalt", "gravel", "soil", "forest", "sand"},
                                     "Ground; sets the rolling resistance (asphalt 0.015, gravel "
                                     "0.04, soil 0.08, forest 0.15, sand 0.15)."};
-        const TaskParamSpec rolling{"rolling_resistance", TaskParamType::Number, "", 0, 1, false,
-                                    {}, "Rolling-resistance coefficient f; overrides surface."};
+        const TaskParamSpec rolling{"rolling_resistance",
+                                    TaskParamType::Number,
+                                    "",
+                                    0,
+                                    1,
+                                    false,
+                                    {},
+                                    "Rolling-resistance coefficient f; overrides surface."};
         return std::vector<TaskKind>{
             {"boom_lift", {}, Boom, +1, false, {}, "Boom lift", "Raise the boom (θ1 increases)."},
             {"boom_lower", {}, Boom, -1, false, {}, "Boom lower", "Lower the boom (θ1 decreases)."},
-            {"arm_lift", {"arm_lift_mh"}, Arm, +1, false, {}, "Arm lift",
+            {"arm_lift",
+             {"arm_lift_mh"},
+             Arm,
+             +1,
+             false,
+             {},
+             "Arm lift",
              "Open the arm (θ2 increases)."},
-            {"arm_lower", {"arm_lower_mh"}, Arm, -1, false, {}, "Arm lower",
+            {"arm_lower",
+             {"arm_lower_mh"},
+             Arm,
+             -1,
+             false,
+             {},
+             "Arm lower",
              "Close the arm (θ2 decreases)."},
             {"rotate", {}, Swing, 0, false, {}, "Rotate", "Slew the upper carriage (ψ)."},
-            {"drive", {}, Travel, 0, true, {grade, surface, rolling}, "Drive",
+            {"drive",
+             {},
+             Travel,
+             0,
+             true,
+             {grade, surface, rolling},
+             "Drive",
              "Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r))."},
             {"wait", {}, -1, 0, false, {}, "Wait", "Hold every joint for the duration."},
         };
@@ -222,15 +252,13 @@ std::span<const TaskKind> BoomArmCrane::taskKinds() const
     return kinds;
 }
 
-std::span<const ContextKey> BoomArmCrane::contextKeys() const
-{
+std::span<const ContextKey> BoomArmCrane::contextKeys() const {
     static const ContextKey keys[] = {
         {"boom_fin_ang", Boom}, {"ang_boom", Boom}, {"arm_fin_ang", Arm}, {"ang_arm", Arm}};
     return keys;
 }
 
-double BoomArmCrane::defaultPose(int dof) const
-{
+double BoomArmCrane::defaultPose(int dof) const {
     switch (dof) {
     case Boom:
         return params.default_pose.boom;
@@ -244,8 +272,7 @@ double BoomArmCrane::defaultPose(int dof) const
     return 0;
 }
 
-double BoomArmCrane::accelLimit(int dof) const
-{
+double BoomArmCrane::accelLimit(int dof) const {
     switch (dof) {
     case Boom:
         return params.a_max.boom;
@@ -259,26 +286,27 @@ double BoomArmCrane::accelLimit(int dof) const
     return 0;
 }
 
-void BoomArmCrane::validateExtra(Messages& out) const
-{
+void BoomArmCrane::validateExtra(Messages& out) const {
     auto rodCheck = [&](const char* key, double rod, double bore) {
         if (std::isfinite(rod) && std::isfinite(bore) && rod >= bore)
-            out.add({Severity::Error,
-                     substitute(translate("Machine", "machine %1: \"%2\" must be smaller than the "
-                                                     "bore (%3 mm), got %4 mm"),
-                                {name.empty() ? id : name, key, formatNumber(bore), formatNumber(rod)}),
-                     -1, std::string("machine.") + key, std::nullopt, "machine.rod"});
+            out.add(
+                {Severity::Error,
+                 substitute(translate("Machine", "machine %1: \"%2\" must be smaller than the "
+                                                 "bore (%3 mm), got %4 mm"),
+                            {name.empty() ? id : name, key, formatNumber(bore), formatNumber(rod)}),
+                 -1, std::string("machine.") + key, std::nullopt, "machine.rod"});
     };
     rodCheck("boom_cylinder.rod_mm", params.boom_cylinder.rod_mm, params.boom_cylinder.bore_mm);
     rodCheck("arm_cylinder.rod_mm", params.arm_cylinder.rod_mm, params.arm_cylinder.bore_mm);
     const double cx = params.boom_cylinder.x_c;
     const double cy = params.boom_cylinder.y_c;
     if (std::isfinite(cx) && std::isfinite(cy) && cx * cx + cy * cy <= 0)
-        out.add({Severity::Error,
-                 substitute(translate("Machine", "machine %1: the boom cylinder's base pin C "
-                                                 "(x_c, y_c) must not coincide with the boom foot A"),
-                            {name.empty() ? id : name}),
-                 -1, "machine.boom_cylinder.x_c", std::nullopt, "machine.geometry"});
+        out.add(
+            {Severity::Error,
+             substitute(translate("Machine", "machine %1: the boom cylinder's base pin C "
+                                             "(x_c, y_c) must not coincide with the boom foot A"),
+                        {name.empty() ? id : name}),
+             -1, "machine.boom_cylinder.x_c", std::nullopt, "machine.geometry"});
     if (params.mu > 0 && !(params.D_L > 0))
         out.add({Severity::Error,
                  substitute(translate("Machine", "machine %1: \"D_L\" must be > 0 when \"mu\" > 0"),

@@ -52,23 +52,24 @@ struct BoomArmParams {
     double m_grapple = 0;      //!< grapple / tool at E [kg]
     BoomCylinderParams boom_cylinder;
     ArmCylinderParams arm_cylinder;
-    std::vector<Box> boxes;    //!< rigid upper-carriage blocks (frame, counterweight …)
-    double mu = 0;             //!< slewing-ring friction coefficient [-]
-    double D_L = 0;            //!< slewing-ring raceway diameter [m]
-    double p_back_bar = 2.5;   //!< pressure held while lowering [bar]
-    double p_max_bar = 0;      //!< relief pressure, plan check limit [bar]
-    JointValues a_max;         //!< acceleration limits [deg/s², travel m/s²], 0 = none
+    std::vector<Box> boxes;  //!< rigid upper-carriage blocks (frame, counterweight …)
+    double mu = 0;           //!< slewing-ring friction coefficient [-]
+    double D_L = 0;          //!< slewing-ring raceway diameter [m]
+    double p_back_bar = 2.5; //!< pressure held while lowering [bar]
+    double p_max_bar = 0;    //!< relief pressure, plan check limit [bar]
+    JointValues a_max;       //!< acceleration limits [deg/s², travel m/s²], 0 = none
     Undercarriage undercarriage = Undercarriage::Wheels;
-    double delta = 1.05;       //!< rotating-mass factor δ [-]
-    double eta_drive = 0.85;   //!< driveline efficiency [-]
-    double c_dA = 0;           //!< drag area [m²]
-    double f = 0;              //!< default rolling-resistance coefficient [-]
-    JointValues default_pose;  //!< [deg, travel m]
+    double delta = 1.05;      //!< rotating-mass factor δ [-]
+    double eta_drive = 0.85;  //!< driveline efficiency [-]
+    double c_dA = 0;          //!< drag area [m²]
+    double f = 0;             //!< default rolling-resistance coefficient [-]
+    JointValues default_pose; //!< [deg, travel m]
 };
 
 class BoomArmCrane final : public MachineBase<BoomArmCrane, BoomArmParams> {
 public:
-    explicit BoomArmCrane(const MachineType& type) : type_(&type) {}
+    explicit BoomArmCrane(const MachineType& type)
+        : type_(&type) {}
 
     static const std::vector<ParamBinding<BoomArmParams>>& bindings();
 
@@ -81,7 +82,7 @@ public:
     double operatingMass() const override { return params.operating_mass; }
 
     std::vector<ChannelSpec> channels() const override;
-    void evaluate(const SampleBlock& block) const override;
+    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
 
     enum Dof { Boom = 0, Arm = 1, Swing = 2, Travel = 3 };
 

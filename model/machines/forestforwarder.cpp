@@ -7,13 +7,15 @@
 
 namespace lpg {
 
-const MachineType& forestForwarderType()
-{
-    static const MachineType type{
-        "forest_forwarder", "Forest forwarder", Category::Forestry, {}, "forest_forwarder_crane",
-        []() -> std::unique_ptr<Machine> {
-            return std::make_unique<BoomArmCrane>(forestForwarderType());
-        }};
+const MachineType& forestForwarderType() {
+    static const MachineType type{"forest_forwarder",
+                                  "Forest forwarder",
+                                  Category::Forestry,
+                                  {},
+                                  "forest_forwarder_crane",
+                                  []() -> std::unique_ptr<Machine> {
+                                      return std::make_unique<BoomArmCrane>(forestForwarderType());
+                                  }};
     return type;
 }
 

@@ -9,8 +9,7 @@
 
 namespace lpg {
 
-double dofToSI(DofKind kind)
-{
+double dofToSI(DofKind kind) {
     switch (kind) {
     case DofKind::Angle:
         return std::numbers::pi / 180.0;
@@ -22,8 +21,7 @@ double dofToSI(DofKind kind)
     return 1.0;
 }
 
-std::string_view dofUnit(DofKind kind, int derivative)
-{
+std::string_view dofUnit(DofKind kind, int derivative) {
     static constexpr std::string_view angle[] = {"deg", "deg/s", "deg/s²"};
     static constexpr std::string_view length[] = {"m", "m/s", "m/s²"};
     static constexpr std::string_view speed[] = {"rpm", "rpm/s", "rpm/s²"};
@@ -39,8 +37,7 @@ std::string_view dofUnit(DofKind kind, int derivative)
     return {};
 }
 
-std::string_view dofCsvUnit(DofKind kind, int derivative)
-{
+std::string_view dofCsvUnit(DofKind kind, int derivative) {
     static constexpr std::string_view angle[] = {"deg", "deg_s", "deg_s2"};
     static constexpr std::string_view length[] = {"m", "m_s", "m_s2"};
     static constexpr std::string_view speed[] = {"rpm", "rpm_s", "rpm_s2"};
@@ -56,8 +53,7 @@ std::string_view dofCsvUnit(DofKind kind, int derivative)
     return {};
 }
 
-std::string_view categoryName(Category c)
-{
+std::string_view categoryName(Category c) {
     switch (c) {
     case Category::Construction:
         return "Construction";
@@ -71,8 +67,7 @@ std::string_view categoryName(Category c)
     return {};
 }
 
-const TaskKind* Machine::findTaskKind(std::string_view name) const
-{
+const TaskKind* Machine::findTaskKind(std::string_view name) const {
     for (const TaskKind& k : taskKinds()) {
         if (k.name == name)
             return &k;
@@ -83,8 +78,7 @@ const TaskKind* Machine::findTaskKind(std::string_view name) const
     return nullptr;
 }
 
-int Machine::findDof(std::string_view id) const
-{
+int Machine::findDof(std::string_view id) const {
     const auto d = dofs();
     for (std::size_t i = 0; i < d.size(); ++i)
         if (d[i].id == id)
@@ -92,8 +86,7 @@ int Machine::findDof(std::string_view id) const
     return -1;
 }
 
-int Machine::findParameter(std::string_view key) const
-{
+int Machine::findParameter(std::string_view key) const {
     const auto specs = parameterSpecs();
     for (std::size_t i = 0; i < specs.size(); ++i)
         if (specs[i].key == key)
@@ -101,8 +94,7 @@ int Machine::findParameter(std::string_view key) const
     return -1;
 }
 
-void Machine::validate(Messages& out) const
-{
+void Machine::validate(Messages& out) const {
     const auto specs = parameterSpecs();
     for (std::size_t i = 0; i < specs.size(); ++i) {
         const ParamSpec& s = specs[i];
@@ -110,13 +102,14 @@ void Machine::validate(Messages& out) const
         if (s.type == ParamType::Number) {
             const double v = number(i);
             if (!s.accepts(v)) {
-                out.add({Severity::Error,
-                         substitute(translate("Machine", "machine %1: \"%2\" must be %3 %4, got %5"),
-                                    {name.empty() ? id : name, s.key,
-                                     s.integer ? translate("Machine", "a whole number in")
-                                               : translate("Machine", "in"),
-                                     s.rangeText(), formatNumber(v)}),
-                         -1, field, std::nullopt, "machine.range"});
+                out.add(
+                    {Severity::Error,
+                     substitute(translate("Machine", "machine %1: \"%2\" must be %3 %4, got %5"),
+                                {name.empty() ? id : name, s.key,
+                                 s.integer ? translate("Machine", "a whole number in")
+                                           : translate("Machine", "in"),
+                                 s.rangeText(), formatNumber(v)}),
+                     -1, field, std::nullopt, "machine.range"});
             }
         } else if (s.type == ParamType::Choice) {
             const std::string c = choice(i);
@@ -128,7 +121,8 @@ void Machine::validate(Messages& out) const
             }
             if (!ok)
                 out.add({Severity::Error,
-                         substitute(translate("Machine", "machine %1: \"%2\" must be one of %3, got \"%4\""),
+                         substitute(translate("Machine",
+                                              "machine %1: \"%2\" must be one of %3, got \"%4\""),
                                     {name.empty() ? id : name, s.key, list, c}),
                          -1, field, std::nullopt, "machine.choice"});
         } else {
@@ -136,13 +130,16 @@ void Machine::validate(Messages& out) const
             for (std::size_t b = 0; b < list.size(); ++b) {
                 const Box& box = list[b];
                 auto bad = [&](std::string_view member, double v, bool positive) {
-                    out.add({Severity::Error,
-                             substitute(translate("Machine", "machine %1: %2 %3 (\"%4\"): \"%5\" must be %6, got %7"),
-                                        {name.empty() ? id : name, s.key, std::to_string(b + 1),
-                                         box.name, member,
-                                         positive ? translate("Machine", "> 0") : translate("Machine", ">= 0"),
-                                         formatNumber(v)}),
-                             -1, field, std::nullopt, "machine.range"});
+                    out.add(
+                        {Severity::Error,
+                         substitute(
+                             translate("Machine",
+                                       "machine %1: %2 %3 (\"%4\"): \"%5\" must be %6, got %7"),
+                             {name.empty() ? id : name, s.key, std::to_string(b + 1), box.name,
+                              member,
+                              positive ? translate("Machine", "> 0") : translate("Machine", ">= 0"),
+                              formatNumber(v)}),
+                         -1, field, std::nullopt, "machine.range"});
                 };
                 if (!(std::isfinite(box.mass) && box.mass >= 0))
                     bad("mass", box.mass, false);
@@ -151,11 +148,14 @@ void Machine::validate(Messages& out) const
                 if (!(std::isfinite(box.width) && box.width > 0))
                     bad("width", box.width, true);
                 if (!std::isfinite(box.d))
-                    out.add({Severity::Error,
-                             substitute(translate("Machine", "machine %1: %2 %3 (\"%4\"): \"d\" must be finite, got %5"),
-                                        {name.empty() ? id : name, s.key, std::to_string(b + 1),
-                                         box.name, formatNumber(box.d)}),
-                             -1, field, std::nullopt, "machine.range"});
+                    out.add(
+                        {Severity::Error,
+                         substitute(
+                             translate("Machine",
+                                       "machine %1: %2 %3 (\"%4\"): \"d\" must be finite, got %5"),
+                             {name.empty() ? id : name, s.key, std::to_string(b + 1), box.name,
+                              formatNumber(box.d)}),
+                         -1, field, std::nullopt, "machine.range"});
             }
         }
     }

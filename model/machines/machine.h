@@ -7,10 +7,12 @@
 // channels from the sampled kinematics. Scheduler, CLI, CSV and GUI iterate over what the
 // machine declares; none of them names a machine type.
 
+#include "core/messages.h"
 #include "machines/parameters.h"
 #include "profile/channel.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -20,6 +22,7 @@
 namespace lpg {
 
 class Messages;
+struct Plan;
 
 //! Physical kind of a degree of freedom; fixes its plan unit and its SI unit.
 enum class DofKind {
@@ -48,9 +51,9 @@ struct DofInfo {
 enum class TaskParamType { Number, String, Bool };
 
 struct TaskParamSpec {
-    std::string_view key;   //!< JSON key inside "params"
+    std::string_view key; //!< JSON key inside "params"
     TaskParamType type = TaskParamType::Number;
-    std::string_view unit;  //!< display unit
+    std::string_view unit; //!< display unit
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     bool min_open = false;
@@ -60,14 +63,14 @@ struct TaskParamSpec {
 
 //! One operational function of a machine ("boom_lift", "rotate", "wait").
 struct TaskKind {
-    std::string_view name;                  //!< canonical task name
-    std::vector<std::string_view> aliases;  //!< accepted spellings ("arm_lift_mh")
-    int dof = -1;                           //!< index into dofs() it moves; -1 = holds all (wait)
-    int direction = 0;                      //!< +1 value should increase, -1 decrease, 0 either
-    bool values_optional = false;           //!< value_ini/value_fin may be omitted (drive)
-    std::vector<TaskParamSpec> params;      //!< extra keys this task accepts
-    std::string_view label;                 //!< "Boom lift" for the task selector
-    std::string_view help;                  //!< one-sentence description
+    std::string_view name;                 //!< canonical task name
+    std::vector<std::string_view> aliases; //!< accepted spellings ("arm_lift_mh")
+    int dof = -1;                          //!< index into dofs() it moves; -1 = holds all (wait)
+    int direction = 0;                     //!< +1 value should increase, -1 decrease, 0 either
+    bool values_optional = false;          //!< value_ini/value_fin may be omitted (drive)
+    std::vector<TaskParamSpec> params;     //!< extra keys this task accepts
+    std::string_view label;                //!< "Boom lift" for the task selector
+    std::string_view help;                 //!< one-sentence description
 };
 
 //! A paper context key ("boom_fin_ang") and the DOF whose tracked value it repeats.
@@ -84,27 +87,51 @@ class Machine;
 
 //! Static description and factory of a machine type.
 struct MachineType {
-    std::string_view id;                   //!< "material_handler" (the "type" key of machine files)
-    std::string_view name;                 //!< "Material handler"
+    std::string_view id;   //!< "material_handler" (the "type" key of machine files)
+    std::string_view name; //!< "Material handler"
     Category category = Category::Construction;
     std::vector<std::string_view> variants; //!< selector sub-entries, e.g. "crawler", "wheeled"
-    std::string_view default_preset;       //!< preset chosen when the user picks this type
+    std::string_view default_preset;        //!< preset chosen when the user picks this type
     std::unique_ptr<Machine> (*create)() = nullptr; //!< a machine with all parameters zero
 };
 
-//! A block of consecutive grid samples handed to Machine::evaluate. Every pointer addresses
-//! `size` values in SI units.
+//! Something a machine noticed while evaluating a block (a vanishing moment arm, a cylinder
+//! outside its stroke). compute() merges the events of all blocks into plan-check messages.
+struct EvalEvent {
+    Severity severity = Severity::Error;
+    std::string code;      //!< stable id, e.g. "mechanics.moment_arm"
+    std::string actuator;  //!< "boom", "arm" …
+    double time_s = 0;     //!< first sample where it happened [s]
+    double value = 0;      //!< the offending value (SI)
+    std::string text;      //!< complete message without the time
+    std::size_t count = 1; //!< samples affected
+};
+
+//! A block of consecutive grid samples handed to MachineEvaluator::evaluate. Every pointer
+//! addresses `size` values in SI units.
 struct SampleBlock {
-    std::size_t first = 0; //!< grid index of the first sample
-    std::size_t size = 0;  //!< number of samples
-    double dt = 0;         //!< grid spacing [s]
-    const double* time = nullptr;            //!< [s]
-    std::vector<const double*> q;            //!< per DOF: value
-    std::vector<const double*> qd;           //!< per DOF: rate
-    std::vector<const double*> qdd;          //!< per DOF: acceleration
-    double* payload = nullptr;               //!< [kg]; a machine may change it (dig, dump)
-    std::vector<const double*> task_params;  //!< reserved for per-sample task parameters
-    std::vector<double*> out;                //!< one per channel of Machine::channels()
+    std::size_t first = 0;                     //!< grid index of the first sample
+    std::size_t size = 0;                      //!< number of samples
+    double dt = 0;                             //!< grid spacing [s]
+    const double* time = nullptr;              //!< [s]
+    std::vector<const double*> q;              //!< per DOF: value
+    std::vector<const double*> qd;             //!< per DOF: rate
+    std::vector<const double*> qdd;            //!< per DOF: acceleration
+    std::vector<const std::int32_t*> dof_task; //!< per DOF: task governing the sample, -1 = holding
+    double* payload = nullptr;                 //!< [kg]; a machine may change it (dig, dump)
+    std::vector<double*> out;                  //!< one per channel of Machine::channels()
+    std::vector<EvalEvent>* events = nullptr;  //!< block-local; record the first of each kind
+};
+
+//! A machine prepared for one plan: parameters converted to SI, per-task settings resolved.
+//! Immutable, so blocks can be evaluated on several threads.
+class MachineEvaluator {
+public:
+    virtual ~MachineEvaluator() = default;
+    //! Fills block.out for every channel; a pure function of the block unless sequential().
+    virtual void evaluate(const SampleBlock& block) const = 0;
+    //! True if evaluate() carries state from block to block (they then run in order).
+    virtual bool sequential() const { return false; }
 };
 
 //! A machine = a type plus its parameter values.
@@ -151,12 +178,8 @@ public:
     // --- mechanics ---------------------------------------------------------------------
     //! The machine's channels, appended after the kinematic ones (model.md §8 order).
     virtual std::vector<ChannelSpec> channels() const = 0;
-    //! True if evaluate() carries state from one block to the next (blocks must then be
-    //! evaluated in order on one thread).
-    virtual bool sequential() const { return false; }
-    //! Fills block.out for every channel. Must be a pure function of the block's inputs
-    //! unless sequential().
-    virtual void evaluate(const SampleBlock& block) const = 0;
+    //! Prepares the mechanics for a validated plan on this machine.
+    virtual std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const = 0;
 
 protected:
     //! Cross-parameter checks beyond the per-parameter ranges.

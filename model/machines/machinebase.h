@@ -13,10 +13,10 @@ namespace lpg {
 template <class P>
 struct ParamBinding {
     ParamSpec spec;
-    double& (*number)(P&) = nullptr;                          //!< Number parameters
-    std::string (*getChoice)(const P&) = nullptr;             //!< Choice parameters
-    void (*setChoice)(P&, std::string_view) = nullptr;        //!< Choice parameters
-    std::vector<Box>& (*boxes)(P&) = nullptr;                 //!< Boxes parameters
+    double& (*number)(P&) = nullptr;                   //!< Number parameters
+    std::string (*getChoice)(const P&) = nullptr;      //!< Choice parameters
+    void (*setChoice)(P&, std::string_view) = nullptr; //!< Choice parameters
+    std::vector<Box>& (*boxes)(P&) = nullptr;          //!< Boxes parameters
 };
 
 //! `Derived` provides `static const std::vector<ParamBinding<P>>& bindings()` and implements
@@ -26,13 +26,11 @@ class MachineBase : public Machine {
 public:
     P params; //!< the typed parameter values
 
-    std::unique_ptr<Machine> clone() const override
-    {
+    std::unique_ptr<Machine> clone() const override {
         return std::make_unique<Derived>(static_cast<const Derived&>(*this));
     }
 
-    std::span<const ParamSpec> parameterSpecs() const override
-    {
+    std::span<const ParamSpec> parameterSpecs() const override {
         static const std::vector<ParamSpec> specs = [] {
             std::vector<ParamSpec> s;
             for (const auto& b : Derived::bindings())
@@ -42,35 +40,29 @@ public:
         return specs;
     }
 
-    double number(std::size_t i) const override
-    {
+    double number(std::size_t i) const override {
         const auto& b = Derived::bindings().at(i);
         return b.number ? b.number(const_cast<P&>(params)) : 0.0;
     }
-    void setNumber(std::size_t i, double v) override
-    {
+    void setNumber(std::size_t i, double v) override {
         const auto& b = Derived::bindings().at(i);
         if (b.number)
             b.number(params) = v;
     }
-    std::string choice(std::size_t i) const override
-    {
+    std::string choice(std::size_t i) const override {
         const auto& b = Derived::bindings().at(i);
         return b.getChoice ? b.getChoice(params) : std::string();
     }
-    void setChoice(std::size_t i, std::string_view v) override
-    {
+    void setChoice(std::size_t i, std::string_view v) override {
         const auto& b = Derived::bindings().at(i);
         if (b.setChoice)
             b.setChoice(params, v);
     }
-    std::vector<Box> boxes(std::size_t i) const override
-    {
+    std::vector<Box> boxes(std::size_t i) const override {
         const auto& b = Derived::bindings().at(i);
         return b.boxes ? b.boxes(const_cast<P&>(params)) : std::vector<Box>{};
     }
-    void setBoxes(std::size_t i, std::vector<Box> v) override
-    {
+    void setBoxes(std::size_t i, std::vector<Box> v) override {
         const auto& b = Derived::bindings().at(i);
         if (b.boxes)
             b.boxes(params) = std::move(v);
@@ -78,10 +70,9 @@ public:
 };
 
 //! Binds a Number parameter: LPG_NUMBER(Params, boom_cylinder.l_AB, specExpression).
-#define LPG_NUMBER(P, member, ...)                                                               \
-    ::lpg::ParamBinding<P>                                                                       \
-    {                                                                                            \
-        __VA_ARGS__, [](P& p) -> double& { return p.member; }                                    \
+#define LPG_NUMBER(P, member, ...)                                                                 \
+    ::lpg::ParamBinding<P> {                                                                       \
+        __VA_ARGS__, [](P& p) -> double& { return p.member; }                                      \
     }
 
 //! Helpers that build the common kinds of ParamSpec.

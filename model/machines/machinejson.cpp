@@ -13,8 +13,7 @@ namespace lpg {
 
 namespace {
 
-const json::Value* getPath(const json::Value& root, std::string_view dotted)
-{
+const json::Value* getPath(const json::Value& root, std::string_view dotted) {
     const json::Value* cur = &root;
     while (cur) {
         const auto dot = dotted.find('.');
@@ -26,8 +25,7 @@ const json::Value* getPath(const json::Value& root, std::string_view dotted)
     return nullptr;
 }
 
-void setPath(json::Value& root, std::string_view dotted, json::Value v)
-{
+void setPath(json::Value& root, std::string_view dotted, json::Value v) {
     json::Value* cur = &root;
     while (true) {
         const auto dot = dotted.find('.');
@@ -48,8 +46,7 @@ void setPath(json::Value& root, std::string_view dotted, json::Value v)
 
 constexpr std::string_view kBoxKeys[] = {"name", "mass", "length", "width", "d"};
 
-json::Value boxesToJson(const std::vector<Box>& boxes)
-{
+json::Value boxesToJson(const std::vector<Box>& boxes) {
     json::Array arr;
     for (const Box& b : boxes) {
         json::Value o{json::Object{}};
@@ -67,21 +64,20 @@ struct Reader {
     Messages& messages;
     const std::string& context;
 
-    void error(const std::string& field, const std::string& text, const char* code = "machine.json")
-    {
+    void error(const std::string& field, const std::string& text,
+               const char* code = "machine.json") {
         messages.add({Severity::Error, context + ": " + text, -1, context + "." + field,
                       std::nullopt, code});
     }
 
-    void wrongType(const std::string& key, std::string_view expected, const json::Value& got)
-    {
-        error(key, substitute(translate("Machine", "\"%1\" must be %2, got %3"),
-                              {key, expected, json::typeName(got.type())}),
+    void wrongType(const std::string& key, std::string_view expected, const json::Value& got) {
+        error(key,
+              substitute(translate("Machine", "\"%1\" must be %2, got %3"),
+                         {key, expected, json::typeName(got.type())}),
               "machine.type");
     }
 
-    std::optional<std::vector<Box>> readBoxes(const std::string& key, const json::Value& v)
-    {
+    std::optional<std::vector<Box>> readBoxes(const std::string& key, const json::Value& v) {
         if (!v.isArray()) {
             wrongType(key, translate("Machine", "a list of blocks"), v);
             return std::nullopt;
@@ -151,12 +147,11 @@ struct Reader {
 
     //! Reports every key of `obj` (at `prefix`) that no parameter uses.
     void unknownKeys(const json::Value& obj, const std::string& prefix,
-                     const std::vector<std::string>& known, const std::set<std::string>& groups)
-    {
+                     const std::vector<std::string>& known, const std::set<std::string>& groups) {
         for (const auto& [k, v] : obj.toObject()) {
             const std::string path = prefix.empty() ? k : prefix + "." + k;
-            if (prefix.empty() && (k == "type" || k == "id" || k == "name" || k == "format" ||
-                                   k == "version"))
+            if (prefix.empty() &&
+                (k == "type" || k == "id" || k == "name" || k == "format" || k == "version"))
                 continue;
             if (std::find(known.begin(), known.end(), path) != known.end())
                 continue;
@@ -178,8 +173,7 @@ struct Reader {
 
 } // namespace
 
-json::Value machineToJson(const Machine& m)
-{
+json::Value machineToJson(const Machine& m) {
     json::Value out{json::Object{}};
     out.set("type", json::Value(std::string(m.type().id)));
     out.set("id", json::Value(m.id));
@@ -202,13 +196,13 @@ json::Value machineToJson(const Machine& m)
 }
 
 std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& messages,
-                                         const std::string& context)
-{
+                                         const std::string& context) {
     Reader r{messages, context};
     const std::size_t errorsBefore = messages.count(Severity::Error);
     if (!value.isObject()) {
-        r.error("", substitute(translate("Machine", "must be an object, got %1"),
-                               {json::typeName(value.type())}),
+        r.error("",
+                substitute(translate("Machine", "must be an object, got %1"),
+                           {json::typeName(value.type())}),
                 "machine.type");
         return nullptr;
     }
@@ -217,9 +211,10 @@ std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& mes
         std::string known;
         for (const MachineType* t : machineTypes())
             known += (known.empty() ? "" : ", ") + std::string(t->id);
-        r.error("type",
-                substitute(translate("Machine", "\"type\" (a string) is required: one of %1"), {known}),
-                "machine.missing");
+        r.error(
+            "type",
+            substitute(translate("Machine", "\"type\" (a string) is required: one of %1"), {known}),
+            "machine.missing");
         return nullptr;
     }
     const MachineType* type = findMachineType(typeValue->toString());
@@ -230,9 +225,9 @@ std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& mes
             ids.push_back(t->id);
             known += (known.empty() ? "" : ", ") + std::string(t->id);
         }
-        r.error("type", substitute(translate("Machine", "unknown machine type \"%1\"%2; known: %3"),
-                                   {typeValue->toString(), didYouMean(typeValue->toString(), ids),
-                                    known}),
+        r.error("type",
+                substitute(translate("Machine", "unknown machine type \"%1\"%2; known: %3"),
+                           {typeValue->toString(), didYouMean(typeValue->toString(), ids), known}),
                 "machine.unknown_type");
         return nullptr;
     }
@@ -245,8 +240,10 @@ std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& mes
                 (std::string_view(key) == "id" ? m->id : m->name) = s->toString();
         }
     }
-    if (const json::Value* f = value.find("format"); f && !(f->isString() && f->toString() == "lpg-machine"))
-        r.error("format", translate("Machine", "\"format\" must be \"lpg-machine\""), "machine.format");
+    if (const json::Value* f = value.find("format");
+        f && !(f->isString() && f->toString() == "lpg-machine"))
+        r.error("format", translate("Machine", "\"format\" must be \"lpg-machine\""),
+                "machine.format");
     if (const json::Value* v = value.find("version"); v && !(v->isNumber() && v->toNumber() == 1))
         r.error("version", translate("Machine", "\"version\" must be 1"), "machine.format");
 
@@ -275,12 +272,14 @@ std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& mes
         case ParamType::Choice:
             if (!v->isString()) {
                 r.wrongType(key, translate("Machine", "a string"), *v);
-            } else if (std::find(s.choices.begin(), s.choices.end(), v->toString()) == s.choices.end()) {
+            } else if (std::find(s.choices.begin(), s.choices.end(), v->toString()) ==
+                       s.choices.end()) {
                 std::string list;
                 for (const auto& c : s.choices)
                     list += (list.empty() ? "" : ", ") + std::string(c);
-                r.error(key, substitute(translate("Machine", "\"%1\" must be one of %2, got \"%3\""),
-                                        {key, list, v->toString()}),
+                r.error(key,
+                        substitute(translate("Machine", "\"%1\" must be one of %2, got \"%3\""),
+                                   {key, list, v->toString()}),
                         "machine.choice");
             } else {
                 m->setChoice(i, v->toString());
@@ -300,8 +299,7 @@ std::unique_ptr<Machine> machineFromJson(const json::Value& value, Messages& mes
     return m;
 }
 
-std::unique_ptr<Machine> scaleMachine(const Machine& ref, double mass)
-{
+std::unique_ptr<Machine> scaleMachine(const Machine& ref, double mass) {
     std::unique_ptr<Machine> m = ref.clone();
     const double k = mass / ref.operatingMass();
     const auto specs = m->parameterSpecs();
@@ -325,24 +323,26 @@ std::unique_ptr<Machine> scaleMachine(const Machine& ref, double mass)
     if (const int om = m->findParameter("operating_mass"); om >= 0)
         m->setNumber(static_cast<std::size_t>(om), mass);
     m->id = ref.id + "_scaled_" + formatRounded(mass, 9) + "kg";
-    m->name = substitute(translate("Machine", "%1, scaled to %2 kg"), {ref.name, formatRounded(mass, 9)});
+    m->name =
+        substitute(translate("Machine", "%1, scaled to %2 kg"), {ref.name, formatRounded(mass, 9)});
     return m;
 }
 
-bool PresetCatalog::add(const json::Value& preset, Messages& messages, const std::string& source)
-{
+bool PresetCatalog::add(const json::Value& preset, Messages& messages, const std::string& source) {
     const std::string context = source.empty() ? std::string("preset") : source;
     auto m = machineFromJson(preset, messages, context);
     if (!m)
         return false;
     if (m->id.empty()) {
-        messages.add({Severity::Error, context + ": " + translate("Machine", "a preset needs an \"id\""),
-                      -1, "id", std::nullopt, "preset.id"});
+        messages.add({Severity::Error,
+                      context + ": " + translate("Machine", "a preset needs an \"id\""), -1, "id",
+                      std::nullopt, "preset.id"});
         return false;
     }
     if (findJson(m->id)) {
         messages.add({Severity::Error,
-                      context + ": " + substitute(translate("Machine", "duplicate preset id \"%1\""), {m->id}),
+                      context + ": " +
+                          substitute(translate("Machine", "duplicate preset id \"%1\""), {m->id}),
                       -1, "id", std::nullopt, "preset.id"});
         return false;
     }
@@ -351,32 +351,28 @@ bool PresetCatalog::add(const json::Value& preset, Messages& messages, const std
     return true;
 }
 
-const json::Value* PresetCatalog::findJson(std::string_view id) const
-{
+const json::Value* PresetCatalog::findJson(std::string_view id) const {
     for (const Entry& e : entries_)
         if (e.id == id)
             return &e.json;
     return nullptr;
 }
 
-std::shared_ptr<const Machine> PresetCatalog::find(std::string_view id) const
-{
+std::shared_ptr<const Machine> PresetCatalog::find(std::string_view id) const {
     for (const Entry& e : entries_)
         if (e.id == id)
             return e.machine;
     return nullptr;
 }
 
-std::vector<std::string> PresetCatalog::ids() const
-{
+std::vector<std::string> PresetCatalog::ids() const {
     std::vector<std::string> out;
     for (const Entry& e : entries_)
         out.push_back(e.id);
     return out;
 }
 
-std::vector<std::string> PresetCatalog::idsOfType(std::string_view typeId) const
-{
+std::vector<std::string> PresetCatalog::idsOfType(std::string_view typeId) const {
     std::vector<std::string> out;
     for (const Entry& e : entries_)
         if (e.machine->type().id == typeId)
@@ -384,8 +380,8 @@ std::vector<std::string> PresetCatalog::idsOfType(std::string_view typeId) const
     return out;
 }
 
-MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets, Messages& messages)
-{
+MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets,
+                          Messages& messages) {
     MachineRef ref;
     auto error = [&](const std::string& field, const std::string& text, const char* code) {
         messages.add({Severity::Error, "machine: " + text, -1, field, std::nullopt, code});
@@ -397,9 +393,10 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
         return resolveMachine(obj, presets, messages);
     }
     if (!value.isObject()) {
-        error("machine", substitute(translate("Machine", "must be a preset reference or a machine "
-                                                         "object, got %1"),
-                                    {json::typeName(value.type())}),
+        error("machine",
+              substitute(translate("Machine", "must be a preset reference or a machine "
+                                              "object, got %1"),
+                         {json::typeName(value.type())}),
               "machine.type");
         return ref;
     }
@@ -422,8 +419,9 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
         }
     }
     if (!preset->isString()) {
-        error("machine.preset", substitute(translate("Machine", "\"preset\" must be a string, got %1"),
-                                           {json::typeName(preset->type())}),
+        error("machine.preset",
+              substitute(translate("Machine", "\"preset\" must be a string, got %1"),
+                         {json::typeName(preset->type())}),
               "machine.type");
         return ref;
     }
@@ -435,16 +433,18 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
         for (const auto& id : ids)
             known += (known.empty() ? "" : ", ") + id;
         std::vector<std::string_view> views(ids.begin(), ids.end());
-        error("machine.preset",
-              substitute(translate("Machine", "unknown machine preset \"%1\"%2; available: %3"),
-                         {ref.preset, didYouMean(ref.preset, views), known.empty() ? "none" : known}),
-              "machine.unknown_preset");
+        error(
+            "machine.preset",
+            substitute(translate("Machine", "unknown machine preset \"%1\"%2; available: %3"),
+                       {ref.preset, didYouMean(ref.preset, views), known.empty() ? "none" : known}),
+            "machine.unknown_preset");
         return ref;
     }
     if (const json::Value* s = value.find("scale_to_mass")) {
         if (!s->isNumber() || !(s->toNumber() > 0) || s->toNumber() > 1e7) {
             error("machine.scale_to_mass",
-                  substitute(translate("Machine", "\"scale_to_mass\" must be a mass in (0, 1e7] kg, got %1"),
+                  substitute(translate("Machine",
+                                       "\"scale_to_mass\" must be a mass in (0, 1e7] kg, got %1"),
                              {s->isNumber() ? formatNumber(s->toNumber())
                                             : std::string(json::typeName(s->type()))}),
                   "machine.range");
@@ -461,8 +461,9 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
         return ref;
     }
     if (!overrides->isObject()) {
-        error("machine.overrides", substitute(translate("Machine", "\"overrides\" must be an object, got %1"),
-                                              {json::typeName(overrides->type())}),
+        error("machine.overrides",
+              substitute(translate("Machine", "\"overrides\" must be an object, got %1"),
+                         {json::typeName(overrides->type())}),
               "machine.type");
         return ref;
     }
@@ -482,8 +483,7 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
     return ref;
 }
 
-json::Value machineRefToJson(const MachineRef& ref)
-{
+json::Value machineRefToJson(const MachineRef& ref) {
     if (ref.preset.empty() || !ref.base)
         return ref.machine ? machineToJson(*ref.machine) : json::Value();
     json::Value out{json::Object{}};

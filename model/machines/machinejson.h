@@ -2,8 +2,8 @@
 
 // Machine parameter sets <-> JSON (model.md §6 keys), presets, overrides and scaling.
 
-#include "json/jsonvalue.h"
 #include "machines/machine.h"
+#include "json/jsonvalue.h"
 
 #include <memory>
 #include <optional>
@@ -51,13 +51,15 @@ private:
 struct MachineRef {
     std::string preset;                  //!< preset id; empty for an inline machine
     std::optional<double> scale_to_mass; //!< operating mass to scale the preset to [kg]
-    std::shared_ptr<const Machine> base; //!< preset after scaling, before overrides (null if inline)
+    std::shared_ptr<const Machine>
+        base; //!< preset after scaling, before overrides (null if inline)
     std::shared_ptr<const Machine> machine; //!< the machine the plan runs on
 };
 
 //! Resolves a plan's "machine" value: {"preset", "scale_to_mass", "overrides"} or a complete
 //! inline machine. On errors `machine` stays null and messages name the offending key.
-MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets, Messages& messages);
+MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets,
+                          Messages& messages);
 
 //! The "machine" value to write for a plan: preset + scale + the overrides that turn the base
 //! into the current machine, or the whole machine if it has no preset.

@@ -4,8 +4,7 @@
 
 namespace lpg {
 
-std::span<const MachineType* const> machineTypes()
-{
+std::span<const MachineType* const> machineTypes() {
     // The one list of machine types. A new type adds its descriptor here and nowhere else.
     static const std::array<const MachineType*, 2> types = {
         &materialHandlerType(),
@@ -14,8 +13,7 @@ std::span<const MachineType* const> machineTypes()
     return types;
 }
 
-const MachineType* findMachineType(std::string_view id)
-{
+const MachineType* findMachineType(std::string_view id) {
     for (const MachineType* t : machineTypes())
         if (t->id == id)
             return t;

@@ -7,14 +7,15 @@
 
 namespace lpg {
 
-const MachineType& materialHandlerType()
-{
-    static const MachineType type{
-        "material_handler", "Material handler", Category::Construction, {"crawler", "wheeled"},
-        "material_handler_35t",
-        []() -> std::unique_ptr<Machine> {
-            return std::make_unique<BoomArmCrane>(materialHandlerType());
-        }};
+const MachineType& materialHandlerType() {
+    static const MachineType type{"material_handler",
+                                  "Material handler",
+                                  Category::Construction,
+                                  {"crawler", "wheeled"},
+                                  "material_handler_35t",
+                                  []() -> std::unique_ptr<Machine> {
+                                      return std::make_unique<BoomArmCrane>(materialHandlerType());
+                                  }};
     return type;
 }
 

@@ -6,8 +6,7 @@
 
 namespace lpg {
 
-double scaleFactor(ScaleLaw law, double k)
-{
+double scaleFactor(ScaleLaw law, double k) {
     switch (law) {
     case ScaleLaw::None:
         return 1.0;
@@ -23,8 +22,7 @@ double scaleFactor(ScaleLaw law, double k)
     return 1.0;
 }
 
-bool ParamSpec::accepts(double v) const
-{
+bool ParamSpec::accepts(double v) const {
     if (!std::isfinite(v))
         return false;
     if (min_open ? !(v > min) : !(v >= min))
@@ -36,8 +34,7 @@ bool ParamSpec::accepts(double v) const
     return true;
 }
 
-std::string ParamSpec::rangeText() const
-{
+std::string ParamSpec::rangeText() const {
     std::string s = min_open || !std::isfinite(min) ? "(" : "[";
     s += std::isfinite(min) ? formatNumber(min) : "-inf";
     s += ", ";
@@ -53,8 +50,7 @@ std::string ParamSpec::rangeText() const
 namespace lpg::spec {
 
 ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
-                 std::string_view symbol, std::string_view help)
-{
+                 std::string_view symbol, std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -70,8 +66,7 @@ ParamSpec length(std::string_view key, std::string_view group, std::string_view 
 }
 
 ParamSpec coordinate(std::string_view key, std::string_view group, std::string_view label,
-                     std::string_view symbol, std::string_view help)
-{
+                     std::string_view symbol, std::string_view help) {
     ParamSpec s = length(key, group, label, symbol, help);
     s.min = -1000;
     s.min_open = false;
@@ -79,8 +74,7 @@ ParamSpec coordinate(std::string_view key, std::string_view group, std::string_v
 }
 
 ParamSpec mass(std::string_view key, std::string_view group, std::string_view label,
-               std::string_view symbol, std::string_view help)
-{
+               std::string_view symbol, std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -95,8 +89,7 @@ ParamSpec mass(std::string_view key, std::string_view group, std::string_view la
 }
 
 ParamSpec count(std::string_view key, std::string_view group, std::string_view label,
-                std::string_view help)
-{
+                std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -110,8 +103,7 @@ ParamSpec count(std::string_view key, std::string_view group, std::string_view l
 }
 
 ParamSpec diameter(std::string_view key, std::string_view group, std::string_view label,
-                   std::string_view symbol, std::string_view help)
-{
+                   std::string_view symbol, std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -128,8 +120,7 @@ ParamSpec diameter(std::string_view key, std::string_view group, std::string_vie
 
 ParamSpec number(std::string_view key, std::string_view group, std::string_view label,
                  std::string_view symbol, std::string_view unit, double min, double max,
-                 bool minOpen, ScaleLaw law, std::string_view help)
-{
+                 bool minOpen, ScaleLaw law, std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -145,8 +136,7 @@ ParamSpec number(std::string_view key, std::string_view group, std::string_view 
 }
 
 ParamSpec choice(std::string_view key, std::string_view group, std::string_view label,
-                 std::vector<std::string_view> choices, std::string_view help)
-{
+                 std::vector<std::string_view> choices, std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;
@@ -158,8 +148,7 @@ ParamSpec choice(std::string_view key, std::string_view group, std::string_view 
 }
 
 ParamSpec boxes(std::string_view key, std::string_view group, std::string_view label,
-                std::string_view help)
-{
+                std::string_view help) {
     ParamSpec s;
     s.key = key;
     s.group = group;

@@ -31,30 +31,31 @@ enum class ParamType {
 
 //! A rigid block of the upper carriage (model.md §4.4).
 struct Box {
-    std::string name;     //!< e.g. "counterweight"
-    double mass = 0;      //!< [kg]
-    double length = 0;    //!< extent along the boom direction [m]
-    double width = 0;     //!< extent across [m]
-    double d = 0;         //!< signed offset of its centre from the slew axis, negative = behind [m]
+    std::string name;  //!< e.g. "counterweight"
+    double mass = 0;   //!< [kg]
+    double length = 0; //!< extent along the boom direction [m]
+    double width = 0;  //!< extent across [m]
+    double d = 0;      //!< signed offset of its centre from the slew axis, negative = behind [m]
     friend bool operator==(const Box&, const Box&) = default;
 };
 
 //! Description of one machine parameter.
 struct ParamSpec {
-    std::string_view key;    //!< JSON path, nested objects joined by '.', e.g. "boom_cylinder.bore_mm"
-    std::string_view group;  //!< editor group: Geometry, Masses, Cylinders, Upper carriage, Swing, Drive, Limits, Pose
+    std::string_view key; //!< JSON path, nested objects joined by '.', e.g. "boom_cylinder.bore_mm"
+    std::string_view group;  //!< editor group: Geometry, Masses, Cylinders, Upper carriage, Swing,
+                             //!< Drive, Limits, Pose
     std::string_view label;  //!< short English label (translated by the UI)
     std::string_view symbol; //!< symbol in model.md / the paper, e.g. "L_b", "D_L"
     std::string_view unit;   //!< display unit, "" for dimensionless
     ParamType type = ParamType::Number;
     double min = -std::numeric_limits<double>::infinity(); //!< lower bound of the valid range
     double max = std::numeric_limits<double>::infinity();  //!< upper bound
-    bool min_open = false;   //!< the lower bound itself is invalid (e.g. lengths > 0)
-    bool max_open = false;   //!< the upper bound itself is invalid
-    bool integer = false;    //!< only whole numbers (cylinder count)
+    bool min_open = false; //!< the lower bound itself is invalid (e.g. lengths > 0)
+    bool max_open = false; //!< the upper bound itself is invalid
+    bool integer = false;  //!< only whole numbers (cylinder count)
     ScaleLaw scale = ScaleLaw::None;
     std::vector<std::string_view> choices; //!< keywords of a Choice parameter
-    std::string_view help;   //!< one sentence: meaning, with the paper's symbol where it has one
+    std::string_view help; //!< one sentence: meaning, with the paper's symbol where it has one
 
     //! True when `v` is in the valid range.
     bool accepts(double v) const;

@@ -11,8 +11,7 @@ constexpr double kRelTol = 1e-12;
 
 //! Builds the trapezoid from D and Ta; v follows from the invariant |S| = v·(D − Ta) so that
 //! position and velocity are continuous at the phase boundaries up to rounding.
-MotionProfile makeProfile(double S, double D, double Ta)
-{
+MotionProfile makeProfile(double S, double D, double Ta) {
     MotionProfile p;
     p.distance = S;
     p.duration_s = D;
@@ -25,8 +24,7 @@ MotionProfile makeProfile(double S, double D, double Ta)
 
 } // namespace
 
-void MotionProfile::evaluate(double tau, double& pos, double& vel, double& acc) const
-{
+void MotionProfile::evaluate(double tau, double& pos, double& vel, double& acc) const {
     const double sigma = distance < 0 ? -1.0 : 1.0;
     if (tau <= 0 || duration_s <= 0) {
         pos = 0;
@@ -56,8 +54,7 @@ void MotionProfile::evaluate(double tau, double& pos, double& vel, double& acc) 
     }
 }
 
-double MotionProfile::position(double tau) const
-{
+double MotionProfile::position(double tau) const {
     double p = 0;
     double v = 0;
     double a = 0;
@@ -65,8 +62,7 @@ double MotionProfile::position(double tau) const
     return p;
 }
 
-MotionResult planMotion(const MotionRequest& req)
-{
+MotionResult planMotion(const MotionRequest& req) {
     MotionResult res;
     const double D = req.duration_s;
     const double v = req.velocity_max;
@@ -146,17 +142,18 @@ MotionResult planMotion(const MotionRequest& req)
         const double setD = setOf(MotionAdjustment::Field::Duration, D);
         res.adjustments.push_back({MotionAdjustment::Field::Duration, setD, Dnew});
         const double setR = setOf(MotionAdjustment::Field::Ramp, req.ramp ? *req.ramp : nan);
-        res.adjustments.push_back({MotionAdjustment::Field::Ramp, setR, res.profile.rampFraction()});
+        res.adjustments.push_back(
+            {MotionAdjustment::Field::Ramp, setR, res.profile.rampFraction()});
         if (std::fabs(res.profile.velocity - vEff) > kRelTol * vEff) {
             const double setV = setOf(MotionAdjustment::Field::Velocity, v);
-            res.adjustments.push_back({MotionAdjustment::Field::Velocity, setV, res.profile.velocity});
+            res.adjustments.push_back(
+                {MotionAdjustment::Field::Velocity, setV, res.profile.velocity});
         }
     }
     return res;
 }
 
-MotionResult planDistanceFromSpeed(double duration_s, double velocity, double ramp)
-{
+MotionResult planDistanceFromSpeed(double duration_s, double velocity, double ramp) {
     MotionResult res;
     res.rule = MotionRule::DistanceFromSpeed;
     res.ramp_used = ramp;

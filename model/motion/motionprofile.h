@@ -12,12 +12,12 @@ namespace lpg {
 
 //! What the plan asks of one motion.
 struct MotionRequest {
-    double duration_s = 0;       //!< set duration D [s], > 0
-    double distance = 0;         //!< signed S = value_fin − value_ini [deg or m]
-    double velocity_max = 0;     //!< set peak speed v [deg/s or m/s], > 0
-    std::optional<double> ramp;  //!< set ramp fraction r of D for each ramp, 0 < r ≤ 0.5
-    double default_ramp = 0.25;  //!< plan default_ramp, used when the set values are unreachable
-    double a_max = 0;            //!< acceleration limit [deg/s² or m/s²], 0 = none
+    double duration_s = 0;      //!< set duration D [s], > 0
+    double distance = 0;        //!< signed S = value_fin − value_ini [deg or m]
+    double velocity_max = 0;    //!< set peak speed v [deg/s or m/s], > 0
+    std::optional<double> ramp; //!< set ramp fraction r of D for each ramp, 0 < r ≤ 0.5
+    double default_ramp = 0.25; //!< plan default_ramp, used when the set values are unreachable
+    double a_max = 0;           //!< acceleration limit [deg/s² or m/s²], 0 = none
 };
 
 //! Which rule of §2 shaped the profile.
@@ -60,10 +60,10 @@ struct MotionProfile {
 struct MotionResult {
     MotionProfile profile;
     MotionRule rule = MotionRule::AsSet;
-    bool accel_limited = false;                 //!< the a_max rule lengthened the ramps
-    double ramp_used = 0;                       //!< ramp fraction after the §2 rules, before a_max
-    double accel_unlimited = 0;                 //!< ramp acceleration before the a_max rule [unit/s²]
-    std::vector<MotionAdjustment> adjustments;  //!< every set value that was changed
+    bool accel_limited = false; //!< the a_max rule lengthened the ramps
+    double ramp_used = 0;       //!< ramp fraction after the §2 rules, before a_max
+    double accel_unlimited = 0; //!< ramp acceleration before the a_max rule [unit/s²]
+    std::vector<MotionAdjustment> adjustments; //!< every set value that was changed
 };
 
 //! Applies every feasibility rule of §2 (Eq. 2, Eq. 3, derived ramp, triangle, unreachable,

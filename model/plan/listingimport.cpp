@@ -2,14 +2,13 @@
 
 #include "core/messages.h"
 #include "core/text.h"
-#include "json/jsonparser.h"
 #include "plan/planjson.h"
+#include "json/jsonparser.h"
 
 namespace lpg {
 
 Plan importListing(std::string_view text, const MachineRef& machine, const std::string& name,
-                   Messages& messages)
-{
+                   Messages& messages) {
     Plan plan;
     plan.name = name;
     plan.machine = machine;
@@ -28,11 +27,13 @@ Plan importListing(std::string_view text, const MachineRef& machine, const std::
             list = inner;
     }
     if (!list->isArray()) {
-        messages.add({Severity::Error,
-                      substitute(translate("Plan", "listing: expected a list of task dicts "
-                                                   "(task_list = [ {'task': …, 'params': {…}}, … ]), got %1"),
-                                 {json::typeName(list->type())}),
-                      -1, "task_list", std::nullopt, "listing.shape"});
+        messages.add(
+            {Severity::Error,
+             substitute(translate("Plan",
+                                  "listing: expected a list of task dicts "
+                                  "(task_list = [ {'task': …, 'params': {…}}, … ]), got %1"),
+                        {json::typeName(list->type())}),
+             -1, "task_list", std::nullopt, "listing.shape"});
         return plan;
     }
     int index = 0;

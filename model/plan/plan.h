@@ -30,17 +30,17 @@ struct TaskParam {
 
 //! One entry of task_list.
 struct Task {
-    std::string name;                   //!< task kind as written ("boom_lift", "arm_lift_mh", "wait")
-    int repeats = 1;                    //!< task_repeats: copies in a row [-], ≥ 1
+    std::string name; //!< task kind as written ("boom_lift", "arm_lift_mh", "wait")
+    int repeats = 1;  //!< task_repeats: copies in a row [-], ≥ 1
     StartMode start = StartMode::Append; //!< meaning of time_ini
-    double time_ini_s = 0;              //!< start within the cycle for StartMode::Absolute [s]
-    std::optional<double> duration_s;   //!< set duration D [s]
-    std::optional<double> value_ini;    //!< start value [deg | m]
-    std::optional<double> value_fin;    //!< end value [deg | m]
-    std::optional<double> velocity_max; //!< set peak speed [deg/s | m/s]
-    std::optional<double> ramp;         //!< "ramp %": ramp fraction of D per ramp, (0, 0.5]
-    std::optional<double> load_kg;      //!< payload from the task's start on [kg]
-    std::vector<TaskParam> extra;       //!< context angles and machine-specific keys, file order
+    double time_ini_s = 0;               //!< start within the cycle for StartMode::Absolute [s]
+    std::optional<double> duration_s;    //!< set duration D [s]
+    std::optional<double> value_ini;     //!< start value [deg | m]
+    std::optional<double> value_fin;     //!< end value [deg | m]
+    std::optional<double> velocity_max;  //!< set peak speed [deg/s | m/s]
+    std::optional<double> ramp;          //!< "ramp %": ramp fraction of D per ramp, (0, 0.5]
+    std::optional<double> load_kg;       //!< payload from the task's start on [kg]
+    std::vector<TaskParam> extra;        //!< context angles and machine-specific keys, file order
 
     const TaskValue* findExtra(std::string_view key) const;
 };
@@ -52,19 +52,19 @@ enum class Dynamics {
 
 //! A value of initial_pose.
 struct PoseValue {
-    std::string dof; //!< DOF id ("boom")
+    std::string dof;  //!< DOF id ("boom")
     double value = 0; //!< [deg | m]
 };
 
 struct Plan {
-    std::string name;                   //!< title shown in the GUI and reports
-    MachineRef machine;                 //!< the machine the plan runs on
-    double sample_interval_s = 0.01;    //!< Δt of the output grid [s], 1e-4 … 1
-    double default_ramp = 0.25;         //!< ramp fraction used for unreachable tasks [-]
-    int cycle_repeats = 1;              //!< how many times the whole task list runs [-]
+    std::string name;                //!< title shown in the GUI and reports
+    MachineRef machine;              //!< the machine the plan runs on
+    double sample_interval_s = 0.01; //!< Δt of the output grid [s], 1e-4 … 1
+    double default_ramp = 0.25;      //!< ramp fraction used for unreachable tasks [-]
+    int cycle_repeats = 1;           //!< how many times the whole task list runs [-]
     Dynamics dynamics = Dynamics::QuasiStatic;
     std::vector<PoseValue> initial_pose; //!< joint values at t = 0 [deg | m]
-    std::vector<Task> tasks;            //!< task_list
+    std::vector<Task> tasks;             //!< task_list
 
     const PoseValue* findInitialPose(std::string_view dof) const;
 };

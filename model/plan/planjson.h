@@ -2,8 +2,8 @@
 
 // Plan <-> JSON (model.md §1): the "lpg-plan" format, version 1.
 
-#include "json/jsonvalue.h"
 #include "plan/plan.h"
+#include "json/jsonvalue.h"
 
 #include <string_view>
 

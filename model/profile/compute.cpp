@@ -3,6 +3,7 @@
 #include "core/numberformat.h"
 #include "core/parallel.h"
 #include "core/text.h"
+#include "machines/machine.h"
 #include "plan/planvalidator.h"
 
 #include <algorithm>
@@ -14,8 +15,7 @@ namespace lpg {
 namespace {
 
 //! Warns where a paper context angle (boom_fin_ang, ang_arm …) disagrees with the tracked pose.
-void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out)
-{
+void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out) {
     const Machine& m = *plan.machine.machine;
     const auto keys = m.contextKeys();
     if (keys.empty())
@@ -58,13 +58,15 @@ void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out)
             }
             if (worst > 0.5) {
                 const DofInfo& dof = m.dofs()[static_cast<std::size_t>(key->dof)];
-                out.add({Severity::Warning,
-                         taskLabel(static_cast<int>(i), t.name) + ": " +
-                             substitute(translate("Check", "\"%1\" says the %2 is at %3 %4, but it is at %5 %4 "
-                                                           "(t = %6 s); LPG uses the tracked pose"),
-                                        {e.key, dof.id, formatRounded(*value), dofUnit(dof.kind),
-                                         formatRounded(worstValue), formatRounded(worstTime)}),
-                         static_cast<int>(i), e.key, worstTime, "check.context"});
+                out.add(
+                    {Severity::Warning,
+                     taskLabel(static_cast<int>(i), t.name) + ": " +
+                         substitute(translate("Check",
+                                              "\"%1\" says the %2 is at %3 %4, but it is at %5 %4 "
+                                              "(t = %6 s); LPG uses the tracked pose"),
+                                    {e.key, dof.id, formatRounded(*value), dofUnit(dof.kind),
+                                     formatRounded(worstValue), formatRounded(worstTime)}),
+                     static_cast<int>(i), e.key, worstTime, "check.context"});
             }
         }
     }
@@ -72,9 +74,9 @@ void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out)
 
 } // namespace
 
-void evaluateBlock(const Machine& machine, const Schedule& s, const ChannelLayout& layout, std::size_t k0,
-                   std::size_t n, const std::vector<double*>& cols)
-{
+void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const ChannelLayout& layout,
+                   std::size_t k0, std::size_t n, const std::vector<double*>& cols,
+                   std::vector<EvalEvent>* events) {
     double* time = cols[layout.time];
     for (std::size_t i = 0; i < n; ++i)
         time[i] = static_cast<double>(k0 + i) * s.dt;
@@ -83,14 +85,17 @@ void evaluateBlock(const Machine& machine, const Schedule& s, const ChannelLayou
     block.size = n;
     block.dt = s.dt;
     block.time = time;
+    block.events = events;
+    std::vector<std::vector<std::int32_t>> tasks(s.timelines.size(), std::vector<std::int32_t>(n));
     for (std::size_t d = 0; d < s.timelines.size(); ++d) {
         double* q = cols[layout.first_dof + 3 * d];
         double* qd = cols[layout.first_dof + 3 * d + 1];
         double* qdd = cols[layout.first_dof + 3 * d + 2];
-        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd);
+        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd, tasks[d].data());
         block.q.push_back(q);
         block.qd.push_back(qd);
         block.qdd.push_back(qdd);
+        block.dof_task.push_back(tasks[d].data());
     }
     block.payload = cols[layout.payload];
     s.payload.sample(k0, n, s.dt, block.payload);
@@ -120,23 +125,59 @@ void evaluateBlock(const Machine& machine, const Schedule& s, const ChannelLayou
         e[i] = e[i - 1] + h * (dem[i - 1] + dem[i]);
 }
 
-Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink)
-{
+namespace {
+
+//! Merges the events of one block into the running list (first occurrence, total count).
+void mergeEvents(std::vector<EvalEvent>& all, const std::vector<EvalEvent>& block) {
+    for (const EvalEvent& e : block) {
+        auto it = std::find_if(all.begin(), all.end(), [&](const EvalEvent& x) {
+            return x.code == e.code && x.actuator == e.actuator;
+        });
+        if (it == all.end())
+            all.push_back(e);
+        else
+            it->count += e.count;
+    }
+}
+
+void eventsToMessages(const std::vector<EvalEvent>& events, const Schedule& s, Messages& out) {
+    for (const EvalEvent& e : events) {
+        int task = -1;
+        for (const TaskInstance& in : s.instances)
+            if (in.start_s <= e.time_s + kTimeEps && e.time_s <= in.end_s + kTimeEps) {
+                task = in.task;
+                break;
+            }
+        std::string text =
+            substitute(translate("Check", "at t = %1 s: %2"), {formatRounded(e.time_s), e.text});
+        if (e.count > 1)
+            text += substitute(translate("Check", " (%1 samples)"), {std::to_string(e.count)});
+        out.add({e.severity, text, task, e.actuator, e.time_s, e.code});
+    }
+}
+
+} // namespace
+
+Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink) {
     Computation out;
     out.messages = validatePlan(plan);
     if (options.schedule.sample_interval_s) {
         const double dt = *options.schedule.sample_interval_s;
         if (!std::isfinite(dt) || dt < 1e-4 || dt > 1)
-            out.messages.add({Severity::Error,
-                              substitute(translate("Plan", "the sample interval must be in [0.0001, 1] s, got %1"),
-                                         {formatNumber(dt)}),
-                              -1, "sample_interval_s", std::nullopt, "plan.range"});
+            out.messages.add(
+                {Severity::Error,
+                 substitute(
+                     translate("Plan", "the sample interval must be in [0.0001, 1] s, got %1"),
+                     {formatNumber(dt)}),
+                 -1, "sample_interval_s", std::nullopt, "plan.range"});
     }
-    if (options.schedule.cycle_repeats && (*options.schedule.cycle_repeats < 1 || *options.schedule.cycle_repeats > 1'000'000))
-        out.messages.add({Severity::Error,
-                          substitute(translate("Plan", "the number of cycles must be in [1, 1000000], got %1"),
-                                     {std::to_string(*options.schedule.cycle_repeats)}),
-                          -1, "cycle_repeats", std::nullopt, "plan.range"});
+    if (options.schedule.cycle_repeats &&
+        (*options.schedule.cycle_repeats < 1 || *options.schedule.cycle_repeats > 1'000'000))
+        out.messages.add(
+            {Severity::Error,
+             substitute(translate("Plan", "the number of cycles must be in [1, 1000000], got %1"),
+                        {std::to_string(*options.schedule.cycle_repeats)}),
+             -1, "cycle_repeats", std::nullopt, "plan.range"});
     if (out.messages.hasErrors())
         return out;
     out.schedule = schedulePlan(plan, options.schedule);
@@ -146,14 +187,18 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     checkContextAngles(plan, out.schedule, out.messages);
 
     const Machine& machine = *plan.machine.machine;
+    const std::unique_ptr<MachineEvaluator> evaluator = machine.prepare(plan);
     const Schedule& s = out.schedule;
     ChannelLayout layout = channelLayout(machine);
     const std::size_t N = s.samples;
     const std::size_t B = std::max<std::size_t>(64, options.block_size);
     const std::size_t blocks = (N + B - 1) / B;
     const std::size_t channels = layout.specs.size();
+    SummaryAccumulator summary(plan, s, layout);
+    std::vector<EvalEvent> events;
     if (sink)
         sink->begin(layout, s);
+    out.evaluated = true;
 
     if (options.keep_profile) {
         Profile& p = out.profile;
@@ -162,32 +207,39 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         p.columns.resize(channels);
         for (auto& c : p.columns)
             c.resize(static_cast<Eigen::Index>(N));
-        const unsigned threads = machine.sequential() ? 1 : workerCount(blocks, options.threads);
+        std::vector<std::unique_ptr<BlockStats>> stats(blocks);
+        std::vector<std::vector<EvalEvent>> blockEvents(blocks);
+        const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
         parallelFor(blocks, threads, [&](std::size_t b) {
             const std::size_t k0 = b * B;
             const std::size_t n = std::min(B, N - k0);
             std::vector<double*> cols(channels);
+            std::vector<const double*> ccols(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                cols[c] = p.columns[c].data() + k0;
-            evaluateBlock(machine, s, layout, k0, n, cols);
+                ccols[c] = cols[c] = p.columns[c].data() + k0;
+            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b]);
+            stats[b] = summary.reduce(k0, n, ccols);
         });
+        for (std::size_t b = 0; b < blocks; ++b) {
+            summary.merge(*stats[b]);
+            mergeEvents(events, blockEvents[b]);
+        }
         if (layout.hasTotals()) {
             // Join the per-block cumulative energies.
             double* e = p.columns[layout.energy].data();
             const double* dem = p.columns[layout.total_demand].data();
-            double offset = 0;
-            for (std::size_t b = 0; b < blocks; ++b) {
+            for (std::size_t b = 1; b < blocks; ++b) {
                 const std::size_t k0 = b * B;
                 const std::size_t n = std::min(B, N - k0);
-                if (b > 0)
-                    offset = e[k0 - 1] + 0.5 * s.dt * (dem[k0 - 1] + dem[k0]);
-                if (offset != 0)
-                    for (std::size_t i = 0; i < n; ++i)
-                        e[k0 + i] += offset;
+                const double offset = e[k0 - 1] + 0.5 * s.dt * (dem[k0 - 1] + dem[k0]);
+                for (std::size_t i = 0; i < n; ++i)
+                    e[k0 + i] += offset;
             }
         }
         p.active = s.activeTasks();
         p.layout = std::move(layout);
+        eventsToMessages(events, s, out.messages);
+        out.summary = summary.finish(out.messages);
         if (sink) {
             std::vector<const double*> cols(channels);
             for (std::size_t b = 0; b < blocks; ++b) {
@@ -200,10 +252,12 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         return out;
     }
 
-    // Streaming: blocks in order through scratch buffers, two at a time on two cores.
-    const unsigned threads = machine.sequential() ? 1 : workerCount(blocks, options.threads);
-    std::vector<std::vector<double>> scratch(static_cast<std::size_t>(threads) * channels, std::vector<double>(B));
-    double offset = 0;
+    // Streaming: blocks in order through scratch buffers, one group of blocks per core.
+    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
+    std::vector<std::vector<double>> scratch(static_cast<std::size_t>(threads) * channels,
+                                             std::vector<double>(B));
+    std::vector<std::unique_ptr<BlockStats>> stats(threads);
+    std::vector<std::vector<EvalEvent>> blockEvents(threads);
     double lastDemand = 0;
     double lastEnergy = 0;
     for (std::size_t b0 = 0; b0 < blocks; b0 += threads) {
@@ -212,21 +266,26 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             const std::size_t k0 = (b0 + g) * B;
             const std::size_t n = std::min(B, N - k0);
             std::vector<double*> cols(channels);
+            std::vector<const double*> ccols(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                cols[c] = scratch[g * channels + c].data();
-            evaluateBlock(machine, s, layout, k0, n, cols);
+                ccols[c] = cols[c] = scratch[g * channels + c].data();
+            blockEvents[g].clear();
+            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g]);
+            stats[g] = summary.reduce(k0, n, ccols);
         });
         for (std::size_t g = 0; g < group; ++g) {
             const std::size_t k0 = (b0 + g) * B;
             const std::size_t n = std::min(B, N - k0);
+            summary.merge(*stats[g]);
+            mergeEvents(events, blockEvents[g]);
             std::vector<const double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
                 cols[c] = scratch[g * channels + c].data();
             if (layout.hasTotals()) {
                 double* e = scratch[g * channels + layout.energy].data();
                 const double* dem = scratch[g * channels + layout.total_demand].data();
-                if (k0 > 0)
-                    offset = lastEnergy + 0.5 * s.dt * (lastDemand + dem[0]);
+                const double offset =
+                    k0 > 0 ? lastEnergy + 0.5 * s.dt * (lastDemand + dem[0]) : 0.0;
                 for (std::size_t i = 0; i < n; ++i)
                     e[i] += offset;
                 lastEnergy = e[n - 1];
@@ -236,6 +295,8 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 sink->consume(k0, n, cols);
         }
     }
+    eventsToMessages(events, s, out.messages);
+    out.summary = summary.finish(out.messages);
     out.profile.dt = s.dt;
     out.profile.size = N;
     out.profile.layout = std::move(layout);

@@ -6,6 +6,7 @@
 #include "core/messages.h"
 #include "plan/plan.h"
 #include "profile/profile.h"
+#include "profile/summary.h"
 #include "schedule/scheduler.h"
 
 #include <vector>
@@ -17,31 +18,41 @@ class BlockSink {
 public:
     virtual ~BlockSink() = default;
     //! Called once before the first block.
-    virtual void begin(const ChannelLayout& layout, const Schedule& schedule) { (void)layout, (void)schedule; }
+    virtual void begin(const ChannelLayout& layout, const Schedule& schedule) {
+        (void)layout, (void)schedule;
+    }
     //! `columns[c]` points at `n` SI values of channel c for samples k0 … k0+n−1.
-    virtual void consume(std::size_t k0, std::size_t n, const std::vector<const double*>& columns) = 0;
+    virtual void consume(std::size_t k0, std::size_t n,
+                         const std::vector<const double*>& columns) = 0;
 };
 
 struct ComputeOptions {
-    ScheduleOptions schedule;        //!< --dt / --repeat overrides
-    bool keep_profile = true;        //!< keep every channel in memory (GUI, tests)
-    unsigned threads = 0;            //!< worker threads, 0 = all cores
-    std::size_t block_size = 8192;   //!< samples per block
+    ScheduleOptions schedule;      //!< --dt / --repeat overrides
+    bool keep_profile = true;      //!< keep every channel in memory (GUI, tests)
+    unsigned threads = 0;          //!< worker threads, 0 = all cores
+    std::size_t block_size = 8192; //!< samples per block
 };
 
 struct Computation {
-    Messages messages;  //!< validation, schedule and plan-check messages, in that order
-    Schedule schedule;  //!< empty if validation failed
-    Profile profile;    //!< empty unless keep_profile (and no errors)
+    Messages messages;      //!< validation, schedule and plan-check messages, in that order
+    Schedule schedule;      //!< empty if validation failed
+    Profile profile;        //!< columns empty unless keep_profile (and no errors)
+    Summary summary;        //!< per actuator, per task, per plan
+    bool evaluated = false; //!< the mechanics ran (no validation or schedule errors)
     bool ok() const { return !messages.hasErrors(); }
 };
 
 //! Runs the whole computation. With a sink, every block is handed to it in order.
-Computation compute(const Plan& plan, const ComputeOptions& options = {}, BlockSink* sink = nullptr);
+Computation compute(const Plan& plan, const ComputeOptions& options = {},
+                    BlockSink* sink = nullptr);
+
+class MachineEvaluator;
+struct EvalEvent;
 
 //! Evaluates one block of samples into `columns` (one pointer per layout channel). The
 //! cumulative energy starts at 0 in each block; compute() adds the running offset.
-void evaluateBlock(const Machine& machine, const Schedule& schedule, const ChannelLayout& layout,
-                   std::size_t k0, std::size_t n, const std::vector<double*>& columns);
+void evaluateBlock(const MachineEvaluator& machine, const Schedule& schedule,
+                   const ChannelLayout& layout, std::size_t k0, std::size_t n,
+                   const std::vector<double*>& columns, std::vector<EvalEvent>* events = nullptr);
 
 } // namespace lpg

@@ -4,32 +4,35 @@
 
 namespace lpg {
 
-int ChannelLayout::find(std::string_view name) const
-{
+int ChannelLayout::find(std::string_view name) const {
     for (std::size_t i = 0; i < specs.size(); ++i)
         if (specs[i].name == name)
             return static_cast<int>(i);
     return -1;
 }
 
-ChannelLayout channelLayout(const Machine& machine)
-{
+ChannelLayout channelLayout(const Machine& machine) {
     ChannelLayout l;
-    l.specs.push_back({"time_s", "Time", "s", 1.0, ChannelRole::Time, "", "", std::numeric_limits<double>::infinity(), ""});
+    l.specs.push_back({"time_s", "Time", "s", 1.0, ChannelRole::Time, "", "",
+                       std::numeric_limits<double>::infinity(), "", ""});
     l.time = 0;
     l.first_dof = 1;
     for (const DofInfo& d : machine.dofs()) {
         const double s = 1.0 / dofToSI(d.kind);
         const std::string label(d.label);
         l.specs.push_back({std::string(d.value_name), label, std::string(dofUnit(d.kind, 0)), s,
-                           ChannelRole::Position, "", std::string(d.id), std::numeric_limits<double>::infinity(), ""});
-        l.specs.push_back({std::string(d.rate_name), label + " rate", std::string(dofUnit(d.kind, 1)), s,
-                           ChannelRole::Velocity, "", std::string(d.id), std::numeric_limits<double>::infinity(), ""});
-        l.specs.push_back({std::string(d.accel_name), label + " acceleration", std::string(dofUnit(d.kind, 2)), s,
-                           ChannelRole::Acceleration, "", std::string(d.id), std::numeric_limits<double>::infinity(), ""});
+                           ChannelRole::Position, "", std::string(d.id),
+                           std::numeric_limits<double>::infinity(), "", ""});
+        l.specs.push_back({std::string(d.rate_name), label + " rate",
+                           std::string(dofUnit(d.kind, 1)), s, ChannelRole::Velocity, "",
+                           std::string(d.id), std::numeric_limits<double>::infinity(), "", ""});
+        l.specs.push_back({std::string(d.accel_name), label + " acceleration",
+                           std::string(dofUnit(d.kind, 2)), s, ChannelRole::Acceleration, "",
+                           std::string(d.id), std::numeric_limits<double>::infinity(), "", ""});
     }
     l.payload = l.specs.size();
-    l.specs.push_back({"payload_kg", "Payload", "kg", 1.0, ChannelRole::Payload, "", "", std::numeric_limits<double>::infinity(), ""});
+    l.specs.push_back({"payload_kg", "Payload", "kg", 1.0, ChannelRole::Payload, "", "",
+                       std::numeric_limits<double>::infinity(), "", ""});
     l.first_machine = l.specs.size();
     for (ChannelSpec& c : machine.channels())
         l.specs.push_back(std::move(c));
@@ -42,27 +45,27 @@ ChannelLayout channelLayout(const Machine& machine)
     }
     if (!l.demands.empty()) {
         l.total_demand = l.specs.size();
-        l.specs.push_back({"total_demand_kW", "Total demand", "kW", 1e-3, ChannelRole::TotalDemand, "", "",
-                           std::numeric_limits<double>::infinity(), ""});
+        l.specs.push_back({"total_demand_kW", "Total demand", "kW", 1e-3, ChannelRole::TotalDemand,
+                           "", "", std::numeric_limits<double>::infinity(), "", ""});
         l.total_recoverable = l.specs.size();
-        l.specs.push_back({"total_recoverable_kW", "Total recoverable", "kW", 1e-3, ChannelRole::TotalRecoverable,
-                           "", "", std::numeric_limits<double>::infinity(), ""});
+        l.specs.push_back({"total_recoverable_kW", "Total recoverable", "kW", 1e-3,
+                           ChannelRole::TotalRecoverable, "", "",
+                           std::numeric_limits<double>::infinity(), "", ""});
         l.energy = l.specs.size();
         l.specs.push_back({"energy_demand_kWh", "Cumulative energy demand", "kWh", 1.0 / 3.6e6,
-                           ChannelRole::Energy, "", "", std::numeric_limits<double>::infinity(), ""});
+                           ChannelRole::Energy, "", "", std::numeric_limits<double>::infinity(), "",
+                           ""});
     }
     return l;
 }
 
-const Eigen::ArrayXd& Profile::column(std::string_view name) const
-{
+const Eigen::ArrayXd& Profile::column(std::string_view name) const {
     static const Eigen::ArrayXd empty;
     const int i = find(name);
     return i < 0 ? empty : columns[static_cast<std::size_t>(i)];
 }
 
-Eigen::ArrayXd Profile::display(std::string_view name) const
-{
+Eigen::ArrayXd Profile::display(std::string_view name) const {
     const int i = find(name);
     if (i < 0)
         return {};

@@ -16,16 +16,16 @@ namespace lpg {
 //! Channel specs of a profile in output order (model.md §8) with the positions generic code needs.
 struct ChannelLayout {
     std::vector<ChannelSpec> specs;
-    std::size_t time = 0;              //!< time_s
-    std::size_t first_dof = 1;         //!< value, rate, accel of DOF 0, then DOF 1 …
-    std::size_t payload = 0;           //!< payload_kg
-    std::size_t first_machine = 0;     //!< first machine channel
-    std::size_t machine_count = 0;     //!< number of machine channels
+    std::size_t time = 0;                     //!< time_s
+    std::size_t first_dof = 1;                //!< value, rate, accel of DOF 0, then DOF 1 …
+    std::size_t payload = 0;                  //!< payload_kg
+    std::size_t first_machine = 0;            //!< first machine channel
+    std::size_t machine_count = 0;            //!< number of machine channels
     std::size_t total_demand = SIZE_MAX;      //!< total_demand_kW (absent without demand channels)
     std::size_t total_recoverable = SIZE_MAX; //!< total_recoverable_kW
     std::size_t energy = SIZE_MAX;            //!< energy_demand_kWh
-    std::vector<std::size_t> demands;      //!< channels with role Demand
-    std::vector<std::size_t> recoverables; //!< channels with role Recoverable
+    std::vector<std::size_t> demands;         //!< channels with role Demand
+    std::vector<std::size_t> recoverables;    //!< channels with role Recoverable
 
     int find(std::string_view name) const;
     bool hasTotals() const { return total_demand != SIZE_MAX; }
@@ -37,8 +37,8 @@ ChannelLayout channelLayout(const Machine& machine);
 
 class Profile {
 public:
-    double dt = 0.01;        //!< grid spacing [s]
-    std::size_t size = 0;    //!< samples
+    double dt = 0.01;     //!< grid spacing [s]
+    std::size_t size = 0; //!< samples
     ChannelLayout layout;
     std::vector<Eigen::ArrayXd> columns; //!< SI values, one per layout.specs entry
     ActiveTasks active;

@@ -9,6 +9,7 @@
 #include "plan/plan.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,30 +17,30 @@ namespace lpg {
 
 //! The effective motion of one task (the same for all its copies and cycles).
 struct ScheduledTask {
-    int dof = -1;                //!< DOF it moves, -1 = wait
-    bool relative = false;       //!< starts from the joint's current value (drive without values)
-    MotionResult motion;         //!< effective profile and the adjustments applied
-    double duration_s = 0;       //!< effective duration of one copy [s]
-    double first_start_s = 0;    //!< start of the first copy in cycle 0 [s]
-    double last_end_s = 0;       //!< end of the last copy in cycle 0 [s]
+    int dof = -1;             //!< DOF it moves, -1 = wait
+    bool relative = false;    //!< starts from the joint's current value (drive without values)
+    MotionResult motion;      //!< effective profile and the adjustments applied
+    double duration_s = 0;    //!< effective duration of one copy [s]
+    double first_start_s = 0; //!< start of the first copy in cycle 0 [s]
+    double last_end_s = 0;    //!< end of the last copy in cycle 0 [s]
 };
 
 //! One copy of one task in one cycle.
 struct TaskInstance {
-    int task = 0;         //!< 0-based index into plan.tasks
-    int copy = 0;         //!< 0-based copy (task_repeats)
-    int cycle = 0;        //!< 0-based cycle (cycle_repeats)
-    double start_s = 0;   //!< [s]
-    double end_s = 0;     //!< [s]
+    int task = 0;       //!< 0-based index into plan.tasks
+    int copy = 0;       //!< 0-based copy (task_repeats)
+    int cycle = 0;      //!< 0-based cycle (cycle_repeats)
+    double start_s = 0; //!< [s]
+    double end_s = 0;   //!< [s]
 };
 
 //! A motion segment on one DOF's timeline.
 struct Segment {
-    double start_s = 0;    //!< [s]
-    double end_s = 0;      //!< [s]
-    double value_ini = 0;  //!< value at the start [plan unit]
-    int task = 0;          //!< task index
-    int instance = 0;      //!< index into Schedule::instances
+    double start_s = 0;   //!< [s]
+    double end_s = 0;     //!< [s]
+    double value_ini = 0; //!< value at the start [plan unit]
+    int task = 0;         //!< task index
+    int instance = 0;     //!< index into Schedule::instances
     const MotionProfile* profile = nullptr;
     double valueFin() const { return value_ini + profile->distance; }
 };
@@ -47,16 +48,18 @@ struct Segment {
 //! Piecewise motion of one DOF over the whole plan: follows its segments, holds in between.
 struct DofTimeline {
     int dof = 0;
-    double initial = 0;             //!< value before the first segment [plan unit]
-    double to_si = 1;               //!< plan unit × to_si = SI unit
-    std::vector<Segment> segments;  //!< sorted by start, non-overlapping
+    double initial = 0;            //!< value before the first segment [plan unit]
+    double to_si = 1;              //!< plan unit × to_si = SI unit
+    std::vector<Segment> segments; //!< sorted by start, non-overlapping
 
     //! Value, rate and acceleration at time t [plan units] (slow path, for checks and tests).
     void evaluate(double t, double& q, double& qd, double& qdd) const;
     double valueAt(double t) const;
 
-    //! Fills SI values for grid samples k0 … k0+n−1 (t_k = k·dt).
-    void sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd, double* qdd) const;
+    //! Fills SI values for grid samples k0 … k0+n−1 (t_k = k·dt) and, if `task` is given, the
+    //! index of the task governing each sample (-1 while the joint holds).
+    void sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd, double* qdd,
+                std::int32_t* task = nullptr) const;
 };
 
 //! Payload as a step function of time.
@@ -87,16 +90,16 @@ struct ActiveTasks {
 inline constexpr double kTimeEps = 1e-9;
 
 struct Schedule {
-    std::vector<ScheduledTask> tasks;     //!< per plan task
-    std::vector<TaskInstance> instances;  //!< every copy of every task in every cycle, in plan order
-    std::vector<DofTimeline> timelines;   //!< per machine DOF
+    std::vector<ScheduledTask> tasks;    //!< per plan task
+    std::vector<TaskInstance> instances; //!< every copy of every task in every cycle, in plan order
+    std::vector<DofTimeline> timelines;  //!< per machine DOF
     PayloadTimeline payload;
-    double cycle_time_s = 0;              //!< T_cycle [s]
-    int cycles = 1;                       //!< cycle_repeats used
-    double end_time_s = 0;                //!< cycles × T_cycle [s]
-    double dt = 0.01;                     //!< sample interval [s]
-    std::size_t samples = 0;              //!< ⌈T_end/Δt⌉ + 1
-    Messages messages;                    //!< adjustments, warnings, errors
+    double cycle_time_s = 0; //!< T_cycle [s]
+    int cycles = 1;          //!< cycle_repeats used
+    double end_time_s = 0;   //!< cycles × T_cycle [s]
+    double dt = 0.01;        //!< sample interval [s]
+    std::size_t samples = 0; //!< ⌈T_end/Δt⌉ + 1
+    Messages messages;       //!< adjustments, warnings, errors
 
     bool ok() const { return !messages.hasErrors(); }
     //! Builds the active-task runs for the sampling grid.

@@ -23,8 +23,7 @@ private slots:
 };
 
 // The table of model.md §2, row by row. The expected numbers are the spec's.
-void TestMotionProfile::workedExamples_data()
-{
+void TestMotionProfile::workedExamples_data() {
     QTest::addColumn<double>("D");
     QTest::addColumn<double>("S");
     QTest::addColumn<double>("v");
@@ -34,22 +33,21 @@ void TestMotionProfile::workedExamples_data()
     QTest::addColumn<double>("effV");
     QTest::addColumn<double>("effR");
 
-    QTest::newRow("boom lower 70→45, r derived") << 3.0 << -25.0 << 15.0 << -1.0
-                                                << int(MotionRule::DerivedRamp) << 3.0 << 15.0 << 0.4444;
-    QTest::newRow("arm lift 60→90, triangle by derivation") << 3.0 << 30.0 << 20.0 << -1.0
-                                                           << int(MotionRule::DerivedRamp) << 3.0 << 20.0 << 0.5;
-    QTest::newRow("rotate 0→50, Eq. 2") << 5.0 << 50.0 << 18.0 << 0.45 << int(MotionRule::Extended) << 5.0505
-                                        << 18.0 << 0.45;
-    QTest::newRow("boom lower 70→45 at 8, unreachable") << 3.0 << -25.0 << 8.0 << -1.0
-                                                        << int(MotionRule::Unreachable) << 4.1667 << 8.0 << 0.25;
-    QTest::newRow("rotate 0→50 at 6, Eq. 2") << 5.0 << 50.0 << 6.0 << 0.45 << int(MotionRule::Extended) << 15.1515
-                                             << 6.0 << 0.45;
-    QTest::newRow("arm lift 90→120 (Table 2), triangle") << 8.0 << 30.0 << 16.0 << -1.0
-                                                         << int(MotionRule::Triangle) << 8.0 << 7.5 << 0.5;
+    QTest::newRow("boom lower 70→45, r derived")
+        << 3.0 << -25.0 << 15.0 << -1.0 << int(MotionRule::DerivedRamp) << 3.0 << 15.0 << 0.4444;
+    QTest::newRow("arm lift 60→90, triangle by derivation")
+        << 3.0 << 30.0 << 20.0 << -1.0 << int(MotionRule::DerivedRamp) << 3.0 << 20.0 << 0.5;
+    QTest::newRow("rotate 0→50, Eq. 2")
+        << 5.0 << 50.0 << 18.0 << 0.45 << int(MotionRule::Extended) << 5.0505 << 18.0 << 0.45;
+    QTest::newRow("boom lower 70→45 at 8, unreachable")
+        << 3.0 << -25.0 << 8.0 << -1.0 << int(MotionRule::Unreachable) << 4.1667 << 8.0 << 0.25;
+    QTest::newRow("rotate 0→50 at 6, Eq. 2")
+        << 5.0 << 50.0 << 6.0 << 0.45 << int(MotionRule::Extended) << 15.1515 << 6.0 << 0.45;
+    QTest::newRow("arm lift 90→120 (Table 2), triangle")
+        << 8.0 << 30.0 << 16.0 << -1.0 << int(MotionRule::Triangle) << 8.0 << 7.5 << 0.5;
 }
 
-void TestMotionProfile::workedExamples()
-{
+void TestMotionProfile::workedExamples() {
     QFETCH(double, D);
     QFETCH(double, S);
     QFETCH(double, v);
@@ -68,9 +66,12 @@ void TestMotionProfile::workedExamples()
     const MotionResult r = planMotion(req);
     QCOMPARE(int(r.rule), rule);
     // The spec prints 4 decimals.
-    QVERIFY2(std::fabs(r.profile.duration_s - effD) < 5e-5, qPrintable(QString::number(r.profile.duration_s, 'g', 10)));
-    QVERIFY2(std::fabs(r.profile.velocity - effV) < 1e-9, qPrintable(QString::number(r.profile.velocity, 'g', 10)));
-    QVERIFY2(std::fabs(r.profile.rampFraction() - effR) < 5e-5, qPrintable(QString::number(r.profile.rampFraction(), 'g', 10)));
+    QVERIFY2(std::fabs(r.profile.duration_s - effD) < 5e-5,
+             qPrintable(QString::number(r.profile.duration_s, 'g', 10)));
+    QVERIFY2(std::fabs(r.profile.velocity - effV) < 1e-9,
+             qPrintable(QString::number(r.profile.velocity, 'g', 10)));
+    QVERIFY2(std::fabs(r.profile.rampFraction() - effR) < 5e-5,
+             qPrintable(QString::number(r.profile.rampFraction(), 'g', 10)));
     // The end value is reached exactly, at rest.
     double p = 0, vel = 0, acc = 0;
     r.profile.evaluate(r.profile.duration_s, p, vel, acc);
@@ -78,8 +79,7 @@ void TestMotionProfile::workedExamples()
     QCOMPARE(vel, 0.0);
 }
 
-void TestMotionProfile::derivedRampCases()
-{
+void TestMotionProfile::derivedRampCases() {
     // Eq. 3: r given, set speed too high → v' = |S| / (D (1 − r)).
     MotionRequest req{4.0, 20.0, 20.0, 0.25, 0.25, 0.0};
     MotionResult r = planMotion(req);
@@ -101,8 +101,7 @@ void TestMotionProfile::derivedRampCases()
     QVERIFY(std::fabs(r.profile.duration_s - 30.0 / (10.0 * 0.6)) < 1e-12);
 }
 
-void TestMotionProfile::holdAndDistanceFromSpeed()
-{
+void TestMotionProfile::holdAndDistanceFromSpeed() {
     MotionRequest req{3.0, 0.0, 5.0, std::nullopt, 0.25, 0.0};
     MotionResult r = planMotion(req);
     QCOMPARE(int(r.rule), int(MotionRule::Hold));
@@ -115,8 +114,7 @@ void TestMotionProfile::holdAndDistanceFromSpeed()
     QCOMPARE(r.profile.velocity, 2.0);
 }
 
-void TestMotionProfile::accelLimit()
-{
+void TestMotionProfile::accelLimit() {
     // r derived 0.0625 → a = 8 / (0.0625·2) = 64 > 25: Ta = v/a_max, D' = |S|/v + v/a_max.
     MotionRequest req{2.0, 15.0, 8.0, std::nullopt, 0.25, 25.0};
     const MotionResult r = planMotion(req);
@@ -131,8 +129,7 @@ void TestMotionProfile::accelLimit()
     QVERIFY(reported);
 }
 
-void TestMotionProfile::accelLimitTriangle()
-{
+void TestMotionProfile::accelLimitTriangle() {
     // |S| < v²/a_max: v' = √(|S|·a_max), D' = 2·√(|S|/a_max).
     MotionRequest req{0.5, 1.0, 10.0, 0.5, 0.25, 4.0};
     const MotionResult r = planMotion(req);
@@ -143,8 +140,7 @@ void TestMotionProfile::accelLimitTriangle()
 }
 
 // ≥ 10 000 random tasks: end value reached exactly, |v| ≤ v', |a| ≤ a_max, continuity.
-void TestMotionProfile::randomSweep()
-{
+void TestMotionProfile::randomSweep() {
     std::mt19937_64 rng(20261213);
     std::uniform_real_distribution<double> dur(0.05, 60.0), dist(-180.0, 180.0), vel(0.1, 60.0),
         ramp(0.01, 0.5), amax(0.5, 100.0), coin(0.0, 1.0);
@@ -181,14 +177,16 @@ void TestMotionProfile::randomSweep()
             double q1 = 0, v1 = 0, a1 = 0, q2 = 0, v2 = 0, a2 = 0;
             p.evaluate(b - h, q1, v1, a1);
             p.evaluate(b + h, q2, v2, a2);
-            QVERIFY2(std::fabs(q1 - q2) <= tol + 2 * h * p.velocity, qPrintable(ctx + QStringLiteral(" pos at %1").arg(b)));
+            QVERIFY2(std::fabs(q1 - q2) <= tol + 2 * h * p.velocity,
+                     qPrintable(ctx + QStringLiteral(" pos at %1").arg(b)));
             QVERIFY2(std::fabs(v1 - v2) <= 1e-9 * std::max(1.0, p.velocity) + 2 * h * p.accel,
                      qPrintable(ctx + QStringLiteral(" vel at %1").arg(b)));
         }
         for (int k = 0; k <= 50; ++k) {
             p.evaluate(p.duration_s * k / 50.0, q, v, a);
             QVERIFY2(std::fabs(v) <= p.velocity * (1 + 1e-12) + 1e-15, qPrintable(ctx));
-            QVERIFY2(std::fabs(q) <= std::fabs(req.distance) * (1 + 1e-12) + 1e-12, qPrintable(ctx));
+            QVERIFY2(std::fabs(q) <= std::fabs(req.distance) * (1 + 1e-12) + 1e-12,
+                     qPrintable(ctx));
             if (req.a_max > 0) {
                 QVERIFY2(std::fabs(a) <= req.a_max * (1 + 1e-9), qPrintable(ctx));
                 ++accelChecks;
@@ -203,7 +201,9 @@ void TestMotionProfile::randomSweep()
                 p.evaluate((k + 0.5) * h, q, v, a);
                 integral += v * h;
             }
-            QVERIFY2(std::fabs(integral - req.distance) < 1e-4 * std::max(1.0, std::fabs(req.distance)), qPrintable(ctx));
+            QVERIFY2(std::fabs(integral - req.distance) <
+                         1e-4 * std::max(1.0, std::fabs(req.distance)),
+                     qPrintable(ctx));
         }
     }
     QVERIFY(accelChecks > 100000);

@@ -1,0 +1,496 @@
+#include "summary.h"
+
+#include "core/numberformat.h"
+#include "core/text.h"
+#include "machines/machine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace lpg {
+
+const ActuatorSummary* Summary::findActuator(std::string_view id) const {
+    for (const ActuatorSummary& a : actuators)
+        if (a.id == id)
+            return &a;
+    return nullptr;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+//! What is reduced for one channel.
+struct Tracked {
+    std::size_t channel = 0;
+    bool sum = false;    //!< trapezoid integral
+    bool max = false;    //!< largest value
+    bool maxAbs = false; //!< largest |value|
+    bool range = false;  //!< min and max per cycle
+    double limit = kInf; //!< upper limit to check
+};
+
+} // namespace
+
+struct SummaryAccumulator::Impl {
+    const Plan& plan;
+    const Schedule& schedule;
+    const ChannelLayout& layout;
+    std::vector<Tracked> tracked;
+    std::vector<std::string> actuators; // ids in channel order
+    std::vector<std::string> actuatorLabels;
+    std::vector<std::size_t> demandTracked; // per actuator: index into tracked, or SIZE_MAX
+    std::size_t totalTracked = SIZE_MAX;
+    std::size_t totalRecTracked = SIZE_MAX;
+    struct LedgerInstance {
+        std::size_t ka, kb; // sample range [ka, kb] whose intervals have midpoints in the window
+        int task;
+    };
+    std::vector<LedgerInstance> ledgerInstances; // sorted by ka
+    std::size_t maxSpan = 0;
+
+    // Merged state.
+    bool started = false;
+    double firstSample = 0;
+    std::vector<double> first, last, sum;
+    std::vector<Peak> max, maxAbs;
+    std::vector<Exceedance> exceed;
+    std::vector<double> ledger; // task·A + actuator
+    std::map<std::pair<std::size_t, int>, std::pair<double, double>> ranges;
+
+    Impl(const Plan& p, const Schedule& s, const ChannelLayout& l)
+        : plan(p)
+        , schedule(s)
+        , layout(l) {}
+
+    std::size_t actuatorIndex(const std::string& id) {
+        for (std::size_t i = 0; i < actuators.size(); ++i)
+            if (actuators[i] == id)
+                return i;
+        actuators.push_back(id);
+        actuatorLabels.push_back(id);
+        demandTracked.push_back(SIZE_MAX);
+        return actuators.size() - 1;
+    }
+};
+
+SummaryAccumulator::SummaryAccumulator(const Plan& plan, const Schedule& schedule,
+                                       const ChannelLayout& layout)
+    : d(std::make_unique<Impl>(plan, schedule, layout)) {
+    for (std::size_t c = 0; c < layout.specs.size(); ++c) {
+        const ChannelSpec& s = layout.specs[c];
+        Tracked t;
+        t.channel = c;
+        t.limit = s.upper_limit;
+        switch (s.role) {
+        case ChannelRole::Demand:
+        case ChannelRole::TotalDemand:
+            t.sum = true;
+            t.max = true;
+            break;
+        case ChannelRole::Recoverable:
+        case ChannelRole::TotalRecoverable:
+        case ChannelRole::Power:
+            t.sum = true;
+            break;
+        case ChannelRole::Force:
+        case ChannelRole::RodSpeed:
+        case ChannelRole::Torque:
+            t.maxAbs = true;
+            break;
+        case ChannelRole::Pressure:
+            t.max = true;
+            break;
+        case ChannelRole::Length:
+            t.range = true;
+            break;
+        default:
+            if (!std::isfinite(t.limit))
+                continue;
+        }
+        if (!s.actuator.empty()) {
+            const std::size_t a = d->actuatorIndex(s.actuator);
+            if (s.role == ChannelRole::Demand)
+                d->demandTracked[a] = d->tracked.size();
+            if (d->actuatorLabels[a] == s.actuator && !s.label.empty()) {
+                // "Boom demand" → "Boom"
+                const auto space = s.label.find(' ');
+                d->actuatorLabels[a] =
+                    space == std::string::npos ? s.label : s.label.substr(0, space);
+            }
+        }
+        if (s.role == ChannelRole::TotalDemand)
+            d->totalTracked = d->tracked.size();
+        if (s.role == ChannelRole::TotalRecoverable)
+            d->totalRecTracked = d->tracked.size();
+        d->tracked.push_back(t);
+    }
+    // Ledger windows: interval [t_k, t_{k+1}] belongs to a task copy when its midpoint lies in
+    // [start, end). Samples ka … kb carry those intervals.
+    const double dt = schedule.dt;
+    for (const TaskInstance& in : schedule.instances) {
+        const double a = std::ceil(in.start_s / dt - 0.5 - 1e-9);
+        const double b = std::ceil(in.end_s / dt - 0.5 - 1e-9);
+        if (b <= a || a < 0)
+            continue;
+        Impl::LedgerInstance li{static_cast<std::size_t>(a),
+                                std::min(static_cast<std::size_t>(b), schedule.samples - 1),
+                                in.task};
+        if (li.kb <= li.ka)
+            continue;
+        d->maxSpan = std::max(d->maxSpan, li.kb - li.ka);
+        d->ledgerInstances.push_back(li);
+    }
+    std::sort(d->ledgerInstances.begin(), d->ledgerInstances.end(),
+              [](const auto& x, const auto& y) { return x.ka < y.ka; });
+    const std::size_t T = d->tracked.size();
+    d->first.assign(T, 0);
+    d->last.assign(T, 0);
+    d->sum.assign(T, 0);
+    d->max.assign(T, Peak{-kInf, 0});
+    d->maxAbs.assign(T, Peak{-kInf, 0});
+    d->exceed.assign(T, Exceedance{});
+    d->ledger.assign(plan.tasks.size() * d->actuators.size(), 0.0);
+}
+
+SummaryAccumulator::~SummaryAccumulator() = default;
+
+std::unique_ptr<BlockStats>
+SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
+                           const std::vector<const double*>& cols) const {
+    auto st = std::make_unique<BlockStats>();
+    st->k0 = k0;
+    st->n = n;
+    const std::size_t T = d->tracked.size();
+    st->first.resize(T);
+    st->last.resize(T);
+    st->sum.assign(T, 0);
+    st->max.assign(T, Peak{-kInf, 0});
+    st->maxAbs.assign(T, Peak{-kInf, 0});
+    st->exceed.assign(T, Exceedance{});
+    const double* time = cols[d->layout.time];
+    const double Tc = d->schedule.cycle_time_s;
+    for (std::size_t t = 0; t < T; ++t) {
+        const Tracked& tr = d->tracked[t];
+        const double* x = cols[tr.channel];
+        st->first[t] = x[0];
+        st->last[t] = x[n - 1];
+        if (tr.sum) {
+            double s = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                s += x[i];
+            st->sum[t] = s;
+        }
+        if (tr.max) {
+            double m = -kInf;
+            for (std::size_t i = 0; i < n; ++i)
+                m = std::max(m, x[i]);
+            std::size_t at = 0;
+            while (at < n && x[at] != m)
+                ++at;
+            st->max[t] = {m, time[std::min(at, n - 1)]};
+        }
+        if (tr.maxAbs) {
+            double m = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                m = std::max(m, std::fabs(x[i]));
+            std::size_t at = 0;
+            while (at < n && std::fabs(x[at]) != m)
+                ++at;
+            st->maxAbs[t] = {m, time[std::min(at, n - 1)]};
+        }
+        if (std::isfinite(tr.limit)) {
+            Exceedance& e = st->exceed[t];
+            for (std::size_t i = 0; i < n; ++i) {
+                if (x[i] > tr.limit) {
+                    if (!e.any) {
+                        e.any = true;
+                        e.first_time = time[i];
+                    }
+                    ++e.count;
+                    if (x[i] > e.max.value)
+                        e.max = {x[i], time[i]};
+                }
+            }
+        }
+        if (tr.range) {
+            // Split the block at cycle boundaries.
+            std::size_t i = 0;
+            while (i < n) {
+                const int cycle = std::min(d->schedule.cycles - 1,
+                                           static_cast<int>(std::floor(time[i] / Tc + 1e-12)));
+                const double cycleEnd = (cycle + 1) * Tc;
+                double lo = kInf, hi = -kInf;
+                std::size_t j = i;
+                for (; j < n && (time[j] < cycleEnd - 1e-9 || cycle == d->schedule.cycles - 1);
+                     ++j) {
+                    lo = std::min(lo, x[j]);
+                    hi = std::max(hi, x[j]);
+                }
+                if (j == i) { // a sample exactly at a boundary belongs to the next cycle
+                    ++j;
+                    lo = hi = x[i];
+                }
+                st->ranges.push_back({t, cycle, lo, hi});
+                i = j;
+            }
+        }
+    }
+    // Ledger: per task copy overlapping the block, h·(2·Σ x − x_ka − x_kb) over its samples.
+    const std::size_t A = d->actuators.size();
+    if (A > 0 && !d->ledgerInstances.empty()) {
+        const std::size_t kEnd = k0 + n - 1;
+        const std::size_t lowKa = k0 > d->maxSpan ? k0 - d->maxSpan : 0;
+        auto it = std::lower_bound(d->ledgerInstances.begin(), d->ledgerInstances.end(), lowKa,
+                                   [](const auto& li, std::size_t v) { return li.ka < v; });
+        const double h = 0.5 * d->schedule.dt;
+        for (; it != d->ledgerInstances.end() && it->ka <= kEnd; ++it) {
+            if (it->kb < k0)
+                continue;
+            const std::size_t a = std::max(it->ka, k0);
+            const std::size_t b = std::min(it->kb, kEnd);
+            for (std::size_t act = 0; act < A; ++act) {
+                const std::size_t tr = d->demandTracked[act];
+                if (tr == SIZE_MAX)
+                    continue;
+                const double* x = cols[d->tracked[tr].channel];
+                double s = 0;
+                for (std::size_t k = a; k <= b; ++k)
+                    s += x[k - k0];
+                s *= 2;
+                if (it->ka >= k0)
+                    s -= x[it->ka - k0];
+                if (it->kb <= kEnd)
+                    s -= x[it->kb - k0];
+                st->ledger.emplace_back(static_cast<std::size_t>(it->task) * A + act, h * s);
+            }
+        }
+    }
+    return st;
+}
+
+void SummaryAccumulator::merge(const BlockStats& st) {
+    const std::size_t T = d->tracked.size();
+    if (!d->started) {
+        d->first = st.first;
+        d->started = true;
+    }
+    for (std::size_t t = 0; t < T; ++t) {
+        d->last[t] = st.last[t];
+        d->sum[t] += st.sum[t];
+        if (st.max[t].value > d->max[t].value)
+            d->max[t] = st.max[t];
+        if (st.maxAbs[t].value > d->maxAbs[t].value)
+            d->maxAbs[t] = st.maxAbs[t];
+        const Exceedance& e = st.exceed[t];
+        if (e.any) {
+            Exceedance& g = d->exceed[t];
+            if (!g.any) {
+                g.any = true;
+                g.first_time = e.first_time;
+            }
+            g.count += e.count;
+            if (e.max.value > g.max.value)
+                g.max = e.max;
+        }
+    }
+    for (const auto& [slot, J] : st.ledger)
+        d->ledger[slot] += J;
+    for (const BlockStats::Range& r : st.ranges) {
+        auto [it, inserted] =
+            d->ranges.emplace(std::make_pair(r.tracked, r.cycle), std::make_pair(r.min, r.max));
+        if (!inserted) {
+            it->second.first = std::min(it->second.first, r.min);
+            it->second.second = std::max(it->second.second, r.max);
+        }
+    }
+}
+
+Summary SummaryAccumulator::finish(Messages& messages) const {
+    Summary s;
+    const Schedule& sch = d->schedule;
+    const Machine& machine = *d->plan.machine.machine;
+    s.cycle_time_s = sch.cycle_time_s;
+    s.cycles = sch.cycles;
+    s.duration_s = sch.end_time_s;
+    const double h = 0.5 * sch.dt;
+    auto integral = [&](std::size_t t) { return h * (2 * d->sum[t] - d->first[t] - d->last[t]); };
+
+    std::vector<ActuatorSummary> acts(d->actuators.size());
+    for (std::size_t a = 0; a < acts.size(); ++a) {
+        acts[a].id = d->actuators[a];
+        acts[a].label = d->actuatorLabels[a];
+    }
+    for (std::size_t t = 0; t < d->tracked.size(); ++t) {
+        const ChannelSpec& spec = d->layout.specs[d->tracked[t].channel];
+        if (spec.actuator.empty())
+            continue;
+        ActuatorSummary* a = nullptr;
+        for (ActuatorSummary& x : acts)
+            if (x.id == spec.actuator)
+                a = &x;
+        switch (spec.role) {
+        case ChannelRole::Demand:
+            a->energy_demand_J = integral(t);
+            a->peak_demand = d->max[t];
+            break;
+        case ChannelRole::Recoverable:
+            a->energy_recoverable_J = integral(t);
+            break;
+        case ChannelRole::Power:
+            a->energy_power_J = integral(t);
+            break;
+        case ChannelRole::Force:
+            a->peak_force = d->maxAbs[t];
+            break;
+        case ChannelRole::RodSpeed:
+            a->peak_rod_speed = d->maxAbs[t];
+            break;
+        case ChannelRole::Torque:
+            a->peak_torque = d->maxAbs[t];
+            break;
+        case ChannelRole::Pressure:
+            a->peak_pressure = d->max[t];
+            break;
+        case ChannelRole::Length: {
+            std::vector<CycleRange> ranges;
+            double lo = kInf, hi = -kInf;
+            for (const auto& [key, mm] : d->ranges) {
+                if (key.first != t)
+                    continue;
+                ranges.push_back({key.second, mm.first, mm.second});
+                lo = std::min(lo, mm.first);
+                hi = std::max(hi, mm.second);
+            }
+            if (!ranges.empty()) {
+                a->min_length_m = lo;
+                a->max_length_m = hi;
+                s.cylinder_ranges.emplace_back(spec.actuator, std::move(ranges));
+            }
+            break;
+        }
+        default:
+            break;
+        }
+        if (d->exceed[t].any) {
+            const Exceedance& e = d->exceed[t];
+            const double sc = spec.scale;
+            // Task active when the limit is first exceeded, for the GUI to select.
+            int task = -1;
+            for (const TaskInstance& in : sch.instances)
+                if (in.start_s <= e.first_time + kTimeEps && e.first_time <= in.end_s + kTimeEps) {
+                    task = in.task;
+                    break;
+                }
+            messages.add(
+                {Severity::Warning,
+                 substitute(translate("Check", "%1 reaches %2 %3 at t = %4 s, above %5 = %6 %3 "
+                                               "(first above at t = %7 s, %8 samples)"),
+                            {spec.label, formatRounded(e.max.value * sc, 4), spec.unit,
+                             formatRounded(e.max.time_s), spec.limit_name,
+                             formatRounded(spec.upper_limit * sc, 4), formatRounded(e.first_time),
+                             std::to_string(e.count)}),
+                 task, "machine." + spec.limit_param, e.first_time, "check.limit"});
+        }
+    }
+    for (ActuatorSummary& a : acts)
+        a.mean_demand_W = s.duration_s > 0 ? a.energy_demand_J / s.duration_s : 0;
+    if (d->totalTracked != SIZE_MAX) {
+        s.energy_demand_J = integral(d->totalTracked);
+        s.peak_total_demand = d->max[d->totalTracked];
+    }
+    if (d->totalRecTracked != SIZE_MAX)
+        s.energy_recoverable_J = integral(d->totalRecTracked);
+    s.mean_power_W = s.duration_s > 0 ? s.energy_demand_J / s.duration_s : 0;
+    s.energy_per_hour_J = s.mean_power_W * 3600;
+
+    // Cylinder length range per cycle (plan check).
+    for (const auto& [id, ranges] : s.cylinder_ranges) {
+        bool same = true;
+        for (const CycleRange& r : ranges)
+            same = same && std::fabs(r.min - ranges.front().min) < 1e-9 &&
+                   std::fabs(r.max - ranges.front().max) < 1e-9;
+        auto text = [&](const CycleRange& r) {
+            return substitute(translate("Check", "%1 cylinder length %2 … %3 m (stroke used %4 m)"),
+                              {id, formatRounded(r.min, 4), formatRounded(r.max, 4),
+                               formatRounded(r.max - r.min, 4)});
+        };
+        if (same || ranges.size() == 1) {
+            messages.add({Severity::Info,
+                          text(ranges.front()) +
+                              (ranges.size() > 1
+                                   ? substitute(translate("Check", " in each of the %1 cycles"),
+                                                {std::to_string(ranges.size())})
+                                   : translate("Check", " in the cycle")),
+                          -1, "", std::nullopt, "check.cylinder_range"});
+        } else {
+            for (std::size_t i = 0; i < ranges.size() && i < 5; ++i)
+                messages.add({Severity::Info,
+                              text(ranges[i]) + substitute(translate("Check", " in cycle %1"),
+                                                           {std::to_string(ranges[i].cycle + 1)}),
+                              -1, "", std::nullopt, "check.cylinder_range"});
+            if (ranges.size() > 5)
+                messages.add(
+                    {Severity::Info,
+                     substitute(translate("Check", "%1 cylinder: %2 more cycles (see the summary)"),
+                                {id, std::to_string(ranges.size() - 5)}),
+                     -1, "", std::nullopt, "check.cylinder_range"});
+        }
+    }
+
+    // Per task.
+    const auto dofs = machine.dofs();
+    s.tasks.reserve(d->plan.tasks.size());
+    for (std::size_t i = 0; i < d->plan.tasks.size(); ++i) {
+        const Task& t = d->plan.tasks[i];
+        const ScheduledTask& st = sch.tasks[i];
+        TaskSummary ts;
+        ts.task = static_cast<int>(i);
+        ts.name = t.name;
+        ts.start_s = st.first_start_s;
+        ts.end_s = st.last_end_s;
+        ts.set_duration_s = t.duration_s.value_or(0);
+        ts.duration_s = st.duration_s;
+        if (st.dof >= 0) {
+            ts.velocity_unit = std::string(dofUnit(dofs[static_cast<std::size_t>(st.dof)].kind, 1));
+            ts.set_velocity = t.velocity_max;
+            ts.velocity = st.motion.profile.velocity;
+            ts.set_ramp = t.ramp;
+            ts.ramp = st.motion.profile.rampFraction();
+            switch (st.motion.rule) {
+            case MotionRule::Extended:
+                ts.adjustment = translate("Summary", "duration extended (Eq. 2)");
+                break;
+            case MotionRule::SlowedDown:
+                ts.adjustment = translate("Summary", "velocity reduced (Eq. 3)");
+                break;
+            case MotionRule::Triangle:
+                ts.adjustment = translate("Summary", "triangle, velocity reduced");
+                break;
+            case MotionRule::Unreachable:
+                ts.adjustment =
+                    translate("Summary", "unreachable: default ramp, duration extended");
+                break;
+            case MotionRule::DerivedRamp:
+                ts.adjustment = translate("Summary", "ramp derived");
+                break;
+            default:
+                break;
+            }
+            if (st.motion.accel_limited)
+                ts.adjustment += (ts.adjustment.empty() ? "" : "; ") +
+                                 translate("Summary", "a_max: ramps lengthened");
+        }
+        const std::size_t A = d->actuators.size();
+        ts.energy_J.assign(A, 0.0);
+        for (std::size_t a = 0; a < A; ++a)
+            ts.energy_J[a] = d->ledger[i * A + a];
+        s.tasks.push_back(std::move(ts));
+    }
+    s.actuators = std::move(acts);
+    return s;
+}
+
+} // namespace lpg
