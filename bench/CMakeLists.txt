@@ -1,1 +1,10 @@
+# Google Benchmark programs (built by default, not part of ctest).
+find_package(benchmark REQUIRED)
 
+add_executable(bench_schedule bench_schedule.cpp)
+target_link_libraries(bench_schedule PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_schedule)
+
+add_executable(bench_mechanics bench_mechanics.cpp)
+target_link_libraries(bench_mechanics PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_mechanics)

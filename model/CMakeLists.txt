@@ -1,8 +1,10 @@
 # lpg::model — the computation core: plain C++20 + Eigen, no Qt.
 add_library(lpg_model STATIC
+    core/fastmath.cpp core/fastmath.h
     core/messages.cpp core/messages.h
     core/numberformat.cpp core/numberformat.h
     core/parallel.h
+    core/simd.cpp core/simd.h
     core/suggest.cpp core/suggest.h
     core/text.cpp core/text.h
     json/jsonparser.cpp json/jsonparser.h
@@ -34,6 +36,10 @@ target_compile_features(lpg_model PUBLIC cxx_std_20)
 target_link_libraries(lpg_model PUBLIC Eigen3::Eigen Threads::Threads)
 set_target_properties(lpg_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lpg_set_warnings(lpg_model)
+# The per-sample loops are written to vectorize: -O3, and no FP traps or errno (so compares
+# become selects and sqrt stays inline). Neither flag reorders arithmetic or changes results.
+target_compile_options(lpg_model PRIVATE
+    $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-trapping-math -fno-math-errno)
 
 # lpg::io — files, data directory, CSV/JSON on disk. The only part of model/ that uses QtCore.
 add_library(lpg_io STATIC

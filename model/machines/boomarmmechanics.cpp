@@ -4,10 +4,13 @@
 
 #include "machines/boomarmcrane.h"
 
+#include "core/fastmath.h"
 #include "core/numberformat.h"
+#include "core/simd.h"
 #include "core/text.h"
 #include "plan/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -87,6 +90,151 @@ struct DriveTask {
     double cos_g = 1; //!< cos γ
 };
 
+//! Inputs of the per-sample kernel: trigonometry of pass 1, kinematics, outputs, constants.
+struct KernelIn {
+    std::size_t n;
+    const double *c1, *s1, *c2, *s2;             // cos/sin θ1, cos/sin θ2
+    const double *w1, *w2, *al1, *al2, *wS, *aS; // rates and accelerations [rad/s, rad/s²]
+    const double* payload;                       // [kg]
+    double* const* out;                          // channels
+    double *rBoom, *rArm;                        // moment arms [m]
+    double Lb, La, rA, mb, ma, mg, lAB, xc, yc, lBD, lDC, mu, DL, boxI, boxM, boxMass, pb;
+    double bAp, bAa, aAp, aAa; // cylinder areas [m²]
+};
+
+template <bool rigid>
+[[gnu::always_inline]] inline void kernelBody(const KernelIn& k) {
+    const std::size_t n = k.n;
+    const double *c1 = k.c1, *s1 = k.s1, *c2 = k.c2, *s2 = k.s2;
+    const double *w1 = k.w1, *w2 = k.w2, *al1 = k.al1, *al2 = k.al2, *wS = k.wS, *aS = k.aS;
+    const double* payload = k.payload;
+    double* const* out = k.out;
+    double* rBoom = k.rBoom;
+    double* rArm = k.rArm;
+    const double Lb = k.Lb, La = k.La, rA = k.rA, mb = k.mb, ma = k.ma, mg = k.mg;
+    const double lAB = k.lAB, xc = k.xc, yc = k.yc, lBD = k.lBD, lDC = k.lDC, mu = k.mu, DL = k.DL;
+    const double boxI = k.boxI, boxM = k.boxM, boxMass = k.boxMass, pb = k.pb;
+    const double bAp = k.bAp, bAa = k.bAa, aAp = k.aAp, aAa = k.aAa;
+    // Branch-free per-sample mechanics (vectorizes; selects instead of branches). The channels
+    // are distinct arrays, so iterations are independent (ivdep).
+#pragma GCC ivdep
+    for (std::size_t i = 0; i < n; ++i) {
+        const double mtip = mg + payload[i];
+        const double cb = c1[i];
+        const double sb = s1[i];
+        // φ = θ1 + θ2 − π: cos φ = −cos(θ1 + θ2), sin φ = −sin(θ1 + θ2).
+        const double cp = -(cb * c2[i] - sb * s2[i]);
+        const double sp = -(sb * c2[i] + cb * s2[i]);
+
+        // Joint torques (§4.2).
+        const double k2 = ma * La / 2 + mtip * La; // first moment of arm + tip about D [kg m]
+        double tauA = kG * ((mb * Lb / 2 + (ma + mtip) * Lb) * cb + k2 * cp);
+        double tauD = kG * k2 * cp;
+        if constexpr (rigid) {
+            // Planar two-link equations, q = (θ1, θ2 − π); link 2 = arm + tip lumped.
+            const double m2 = ma + mtip;
+            const double lc2 = m2 > 0 ? k2 / m2 : 0.0;
+            const double I1 = mb * Lb * Lb / 12;
+            const double I2 = ma * La * La / 12 + ma * (La / 2 - lc2) * (La / 2 - lc2) +
+                              mtip * (La - lc2) * (La - lc2);
+            const double lc1 = Lb / 2;
+            const double cq2 = -c2[i]; // cos(θ2 − π)
+            const double sq2 = -s2[i];
+            const double M11 =
+                mb * lc1 * lc1 + I1 + m2 * (Lb * Lb + lc2 * lc2 + 2 * Lb * lc2 * cq2) + I2;
+            const double M12 = m2 * (lc2 * lc2 + Lb * lc2 * cq2) + I2;
+            const double M22 = m2 * lc2 * lc2 + I2;
+            const double h = m2 * Lb * lc2 * sq2;
+            tauA += M11 * al1[i] + M12 * al2[i] - h * (2 * w1[i] * w2[i] + w2[i] * w2[i]);
+            tauD += M12 * al1[i] + M22 * al2[i] + h * w1[i] * w1[i];
+        }
+
+        // Boom cylinder (§4.3): C = (x_c, y_c), B = l_AB·u(θ1).
+        {
+            const double Bx = lAB * cb;
+            const double By = lAB * sb;
+            const double dx = Bx - xc;
+            const double dy = By - yc;
+            const double l = std::sqrt(dx * dx + dy * dy);
+            const double r = (Bx * dy - By * dx) / l;
+            const bool ok = std::fabs(r) >= kMinArm;
+            const double F = ok ? tauA / r : 0.0;
+            const double v = r * w1[i];
+            const double P = tauA * w1[i];
+            rBoom[i] = r;
+            out[BoomTorque][i] = tauA;
+            out[BoomLength][i] = l;
+            out[BoomSpeed][i] = v;
+            out[BoomForce][i] = F;
+            out[BoomPressure][i] = F >= 0 ? F / bAp : -F / bAa;
+            out[BoomPower][i] = P;
+            out[BoomDemand][i] = P >= 0 ? P : pb * (v > 0 ? bAp : bAa) * std::fabs(v);
+            out[BoomRecoverable][i] = P < 0 ? -P : 0.0;
+        }
+
+        // Arm cylinder: B' = −l_BD·u(θ1), C' = s·l_DC·u(φ), relative to D.
+        {
+            const double Bx = -lBD * cb;
+            const double By = -lBD * sb;
+            const double Cx = lDC * cp;
+            const double Cy = lDC * sp;
+            const double ex = Cx - Bx;
+            const double ey = Cy - By;
+            const double l = std::sqrt(ex * ex + ey * ey);
+            const double r = (Cx * ey - Cy * ex) / l;
+            const bool ok = std::fabs(r) >= kMinArm;
+            const double F = ok ? tauD / r : 0.0;
+            const double v = r * w2[i];
+            const double P = tauD * w2[i];
+            rArm[i] = r;
+            out[ArmTorque][i] = tauD;
+            out[ArmLength][i] = l;
+            out[ArmSpeed][i] = v;
+            out[ArmForce][i] = F;
+            out[ArmPressure][i] = F >= 0 ? F / aAp : -F / aAa;
+            out[ArmPower][i] = P;
+            out[ArmDemand][i] = P >= 0 ? P : pb * (v > 0 ? aAp : aAa) * std::fabs(v);
+            out[ArmRecoverable][i] = P < 0 ? -P : 0.0;
+        }
+
+        // Swing (§4.4).
+        {
+            const double xb = rA + Lb * cb / 2;           // boom centre of mass
+            const double xa = rA + Lb * cb + La / 2 * cp; // arm centre of mass
+            const double xE = rA + Lb * cb + La * cp;     // grapple + payload
+            const double I = boxI + mb * (rA * rA + rA * Lb * cb + Lb * Lb * cb * cb / 3) +
+                             ma * (La * La * cp * cp / 12 + xa * xa) + mtip * xE * xE;
+            const double phid = w1[i] + w2[i];
+            const double xad = -Lb * sb * w1[i] - La / 2 * sp * phid;
+            const double xEd = -Lb * sb * w1[i] - La * sp * phid;
+            const double Id = mb * (-rA * Lb * sb - 2.0 / 3.0 * Lb * Lb * cb * sb) * w1[i] +
+                              ma * (-La * La / 6 * cp * sp * phid + 2 * xa * xad) +
+                              mtip * 2 * xE * xEd;
+            const double Mk = kG * std::fabs(boxM + mb * xb + ma * xa + mtip * xE);
+            const double Fa = kG * (boxMass + mb + ma + mtip);
+            const double Mf = mu / 2 * (4.4 * Mk + Fa * DL);
+            const double w = wS[i];
+            const double friction = w > 0 ? Mf : (w < 0 ? -Mf : 0.0);
+            const double M = I * aS[i] + Id * w + friction;
+            const double P = M * w;
+            out[SwingInertia][i] = I;
+            out[SwingTorque][i] = M;
+            out[SwingFriction][i] = friction;
+            out[SwingPower][i] = P;
+            out[SwingDemand][i] = P > 0 ? P : 0.0;
+            out[SwingRecoverable][i] = P < 0 ? -P : 0.0;
+        }
+    }
+}
+
+LPG_HOT_CLONES void kernelQuasiStatic(const KernelIn& k) {
+    kernelBody<false>(k);
+}
+
+LPG_HOT_CLONES void kernelRigid(const KernelIn& k) {
+    kernelBody<true>(k);
+}
+
 class BoomArmEvaluator final : public MachineEvaluator {
 public:
     BoomArmEvaluator(const BoomArmParams& p, const Plan& plan)
@@ -127,8 +275,7 @@ public:
     void evaluate(const SampleBlock& b) const override;
 
 private:
-    void vanished(const SampleBlock& b, std::size_t i, const char* actuator, double arm,
-                  bool& reported) const;
+    void vanished(const SampleBlock& b, const double* arm, const char* actuator) const;
 
     BoomArmParams p_;
     Cylinder boom_;
@@ -142,29 +289,56 @@ private:
     std::vector<DriveTask> drive_;
 };
 
-void BoomArmEvaluator::vanished(const SampleBlock& b, std::size_t i, const char* actuator,
-                                double arm, bool& reported) const {
-    if (!reported && b.events) {
-        EvalEvent e;
-        e.code = "mechanics.moment_arm";
-        e.actuator = actuator;
-        e.time_s = b.time[i];
-        e.value = arm;
-        e.text = substitute(
-            translate("Mechanics", "the %1 cylinder's moment arm vanishes (%2 m): the cylinder "
-                                   "line passes through its joint and the force would be infinite"),
-            {actuator, formatRounded(arm, 3)});
-        b.events->push_back(std::move(e));
-        reported = true;
-    } else if (b.events) {
-        for (EvalEvent& e : *b.events)
-            if (e.code == "mechanics.moment_arm" && e.actuator == actuator)
-                ++e.count;
+//! Reports the first sample of a block whose moment arm vanished, with the count.
+void BoomArmEvaluator::vanished(const SampleBlock& b, const double* arm,
+                                const char* actuator) const {
+    if (!b.events)
+        return;
+    const std::size_t count = simd::countBelowAbs(arm, b.size, kMinArm);
+    if (count == 0)
+        return;
+    std::size_t first = 0;
+    while (first + 1 < b.size && std::fabs(arm[first]) >= kMinArm)
+        ++first;
+    EvalEvent e;
+    e.code = "mechanics.moment_arm";
+    e.actuator = actuator;
+    e.time_s = b.time[first];
+    e.value = arm[first];
+    e.count = count;
+    e.text = substitute(translate("Mechanics",
+                                  "the %1 cylinder's moment arm vanishes (%2 m): the cylinder "
+                                  "line passes through its joint and the force would be infinite"),
+                        {actuator, formatRounded(arm[first], 3)});
+    b.events->push_back(std::move(e));
+}
+
+namespace {
+
+//! sin and cos of x[0 … n) with one evaluation per run of equal values (joints often hold).
+void sinCosRuns(const double* x, double* s, double* c, std::size_t n) {
+    std::size_t i = 0;
+    while (i < n) {
+        // A moving stretch: up to the first sample equal to its predecessor.
+        std::size_t j = i + 1;
+        while (j < n && x[j] != x[j - 1])
+            ++j;
+        fastmath::sinCos(x + i, s + i, c + i, j - i);
+        // A holding stretch: copy the last value.
+        std::size_t k = j;
+        while (k < n && x[k] == x[j - 1])
+            ++k;
+        std::fill(s + j, s + k, s[j - 1]);
+        std::fill(c + j, c + k, c[j - 1]);
+        i = k;
     }
 }
 
+} // namespace
+
 void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
     using D = BoomArmCrane::Dof;
+    const std::size_t n = b.size;
     const double* th1 = b.q[D::Boom];
     const double* th2 = b.q[D::Arm];
     const double* w1 = b.qd[D::Boom];
@@ -173,159 +347,99 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
     const double* al2 = b.qdd[D::Arm];
     const double* wS = b.qd[D::Swing];
     const double* aS = b.qdd[D::Swing];
-    const double* xd = b.qd[D::Travel];
-    const double* xdd = b.qdd[D::Travel];
-    const std::int32_t* driveTask = b.dof_task.empty() ? nullptr : b.dof_task[D::Travel];
+    const double* payload = b.payload;
     double* const* out = b.out.data();
 
-    const double Lb = p_.L_boom;
-    const double La = p_.L_arm;
-    const double rA = p_.r_A;
-    const double mb = p_.m_boom;
-    const double ma = p_.m_arm;
-    const double lAB = p_.boom_cylinder.l_AB;
-    const double xc = p_.boom_cylinder.x_c;
-    const double yc = p_.boom_cylinder.y_c;
-    const double lBD = p_.arm_cylinder.l_BD;
-    const double lDC = p_.arm_cylinder.l_DC * s_arm_;
-    const double mu = p_.mu;
-    const double DL = p_.D_L;
-    bool boomReported = false;
-    bool armReported = false;
+    // Pass 1: trigonometry into per-thread scratch (sincos only where a joint moves).
+    thread_local std::vector<double> scratch;
+    scratch.resize(6 * n);
+    double* c1 = scratch.data();
+    double* s1 = c1 + n;
+    double* c2 = s1 + n;
+    double* s2 = c2 + n;
+    double* rBoom = s2 + n;
+    double* rArm = rBoom + n;
+    sinCosRuns(th1, s1, c1, n);
+    sinCosRuns(th2, s2, c2, n);
 
-    for (std::size_t i = 0; i < b.size; ++i) {
-        const double mtip = p_.m_grapple + b.payload[i];
-        const double c1 = std::cos(th1[i]);
-        const double s1 = std::sin(th1[i]);
-        // φ = θ1 + θ2 − 180°: cos φ = −cos(θ1 + θ2), sin φ = −sin(θ1 + θ2).
-        const double phi = th1[i] + th2[i] - std::numbers::pi;
-        const double cp = std::cos(phi);
-        const double sp = std::sin(phi);
+    KernelIn k{n,
+               c1,
+               s1,
+               c2,
+               s2,
+               w1,
+               w2,
+               al1,
+               al2,
+               wS,
+               aS,
+               payload,
+               out,
+               rBoom,
+               rArm,
+               p_.L_boom,
+               p_.L_arm,
+               p_.r_A,
+               p_.m_boom,
+               p_.m_arm,
+               p_.m_grapple,
+               p_.boom_cylinder.l_AB,
+               p_.boom_cylinder.x_c,
+               p_.boom_cylinder.y_c,
+               p_.arm_cylinder.l_BD,
+               p_.arm_cylinder.l_DC * s_arm_,
+               p_.mu,
+               p_.D_L,
+               box_inertia_,
+               box_moment_,
+               box_mass_,
+               p_back_,
+               boom_.A_piston,
+               boom_.A_annulus,
+               arm_.A_piston,
+               arm_.A_annulus};
+    if (rigid_)
+        kernelRigid(k);
+    else
+        kernelQuasiStatic(k);
+    vanished(b, rBoom, "boom");
+    vanished(b, rArm, "arm");
 
-        // --- joint torques (§4.2) ------------------------------------------------------
-        const double k2 = ma * La / 2 + mtip * La; // first moment of arm + tip about D [kg m]
-        double tauA = kG * ((mb * Lb / 2 + (ma + mtip) * Lb) * c1 + k2 * cp);
-        double tauD = kG * k2 * cp;
-        if (rigid_) {
-            // Planar two-link equations, q = (θ1, θ2 − π); link 2 = arm + tip lumped.
-            const double m2 = ma + mtip;
-            const double lc2 = m2 > 0 ? k2 / m2 : 0;
-            const double I1 = mb * Lb * Lb / 12;
-            const double I2 = ma * La * La / 12 + ma * (La / 2 - lc2) * (La / 2 - lc2) +
-                              mtip * (La - lc2) * (La - lc2);
-            const double lc1 = Lb / 2;
-            const double cq2 = -std::cos(th2[i]); // cos(θ2 − π)
-            const double sq2 = -std::sin(th2[i]);
-            const double M11 =
-                mb * lc1 * lc1 + I1 + m2 * (Lb * Lb + lc2 * lc2 + 2 * Lb * lc2 * cq2) + I2;
-            const double M12 = m2 * (lc2 * lc2 + Lb * lc2 * cq2) + I2;
-            const double M22 = m2 * lc2 * lc2 + I2;
-            const double h = m2 * Lb * lc2 * sq2;
-            tauA += M11 * al1[i] + M12 * al2[i] - h * (2 * w1[i] * w2[i] + w2[i] * w2[i]);
-            tauD += M12 * al1[i] + M22 * al2[i] + h * w1[i] * w1[i];
-        }
-
-        // --- boom cylinder (§4.3): C = (x_c, y_c), B = l_AB·u(θ1) ----------------------
-        {
-            const double Bx = lAB * c1;
-            const double By = lAB * s1;
-            const double dx = Bx - xc;
-            const double dy = By - yc;
-            const double l = std::sqrt(dx * dx + dy * dy);
-            const double r = (Bx * dy - By * dx) / l;
-            double F = 0;
-            if (std::fabs(r) < kMinArm || !(l > 0))
-                vanished(b, i, "boom", r, boomReported);
-            else
-                F = tauA / r;
-            const double v = r * w1[i];
-            const double P = tauA * w1[i];
-            out[BoomTorque][i] = tauA;
-            out[BoomLength][i] = l;
-            out[BoomSpeed][i] = v;
-            out[BoomForce][i] = F;
-            out[BoomPressure][i] = boom_.pressure(F);
-            out[BoomPower][i] = P;
-            out[BoomDemand][i] = boom_.demand(P, v, p_back_);
-            out[BoomRecoverable][i] = P < 0 ? -P : 0.0;
-        }
-
-        // --- arm cylinder: B' = −l_BD·u(θ1), C' = s·l_DC·u(φ), relative to D -----------
-        {
-            const double Bx = -lBD * c1;
-            const double By = -lBD * s1;
-            const double Cx = lDC * cp;
-            const double Cy = lDC * sp;
-            const double ex = Cx - Bx;
-            const double ey = Cy - By;
-            const double l = std::sqrt(ex * ex + ey * ey);
-            const double r = (Cx * ey - Cy * ex) / l;
-            double F = 0;
-            if (std::fabs(r) < kMinArm || !(l > 0))
-                vanished(b, i, "arm", r, armReported);
-            else
-                F = tauD / r;
-            const double v = r * w2[i];
-            const double P = tauD * w2[i];
-            out[ArmTorque][i] = tauD;
-            out[ArmLength][i] = l;
-            out[ArmSpeed][i] = v;
-            out[ArmForce][i] = F;
-            out[ArmPressure][i] = arm_.pressure(F);
-            out[ArmPower][i] = P;
-            out[ArmDemand][i] = arm_.demand(P, v, p_back_);
-            out[ArmRecoverable][i] = P < 0 ? -P : 0.0;
-        }
-
-        // --- swing (§4.4) ----------------------------------------------------------------
-        {
-            const double xb = rA + Lb * c1 / 2;           // boom centre of mass
-            const double xa = rA + Lb * c1 + La / 2 * cp; // arm centre of mass
-            const double xE = rA + Lb * c1 + La * cp;     // grapple + payload
-            const double I = box_inertia_ + mb * (rA * rA + rA * Lb * c1 + Lb * Lb * c1 * c1 / 3) +
-                             ma * (La * La * cp * cp / 12 + xa * xa) + mtip * xE * xE;
-            const double phid = w1[i] + w2[i];
-            const double xad = -Lb * s1 * w1[i] - La / 2 * sp * phid;
-            const double xEd = -Lb * s1 * w1[i] - La * sp * phid;
-            const double Id = mb * (-rA * Lb * s1 - 2.0 / 3.0 * Lb * Lb * c1 * s1) * w1[i] +
-                              ma * (-La * La / 6 * cp * sp * phid + 2 * xa * xad) +
-                              mtip * 2 * xE * xEd;
-            double Mf = 0;
-            if (mu > 0) {
-                const double Mk = kG * std::fabs(box_moment_ + mb * xb + ma * xa + mtip * xE);
-                const double Fa = kG * (box_mass_ + mb + ma + mtip);
-                Mf = mu / 2 * (4.4 * Mk + Fa * DL);
-            }
-            const double sgn = wS[i] > 0 ? 1.0 : (wS[i] < 0 ? -1.0 : 0.0);
-            const double friction = Mf * sgn;
-            const double M = I * aS[i] + Id * wS[i] + friction;
-            const double P = M * wS[i];
-            out[SwingInertia][i] = I;
-            out[SwingTorque][i] = M;
-            out[SwingFriction][i] = friction;
-            out[SwingPower][i] = P;
-            out[SwingDemand][i] = P > 0 ? P : 0.0;
-            out[SwingRecoverable][i] = P < 0 ? -P : 0.0;
-        }
-
-        // --- drive (§4.5): F = 0 outside drive tasks ---------------------------------------
-        {
-            double F = 0;
-            const std::int32_t task = driveTask ? driveTask[i] : -1;
-            if (task >= 0) {
-                const DriveTask& d = drive_[static_cast<std::size_t>(task)];
-                const double m = p_.operating_mass + b.payload[i];
-                const double v = xd[i];
+    // Drive (§4.5): F = 0 outside drive tasks; runs of one task share its settings.
+    const double* xd = b.qd[D::Travel];
+    const double* xdd = b.qdd[D::Travel];
+    const std::int32_t* task = b.dof_task.empty() ? nullptr : b.dof_task[D::Travel];
+    std::size_t i = 0;
+    while (i < n) {
+        const std::int32_t t = task ? task[i] : -1;
+        std::size_t j = i + 1;
+        while (j < n && task && task[j] == t)
+            ++j;
+        if (t < 0) {
+            std::fill(out[DriveForce] + i, out[DriveForce] + j, 0.0);
+            std::fill(out[DrivePower] + i, out[DrivePower] + j, 0.0);
+            std::fill(out[DriveDemand] + i, out[DriveDemand] + j, 0.0);
+            std::fill(out[DriveRecoverable] + i, out[DriveRecoverable] + j, 0.0);
+        } else {
+            const DriveTask& d = drive_[static_cast<std::size_t>(t)];
+            const double mOp = p_.operating_mass;
+            const double delta = p_.delta;
+            const double drag = 0.5 * kRhoAir * p_.c_dA;
+            const double eta = p_.eta_drive;
+            for (std::size_t k = i; k < j; ++k) {
+                const double m = mOp + payload[k];
+                const double v = xd[k];
                 const double sgn = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
-                F = p_.delta * m * xdd[i] + m * kG * d.sin_g +
-                    sgn * (m * kG * d.f * d.cos_g + 0.5 * kRhoAir * p_.c_dA * v * v);
+                const double F = delta * m * xdd[k] + m * kG * d.sin_g +
+                                 sgn * (m * kG * d.f * d.cos_g + drag * v * v);
+                const double P = F * v;
+                out[DriveForce][k] = F;
+                out[DrivePower][k] = P;
+                out[DriveDemand][k] = P >= 0 ? P / eta : 0.0;
+                out[DriveRecoverable][k] = P < 0 ? -P * eta : 0.0;
             }
-            const double P = F * xd[i];
-            out[DriveForce][i] = F;
-            out[DrivePower][i] = P;
-            out[DriveDemand][i] = P >= 0 ? P / p_.eta_drive : 0.0;
-            out[DriveRecoverable][i] = P < 0 ? -P * p_.eta_drive : 0.0;
         }
+        i = j;
     }
 }
 

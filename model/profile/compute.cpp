@@ -76,7 +76,7 @@ void checkContextAngles(const Plan& plan, const Schedule& s, Messages& out) {
 
 void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const ChannelLayout& layout,
                    std::size_t k0, std::size_t n, const std::vector<double*>& cols,
-                   std::vector<EvalEvent>* events) {
+                   std::vector<EvalEvent>* events, bool cumulativeEnergy) {
     double* time = cols[layout.time];
     for (std::size_t i = 0; i < n; ++i)
         time[i] = static_cast<double>(k0 + i) * s.dt;
@@ -86,16 +86,24 @@ void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const Cha
     block.dt = s.dt;
     block.time = time;
     block.events = events;
-    std::vector<std::vector<std::int32_t>> tasks(s.timelines.size(), std::vector<std::int32_t>(n));
+    // Per-thread scratch for the governing-task indices (no allocation per block).
+    thread_local std::vector<std::int32_t> taskScratch;
+    taskScratch.resize(s.timelines.size() * n);
+    block.q.reserve(s.timelines.size());
+    block.qd.reserve(s.timelines.size());
+    block.qdd.reserve(s.timelines.size());
+    block.dof_task.reserve(s.timelines.size());
+    block.out.reserve(layout.machine_count);
     for (std::size_t d = 0; d < s.timelines.size(); ++d) {
+        std::int32_t* tasks = taskScratch.data() + d * n;
         double* q = cols[layout.first_dof + 3 * d];
         double* qd = cols[layout.first_dof + 3 * d + 1];
         double* qdd = cols[layout.first_dof + 3 * d + 2];
-        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd, tasks[d].data());
+        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd, tasks);
         block.q.push_back(q);
         block.qd.push_back(qd);
         block.qdd.push_back(qdd);
-        block.dof_task.push_back(tasks[d].data());
+        block.dof_task.push_back(tasks);
     }
     block.payload = cols[layout.payload];
     s.payload.sample(k0, n, s.dt, block.payload);
@@ -118,6 +126,8 @@ void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const Cha
         for (std::size_t i = 0; i < n; ++i)
             rec[i] += p[i];
     }
+    if (!cumulativeEnergy)
+        return;
     double* e = cols[layout.energy];
     e[0] = 0;
     const double h = 0.5 * s.dt;
@@ -270,7 +280,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             for (std::size_t c = 0; c < channels; ++c)
                 ccols[c] = cols[c] = scratch[g * channels + c].data();
             blockEvents[g].clear();
-            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g]);
+            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], sink != nullptr);
             stats[g] = summary.reduce(k0, n, ccols);
         });
         for (std::size_t g = 0; g < group; ++g) {
@@ -281,7 +291,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             std::vector<const double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
                 cols[c] = scratch[g * channels + c].data();
-            if (layout.hasTotals()) {
+            if (layout.hasTotals() && sink) {
                 double* e = scratch[g * channels + layout.energy].data();
                 const double* dem = scratch[g * channels + layout.total_demand].data();
                 const double offset =

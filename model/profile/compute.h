@@ -53,6 +53,7 @@ struct EvalEvent;
 //! cumulative energy starts at 0 in each block; compute() adds the running offset.
 void evaluateBlock(const MachineEvaluator& machine, const Schedule& schedule,
                    const ChannelLayout& layout, std::size_t k0, std::size_t n,
-                   const std::vector<double*>& columns, std::vector<EvalEvent>* events = nullptr);
+                   const std::vector<double*>& columns, std::vector<EvalEvent>* events = nullptr,
+                   bool cumulativeEnergy = true);
 
 } // namespace lpg

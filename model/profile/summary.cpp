@@ -1,6 +1,7 @@
 #include "summary.h"
 
 #include "core/numberformat.h"
+#include "core/simd.h"
 #include "core/text.h"
 #include "machines/machine.h"
 
@@ -177,31 +178,18 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
         const double* x = cols[tr.channel];
         st->first[t] = x[0];
         st->last[t] = x[n - 1];
-        if (tr.sum) {
-            double s = 0;
-            for (std::size_t i = 0; i < n; ++i)
-                s += x[i];
-            st->sum[t] = s;
-        }
-        if (tr.max) {
-            double m = -kInf;
-            for (std::size_t i = 0; i < n; ++i)
-                m = std::max(m, x[i]);
-            std::size_t at = 0;
-            while (at < n && x[at] != m)
-                ++at;
-            st->max[t] = {m, time[std::min(at, n - 1)]};
+        if (tr.sum)
+            st->sum[t] = simd::sum(x, n);
+        std::size_t at = 0;
+        if (tr.max || std::isfinite(tr.limit)) {
+            const double m = simd::maxWithIndex(x, n, at);
+            st->max[t] = {m, time[at]};
         }
         if (tr.maxAbs) {
-            double m = 0;
-            for (std::size_t i = 0; i < n; ++i)
-                m = std::max(m, std::fabs(x[i]));
-            std::size_t at = 0;
-            while (at < n && std::fabs(x[at]) != m)
-                ++at;
-            st->maxAbs[t] = {m, time[std::min(at, n - 1)]};
+            const double m = simd::maxAbsWithIndex(x, n, at);
+            st->maxAbs[t] = {m, time[at]};
         }
-        if (std::isfinite(tr.limit)) {
+        if (std::isfinite(tr.limit) && st->max[t].value > tr.limit) {
             Exceedance& e = st->exceed[t];
             for (std::size_t i = 0; i < n; ++i) {
                 if (x[i] > tr.limit) {
@@ -216,23 +204,20 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
             }
         }
         if (tr.range) {
-            // Split the block at cycle boundaries.
+            // Split the block at cycle boundaries (a sample at a boundary opens the next cycle).
             std::size_t i = 0;
             while (i < n) {
                 const int cycle = std::min(d->schedule.cycles - 1,
                                            static_cast<int>(std::floor(time[i] / Tc + 1e-12)));
-                const double cycleEnd = (cycle + 1) * Tc;
-                double lo = kInf, hi = -kInf;
-                std::size_t j = i;
-                for (; j < n && (time[j] < cycleEnd - 1e-9 || cycle == d->schedule.cycles - 1);
-                     ++j) {
-                    lo = std::min(lo, x[j]);
-                    hi = std::max(hi, x[j]);
+                std::size_t j = n;
+                if (cycle < d->schedule.cycles - 1) {
+                    const double cycleEnd = (cycle + 1) * Tc;
+                    j = i + 1;
+                    while (j < n && time[j] < cycleEnd - 1e-9)
+                        ++j;
                 }
-                if (j == i) { // a sample exactly at a boundary belongs to the next cycle
-                    ++j;
-                    lo = hi = x[i];
-                }
+                double lo = 0, hi = 0;
+                simd::minMax(x + i, j - i, lo, hi);
                 st->ranges.push_back({t, cycle, lo, hi});
                 i = j;
             }
@@ -256,10 +241,7 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
                 if (tr == SIZE_MAX)
                     continue;
                 const double* x = cols[d->tracked[tr].channel];
-                double s = 0;
-                for (std::size_t k = a; k <= b; ++k)
-                    s += x[k - k0];
-                s *= 2;
+                double s = 2 * simd::sum(x + (a - k0), b - a + 1);
                 if (it->ka >= k0)
                     s -= x[it->ka - k0];
                 if (it->kb <= kEnd)

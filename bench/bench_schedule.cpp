@@ -1,0 +1,92 @@
+// Schedule and sample an 8-hour material-handler shift at Δt = 0.01 s (issue: < 50 ms,
+// ≤ 8 bytes per sample per channel). Kinematic channels only: per DOF value, rate and
+// acceleration, plus the payload and the time column, stored column-wise.
+
+#include "benchplans.h"
+
+#include "core/parallel.h"
+#include "schedule/scheduler.h"
+
+#include <Eigen/Core>
+#include <benchmark/benchmark.h>
+
+using namespace lpg;
+
+namespace {
+
+struct KinematicColumns {
+    std::vector<Eigen::ArrayXd> columns;
+    void allocate(std::size_t dofs, std::size_t n) {
+        columns.assign(3 * dofs + 2, Eigen::ArrayXd());
+        for (auto& c : columns)
+            c.resize(static_cast<Eigen::Index>(n));
+    }
+    std::size_t bytes() const {
+        std::size_t b = 0;
+        for (const auto& c : columns)
+            b += static_cast<std::size_t>(c.size()) * sizeof(double);
+        return b;
+    }
+};
+
+void sampleAll(const Schedule& s, KinematicColumns& k, unsigned threads) {
+    const std::size_t B = 65536;
+    const std::size_t blocks = (s.samples + B - 1) / B;
+    parallelFor(blocks, threads, [&](std::size_t b) {
+        const std::size_t k0 = b * B;
+        const std::size_t n = std::min(B, s.samples - k0);
+        double* time = k.columns[0].data() + k0;
+        for (std::size_t i = 0; i < n; ++i)
+            time[i] = static_cast<double>(k0 + i) * s.dt;
+        for (std::size_t d = 0; d < s.timelines.size(); ++d)
+            s.timelines[d].sample(k0, n, s.dt, k.columns[1 + 3 * d].data() + k0,
+                                  k.columns[2 + 3 * d].data() + k0,
+                                  k.columns[3 + 3 * d].data() + k0);
+        s.payload.sample(k0, n, s.dt, k.columns.back().data() + k0);
+    });
+}
+
+void BM_ScheduleAndSample8h(benchmark::State& state) {
+    const Plan plan = bench::shiftPlan(8);
+    const unsigned threads = static_cast<unsigned>(state.range(0));
+    const bool reuse = state.range(1) != 0;
+    KinematicColumns cols;
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        Schedule s = schedulePlan(plan);
+        if (!reuse || cols.columns.empty())
+            cols.allocate(s.timelines.size(), s.samples);
+        sampleAll(s, cols, threads);
+        samples = s.samples;
+        benchmark::DoNotOptimize(cols.columns[1].data());
+        benchmark::ClobberMemory();
+        if (!reuse)
+            cols.columns.clear();
+    }
+    if (cols.columns.empty())
+        cols.allocate(plan.machine.machine->dofs().size(), samples);
+    state.counters["samples"] = static_cast<double>(samples);
+    state.counters["channels"] = static_cast<double>(cols.columns.size());
+    state.counters["bytes_per_sample_per_channel"] = static_cast<double>(cols.bytes()) /
+                                                     static_cast<double>(samples) /
+                                                     static_cast<double>(cols.columns.size());
+}
+// Args: threads, reuse buffers (0 = allocate every iteration, as a fresh computation does).
+BENCHMARK(BM_ScheduleAndSample8h)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_ScheduleOnly8h(benchmark::State& state) {
+    const Plan plan = bench::shiftPlan(8);
+    for (auto _ : state) {
+        Schedule s = schedulePlan(plan);
+        benchmark::DoNotOptimize(s.samples);
+    }
+}
+BENCHMARK(BM_ScheduleOnly8h)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
