@@ -3,25 +3,100 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace lpg::io {
 
-bool appendCsvNumber(std::string& out, double v, char decimal) {
-    if (v == 0.0) {
-        out += '0';
-        return true;
+namespace {
+
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+//! 10^(i − 4) for i = 0 … 16.
+constexpr double kPow10From4[] = {1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1,  1e2,  1e3, 1e4,
+                                  1e5,  1e6,  1e7,  1e8,  1e9, 1e10, 1e11, 1e12};
+constexpr char kDigits2[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+char* generalFallback(char* p, double v, char decimal) {
+    const auto r = std::to_chars(p, p + 32, v, std::chars_format::general, 12);
+    if (decimal != '.')
+        for (char* q = p; q != r.ptr; ++q)
+            if (*q == '.')
+                *q = decimal;
+    return r.ptr;
+}
+
+} // namespace
+
+char* formatCsvNumber(char* p, double v, char decimal) {
+    // 12 significant digits, trailing zeros trimmed, like printf's %.12g (exponent form below
+    // 1e-4 and from 1e12 on). The printed value is within half a unit of the 12th digit plus one
+    // rounding of a multiplication (relative error ≤ 5e-12).
+    if (v == 0) {
+        *p++ = '0';
+        return p;
     }
+    if (v < 0) {
+        *p++ = '-';
+        v = -v;
+    }
+    if (!(v >= 1e-4 && v < 1e12))
+        return generalFallback(p, v, decimal);
+    // Decimal exponent e = floor(log10 v), estimated from the binary exponent and corrected.
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    const int e2 = static_cast<int>((bits >> 52) & 0x7FF) - 1023; // v = 1.f · 2^e2
+    int e = (e2 * 1233) >> 12;                                    // ≈ floor(e2·log10 2)
+    if (v >= kPow10From4[e + 1 + 4])                              // e ∈ [−5, 11] here
+        ++e;
+    const int d = 11 - e; // decimals that give a 12-digit integer, 0 … 15
+    std::uint64_t m = static_cast<std::uint64_t>(v * kPow10[d] + 0.5);
+    if (m >= 1000000000000ULL) { // rounding carried into a 13th digit
+        m = (m + 5) / 10;
+        if (++e >= 12)
+            return generalFallback(p, v, decimal);
+    }
+    char buf[12];
+    for (int i = 10; i >= 0; i -= 2) {
+        const auto r = static_cast<unsigned>(m % 100);
+        m /= 100;
+        buf[i] = kDigits2[2 * r];
+        buf[i + 1] = kDigits2[2 * r + 1];
+    }
+    const int intDigits = e + 1;
+    int last = 12;
+    while (last > 1 && last > intDigits && buf[last - 1] == '0')
+        --last;
+    if (intDigits > 0) {
+        std::memcpy(p, buf, static_cast<std::size_t>(intDigits));
+        p += intDigits;
+        if (last > intDigits) {
+            *p++ = decimal;
+            std::memcpy(p, buf + intDigits, static_cast<std::size_t>(last - intDigits));
+            p += last - intDigits;
+        }
+    } else {
+        *p++ = '0';
+        *p++ = decimal;
+        for (int i = 0; i < -intDigits; ++i)
+            *p++ = '0';
+        std::memcpy(p, buf, static_cast<std::size_t>(last));
+        p += last;
+    }
+    return p;
+}
+
+bool appendCsvNumber(std::string& out, double v, char decimal) {
     if (!std::isfinite(v))
         return false;
     char buf[40];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12);
-    if (decimal != '.')
-        for (char* p = buf; p != r.ptr; ++p)
-            if (*p == '.')
-                *p = decimal;
-    out.append(buf, r.ptr);
+    out.append(buf, formatCsvNumber(buf, v, decimal));
     return true;
 }
 
@@ -61,15 +136,13 @@ void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
     buffer_ += "\r\n";
 }
 
-void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols) {
-    if (failed_)
-        return;
+bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const double*>& cols,
+                       std::string& out, std::string& error) const {
     const char sep = format_.separator;
     const char dec = format_.decimal;
     const std::size_t nc = cols.size();
-    // Position in the active-task runs.
-    std::size_t run = 0;
     const auto& runs = active_->runs;
+    std::size_t run = 0;
     {
         std::size_t lo = 0, hi = runs.size();
         while (hi - lo > 1) {
@@ -81,30 +154,96 @@ void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const d
         }
         run = lo;
     }
+    std::size_t longestSet = 0;
+    for (const std::string& s : active_->sets)
+        longestSet = std::max(longestSet, s.size());
+    // At most 24 characters per number plus the separator.
+    const std::size_t rowMax = nc * 26 + longestSet + 4;
+    const std::size_t start = out.size();
+    out.resize(start + n * rowMax);
+    char* p = out.data() + start;
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = k0 + i;
         while (run + 1 < runs.size() && runs[run + 1].first_sample <= k)
             ++run;
         for (std::size_t c = 0; c < nc; ++c) {
-            if (c > 0)
-                buffer_ += sep;
-            if (!appendCsvNumber(buffer_, cols[c][i] * scales_[c], dec)) {
-                failed_ = true;
-                error_ = substitute(
+            const double v = cols[c][i] * scales_[c];
+            if (!std::isfinite(v)) {
+                error = substitute(
                     translate("Csv",
                               "channel %1 is not finite (%2) at t = %3 s; no file was written"),
                     {names_[c], formatNumber(cols[c][i]), formatRounded(cols[0][i])});
-                return;
+                out.resize(start);
+                return false;
             }
+            if (c > 0)
+                *p++ = sep;
+            p = formatCsvNumber(p, v, dec);
             if (c == 0) {
-                buffer_ += sep;
-                if (!runs.empty())
-                    buffer_ += active_->sets[runs[run].set];
+                *p++ = sep;
+                if (!runs.empty()) {
+                    const std::string& set = active_->sets[runs[run].set];
+                    std::memcpy(p, set.data(), set.size());
+                    p += set.size();
+                }
             }
         }
-        buffer_ += "\r\n";
-        if (buffer_.size() > (1u << 22) - 4096)
-            flush();
+        *p++ = '\r';
+        *p++ = '\n';
+    }
+    out.resize(static_cast<std::size_t>(p - out.data()));
+    return true;
+}
+
+void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols) {
+    if (failed_)
+        return;
+    if (!format(k0, n, cols, buffer_, error_)) {
+        failed_ = true;
+        return;
+    }
+    if (buffer_.size() > (1u << 22))
+        flush();
+}
+
+std::shared_ptr<void> CsvWriter::prepare(std::size_t k0, std::size_t n,
+                                         const std::vector<const double*>& cols) const {
+    struct Chunk {
+        std::string text;
+        std::string error;
+        bool ok = true;
+    };
+    auto chunk = std::make_shared<Chunk>();
+    chunk->ok = format(k0, n, cols, chunk->text, chunk->error);
+    return chunk;
+}
+
+void CsvWriter::consumePrepared(std::size_t, std::size_t, const std::vector<const double*>&,
+                                std::shared_ptr<void> prepared) {
+    struct Chunk {
+        std::string text;
+        std::string error;
+        bool ok = true;
+    };
+    if (failed_ || !prepared)
+        return;
+    auto* chunk = static_cast<Chunk*>(prepared.get());
+    if (!chunk->ok) {
+        failed_ = true;
+        error_ = chunk->error;
+        return;
+    }
+    flush();
+    write(chunk->text);
+}
+
+void CsvWriter::write(const std::string& text) {
+    if (failed_ || text.empty())
+        return;
+    if (!out_(text.data(), text.size())) {
+        failed_ = true;
+        if (error_.empty())
+            error_ = translate("Csv", "write failed");
     }
 }
 

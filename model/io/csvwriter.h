@@ -17,6 +17,9 @@ struct CsvFormat {
     static CsvFormat german() { return {';', ','}; }
 };
 
+//! Writes a finite number with 12 significant digits (%.12g style) at p; returns the end.
+char* formatCsvNumber(char* p, double value, char decimal);
+
 //! Appends one number in CSV form. Returns false if it is not finite.
 bool appendCsvNumber(std::string& out, double value, char decimal);
 
@@ -27,11 +30,20 @@ public:
 
     void begin(const ChannelLayout& layout, const Schedule& schedule) override;
     void consume(std::size_t k0, std::size_t n, const std::vector<const double*>& columns) override;
+    bool prepares() const override { return true; }
+    std::shared_ptr<void> prepare(std::size_t k0, std::size_t n,
+                                  const std::vector<const double*>& columns) const override;
+    void consumePrepared(std::size_t k0, std::size_t n, const std::vector<const double*>& columns,
+                         std::shared_ptr<void> prepared) override;
     //! Flushes the rest; false if a write failed or a value was not finite (see error()).
     bool finish();
     const std::string& error() const { return error_; }
 
 private:
+    //! Formats rows k0 … k0+n−1 into `out`; returns false (with `error`) on a non-finite value.
+    bool format(std::size_t k0, std::size_t n, const std::vector<const double*>& columns,
+                std::string& out, std::string& error) const;
+    void write(const std::string& text);
     void flush();
     ChunkWriter out_;
     CsvFormat format_;

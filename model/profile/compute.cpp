@@ -210,17 +210,22 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         sink->begin(layout, s);
     out.evaluated = true;
 
+    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
+    ThreadPool pool(threads);
+
     if (options.keep_profile) {
         Profile& p = out.profile;
         p.dt = s.dt;
         p.size = N;
+        if (options.recycle && options.recycle->columns.size() == channels)
+            p.columns =
+                std::move(options.recycle->columns); // reuse the memory of a previous result
         p.columns.resize(channels);
         for (auto& c : p.columns)
             c.resize(static_cast<Eigen::Index>(N));
         std::vector<std::unique_ptr<BlockStats>> stats(blocks);
         std::vector<std::vector<EvalEvent>> blockEvents(blocks);
-        const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
-        parallelFor(blocks, threads, [&](std::size_t b) {
+        pool.run(blocks, [&](std::size_t b) {
             const std::size_t k0 = b * B;
             const std::size_t n = std::min(B, N - k0);
             std::vector<double*> cols(channels);
@@ -262,38 +267,59 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         return out;
     }
 
-    // Streaming: blocks in order through scratch buffers, one group of blocks per core.
-    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
-    std::vector<std::vector<double>> scratch(static_cast<std::size_t>(threads) * channels,
-                                             std::vector<double>(B));
-    std::vector<std::unique_ptr<BlockStats>> stats(threads);
-    std::vector<std::vector<EvalEvent>> blockEvents(threads);
-    double lastDemand = 0;
-    double lastEnergy = 0;
-    for (std::size_t b0 = 0; b0 < blocks; b0 += threads) {
-        const std::size_t group = std::min<std::size_t>(threads, blocks - b0);
-        parallelFor(group, static_cast<unsigned>(group), [&](std::size_t g) {
-            const std::size_t k0 = (b0 + g) * B;
+    if (!sink) {
+        // Summary only: every block independently on per-thread scratch; merge in order.
+        std::vector<std::unique_ptr<BlockStats>> stats(blocks);
+        std::vector<std::vector<EvalEvent>> blockEvents(blocks);
+        pool.run(blocks, [&](std::size_t b) {
+            thread_local std::vector<double> scratch;
+            scratch.resize(channels * B);
+            const std::size_t k0 = b * B;
             const std::size_t n = std::min(B, N - k0);
             std::vector<double*> cols(channels);
             std::vector<const double*> ccols(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                ccols[c] = cols[c] = scratch[g * channels + c].data();
-            blockEvents[g].clear();
-            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], sink != nullptr);
-            stats[g] = summary.reduce(k0, n, ccols);
+                ccols[c] = cols[c] = scratch.data() + c * B;
+            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b], false);
+            stats[b] = summary.reduce(k0, n, ccols);
         });
-        for (std::size_t g = 0; g < group; ++g) {
-            const std::size_t k0 = (b0 + g) * B;
-            const std::size_t n = std::min(B, N - k0);
-            summary.merge(*stats[g]);
-            mergeEvents(events, blockEvents[g]);
+        for (std::size_t b = 0; b < blocks; ++b) {
+            summary.merge(*stats[b]);
+            mergeEvents(events, blockEvents[b]);
+        }
+    } else {
+        // Streaming to a sink: groups of blocks are evaluated (and prepared) in parallel, then
+        // handed over in grid order with the running cumulative energy.
+        const std::size_t G = 2 * static_cast<std::size_t>(threads);
+        std::vector<std::vector<double>> scratch(G, std::vector<double>(channels * B));
+        std::vector<std::unique_ptr<BlockStats>> stats(G);
+        std::vector<std::vector<EvalEvent>> blockEvents(G);
+        std::vector<std::shared_ptr<void>> prepared(G);
+        auto columnsOf = [&](std::size_t g) {
             std::vector<const double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                cols[c] = scratch[g * channels + c].data();
-            if (layout.hasTotals() && sink) {
-                double* e = scratch[g * channels + layout.energy].data();
-                const double* dem = scratch[g * channels + layout.total_demand].data();
+                cols[c] = scratch[g].data() + c * B;
+            return cols;
+        };
+        double lastDemand = 0;
+        double lastEnergy = 0;
+        for (std::size_t b0 = 0; b0 < blocks; b0 += G) {
+            const std::size_t group = std::min(G, blocks - b0);
+            pool.run(group, [&](std::size_t g) {
+                const std::size_t k0 = (b0 + g) * B;
+                const std::size_t n = std::min(B, N - k0);
+                std::vector<double*> cols(channels);
+                for (std::size_t c = 0; c < channels; ++c)
+                    cols[c] = scratch[g].data() + c * B;
+                blockEvents[g].clear();
+                evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], true);
+                stats[g] = summary.reduce(k0, n, columnsOf(g));
+            });
+            for (std::size_t g = 0; g < group && layout.hasTotals(); ++g) {
+                const std::size_t k0 = (b0 + g) * B;
+                const std::size_t n = std::min(B, N - k0);
+                double* e = scratch[g].data() + layout.energy * B;
+                const double* dem = scratch[g].data() + layout.total_demand * B;
                 const double offset =
                     k0 > 0 ? lastEnergy + 0.5 * s.dt * (lastDemand + dem[0]) : 0.0;
                 for (std::size_t i = 0; i < n; ++i)
@@ -301,8 +327,18 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 lastEnergy = e[n - 1];
                 lastDemand = dem[n - 1];
             }
-            if (sink)
-                sink->consume(k0, n, cols);
+            if (sink->prepares())
+                pool.run(group, [&](std::size_t g) {
+                    const std::size_t k0 = (b0 + g) * B;
+                    prepared[g] = sink->prepare(k0, std::min(B, N - k0), columnsOf(g));
+                });
+            for (std::size_t g = 0; g < group; ++g) {
+                const std::size_t k0 = (b0 + g) * B;
+                summary.merge(*stats[g]);
+                mergeEvents(events, blockEvents[g]);
+                sink->consumePrepared(k0, std::min(B, N - k0), columnsOf(g),
+                                      std::move(prepared[g]));
+            }
         }
     }
     eventsToMessages(events, s, out.messages);

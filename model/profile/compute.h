@@ -9,6 +9,7 @@
 #include "profile/summary.h"
 #include "schedule/scheduler.h"
 
+#include <memory>
 #include <vector>
 
 namespace lpg {
@@ -24,6 +25,21 @@ public:
     //! `columns[c]` points at `n` SI values of channel c for samples k0 … k0+n−1.
     virtual void consume(std::size_t k0, std::size_t n,
                          const std::vector<const double*>& columns) = 0;
+
+    //! True if the sink wants prepare(): thread-safe work on a block (formatting) that runs in
+    //! parallel before the block is handed, in order, to consumePrepared().
+    virtual bool prepares() const { return false; }
+    virtual std::shared_ptr<void> prepare(std::size_t k0, std::size_t n,
+                                          const std::vector<const double*>& columns) const {
+        (void)k0, (void)n, (void)columns;
+        return nullptr;
+    }
+    virtual void consumePrepared(std::size_t k0, std::size_t n,
+                                 const std::vector<const double*>& columns,
+                                 std::shared_ptr<void> prepared) {
+        (void)prepared;
+        consume(k0, n, columns);
+    }
 };
 
 struct ComputeOptions {
@@ -31,6 +47,7 @@ struct ComputeOptions {
     bool keep_profile = true;      //!< keep every channel in memory (GUI, tests)
     unsigned threads = 0;          //!< worker threads, 0 = all cores
     std::size_t block_size = 8192; //!< samples per block
+    Profile* recycle = nullptr;    //!< a previous profile whose column memory may be reused
 };
 
 struct Computation {
