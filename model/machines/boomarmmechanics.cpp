@@ -467,9 +467,9 @@ void cylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
                           ChannelRole::Force, id));
     ChannelSpec p = channel(id + "_cyl_pressure_bar", label + " cylinder pressure", "bar", 1e-5,
                             ChannelRole::Pressure, id);
-    p.upper_limit = p_max_Pa;
-    p.limit_name = "p_max";
-    p.limit_param = "p_max_bar";
+    p.limit.upper = p_max_Pa;
+    p.limit.name = "p_max";
+    p.limit.param = "p_max_bar";
     out.push_back(p);
     out.push_back(channel(id + "_power_kW", label + " power", "kW", 1e-3, ChannelRole::Power, id));
     out.push_back(

@@ -28,6 +28,22 @@ enum class ChannelRole {
     Other
 };
 
+//! A range a channel should stay in (the plan check warns outside it).
+struct ChannelLimit {
+    double lower = -std::numeric_limits<double>::infinity(); //!< SI
+    double upper = std::numeric_limits<double>::infinity();  //!< SI
+    bool absolute = false; //!< compare |value| with upper (a torque limit in both directions)
+    std::string name;      //!< for messages, e.g. "p_max", "the stroke", "the swing torque limit"
+    std::string param;     //!< machine parameter key behind it, e.g. "p_max_bar"
+    bool active() const {
+        return lower > -std::numeric_limits<double>::infinity() ||
+               upper < std::numeric_limits<double>::infinity();
+    }
+    bool violated(double v) const {
+        return absolute ? (v > upper || v < -upper) : (v > upper || v < lower);
+    }
+};
+
 //! Description of one column of a profile. Values are stored in SI units; `scale` converts
 //! them to the CSV/display unit (CSV value = stored value × scale).
 struct ChannelSpec {
@@ -38,10 +54,8 @@ struct ChannelSpec {
     ChannelRole role = ChannelRole::Other;
     std::string actuator; //!< actuator id ("boom", "arm", "swing", "drive"), empty if none
     std::string dof;      //!< DOF id for kinematic channels, empty otherwise
-    //! The plan check warns when the value exceeds this (SI). Infinity = no limit.
-    double upper_limit = std::numeric_limits<double>::infinity();
-    std::string limit_name;  //!< name of the limit for messages, e.g. "p_max"
-    std::string limit_param; //!< machine parameter key of the limit, e.g. "p_max_bar"
+    //! The plan check warns when the value leaves this range (SI).
+    ChannelLimit limit;
 };
 
 } // namespace lpg

@@ -13,26 +13,24 @@ int ChannelLayout::find(std::string_view name) const {
 
 ChannelLayout channelLayout(const Machine& machine) {
     ChannelLayout l;
-    l.specs.push_back({"time_s", "Time", "s", 1.0, ChannelRole::Time, "", "",
-                       std::numeric_limits<double>::infinity(), "", ""});
+    l.specs.push_back({"time_s", "Time", "s", 1.0, ChannelRole::Time, "", "", ChannelLimit{}});
     l.time = 0;
     l.first_dof = 1;
     for (const DofInfo& d : machine.dofs()) {
         const double s = 1.0 / dofToSI(d.kind);
         const std::string label(d.label);
         l.specs.push_back({std::string(d.value_name), label, std::string(dofUnit(d.kind, 0)), s,
-                           ChannelRole::Position, "", std::string(d.id),
-                           std::numeric_limits<double>::infinity(), "", ""});
+                           ChannelRole::Position, "", std::string(d.id), ChannelLimit{}});
         l.specs.push_back({std::string(d.rate_name), label + " rate",
                            std::string(dofUnit(d.kind, 1)), s, ChannelRole::Velocity, "",
-                           std::string(d.id), std::numeric_limits<double>::infinity(), "", ""});
+                           std::string(d.id), ChannelLimit{}});
         l.specs.push_back({std::string(d.accel_name), label + " acceleration",
                            std::string(dofUnit(d.kind, 2)), s, ChannelRole::Acceleration, "",
-                           std::string(d.id), std::numeric_limits<double>::infinity(), "", ""});
+                           std::string(d.id), ChannelLimit{}});
     }
     l.payload = l.specs.size();
-    l.specs.push_back({"payload_kg", "Payload", "kg", 1.0, ChannelRole::Payload, "", "",
-                       std::numeric_limits<double>::infinity(), "", ""});
+    l.specs.push_back(
+        {"payload_kg", "Payload", "kg", 1.0, ChannelRole::Payload, "", "", ChannelLimit{}});
     l.first_machine = l.specs.size();
     for (ChannelSpec& c : machine.channels())
         l.specs.push_back(std::move(c));
@@ -46,15 +44,13 @@ ChannelLayout channelLayout(const Machine& machine) {
     if (!l.demands.empty()) {
         l.total_demand = l.specs.size();
         l.specs.push_back({"total_demand_kW", "Total demand", "kW", 1e-3, ChannelRole::TotalDemand,
-                           "", "", std::numeric_limits<double>::infinity(), "", ""});
+                           "", "", ChannelLimit{}});
         l.total_recoverable = l.specs.size();
         l.specs.push_back({"total_recoverable_kW", "Total recoverable", "kW", 1e-3,
-                           ChannelRole::TotalRecoverable, "", "",
-                           std::numeric_limits<double>::infinity(), "", ""});
+                           ChannelRole::TotalRecoverable, "", "", ChannelLimit{}});
         l.energy = l.specs.size();
         l.specs.push_back({"energy_demand_kWh", "Cumulative energy demand", "kWh", 1.0 / 3.6e6,
-                           ChannelRole::Energy, "", "", std::numeric_limits<double>::infinity(), "",
-                           ""});
+                           ChannelRole::Energy, "", "", ChannelLimit{}});
     }
     return l;
 }

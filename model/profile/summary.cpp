@@ -30,7 +30,7 @@ struct Tracked {
     bool max = false;    //!< largest value
     bool maxAbs = false; //!< largest |value|
     bool range = false;  //!< min and max per cycle
-    double limit = kInf; //!< upper limit to check
+    ChannelLimit limit;  //!< range to check
 };
 
 } // namespace
@@ -84,7 +84,7 @@ SummaryAccumulator::SummaryAccumulator(const Plan& plan, const Schedule& schedul
         const ChannelSpec& s = layout.specs[c];
         Tracked t;
         t.channel = c;
-        t.limit = s.upper_limit;
+        t.limit = s.limit;
         switch (s.role) {
         case ChannelRole::Demand:
         case ChannelRole::TotalDemand:
@@ -108,7 +108,7 @@ SummaryAccumulator::SummaryAccumulator(const Plan& plan, const Schedule& schedul
             t.range = true;
             break;
         default:
-            if (!std::isfinite(t.limit))
+            if (!t.limit.active())
                 continue;
         }
         if (!s.actuator.empty()) {
@@ -181,7 +181,7 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
         if (tr.sum)
             st->sum[t] = simd::sum(x, n);
         std::size_t at = 0;
-        if (tr.max || std::isfinite(tr.limit)) {
+        if (tr.max) {
             const double m = simd::maxWithIndex(x, n, at);
             st->max[t] = {m, time[at]};
         }
@@ -189,17 +189,28 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
             const double m = simd::maxAbsWithIndex(x, n, at);
             st->maxAbs[t] = {m, time[at]};
         }
-        if (std::isfinite(tr.limit) && st->max[t].value > tr.limit) {
-            Exceedance& e = st->exceed[t];
-            for (std::size_t i = 0; i < n; ++i) {
-                if (x[i] > tr.limit) {
+        if (tr.limit.active()) {
+            // Cheap test first: the block's extremes.
+            double lo = 0, hi = 0;
+            simd::minMax(x, n, lo, hi);
+            if (tr.limit.violated(lo) || tr.limit.violated(hi)) {
+                Exceedance& e = st->exceed[t];
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!tr.limit.violated(x[i]))
+                        continue;
                     if (!e.any) {
                         e.any = true;
                         e.first_time = time[i];
                     }
                     ++e.count;
-                    if (x[i] > e.max.value)
-                        e.max = {x[i], time[i]};
+                    const double v = x[i];
+                    const double beyond = tr.limit.absolute
+                                              ? std::fabs(v) - tr.limit.upper
+                                              : std::max(v - tr.limit.upper, tr.limit.lower - v);
+                    if (beyond > e.beyond) {
+                        e.beyond = beyond;
+                        e.max = {v, time[i]};
+                    }
                 }
             }
         }
@@ -274,8 +285,10 @@ void SummaryAccumulator::merge(const BlockStats& st) {
                 g.first_time = e.first_time;
             }
             g.count += e.count;
-            if (e.max.value > g.max.value)
+            if (e.beyond > g.beyond) {
+                g.beyond = e.beyond;
                 g.max = e.max;
+            }
         }
     }
     for (const auto& [slot, J] : st.ledger)
@@ -366,15 +379,31 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
                     task = in.task;
                     break;
                 }
+            const ChannelLimit& lim = spec.limit;
+            std::string range;
+            if (lim.absolute)
+                range = substitute(translate("Check", "beyond ±%1 %2"),
+                                   {formatRounded(lim.upper * sc, 4), spec.unit});
+            else if (!std::isfinite(lim.lower))
+                range = substitute(translate("Check", "above %1 %2"),
+                                   {formatRounded(lim.upper * sc, 4), spec.unit});
+            else if (!std::isfinite(lim.upper))
+                range = substitute(translate("Check", "below %1 %2"),
+                                   {formatRounded(lim.lower * sc, 4), spec.unit});
+            else
+                range = substitute(translate("Check", "outside %1 … %2 %3"),
+                                   {formatRounded(lim.lower * sc, 4),
+                                    formatRounded(lim.upper * sc, 4), spec.unit});
             messages.add(
                 {Severity::Warning,
-                 substitute(translate("Check", "%1 reaches %2 %3 at t = %4 s, above %5 = %6 %3 "
-                                               "(first above at t = %7 s, %8 samples)"),
+                 substitute(translate("Check",
+                                      "%1 reaches %2 %3 at t = %4 s, %5 (%6; first at t = %7 s, "
+                                      "%8 samples)"),
                             {spec.label, formatRounded(e.max.value * sc, 4), spec.unit,
-                             formatRounded(e.max.time_s), spec.limit_name,
-                             formatRounded(spec.upper_limit * sc, 4), formatRounded(e.first_time),
-                             std::to_string(e.count)}),
-                 task, "machine." + spec.limit_param, e.first_time, "check.limit"});
+                             formatRounded(e.max.time_s), range, lim.name,
+                             formatRounded(e.first_time), std::to_string(e.count)}),
+                 task, lim.param.empty() ? std::string() : "machine." + lim.param, e.first_time,
+                 "check.limit"});
         }
     }
     for (ActuatorSummary& a : acts)

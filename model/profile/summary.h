@@ -83,8 +83,9 @@ struct Summary {
 struct Exceedance {
     bool any = false;
     double first_time = 0; //!< [s]
-    std::size_t count = 0; //!< samples above the limit
-    Peak max{-std::numeric_limits<double>::infinity(), 0};
+    std::size_t count = 0; //!< samples outside the limit
+    double beyond = 0;     //!< worst distance outside [SI]
+    Peak max{0, 0};        //!< the value at the worst sample
 };
 
 //! Per-block partial results (thread-local), merged in grid order.
