@@ -207,9 +207,21 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
             const double D = p.duration_s;
             const double Ta = p.ramp_s;
             const double c = to_si;
-            // Phase boundaries as sample indices (same predicates as MotionProfile::evaluate).
-            const std::size_t kCruise = std::clamp(firstSampleFrom(s.start_s + Ta + kTimeEps, dt), k, stop);
-            const std::size_t kDecel = std::clamp(firstSampleFrom(s.start_s + D - Ta + kTimeEps, dt), kCruise, stop);
+            // Phase boundaries as sample indices: the first i in [from, stop) whose local time
+            // τ = i·dt − start fails MotionProfile::evaluate's own test τ < bound. A guess from
+            // firstSampleFrom(start + bound) can differ by one sample where a boundary falls on
+            // the grid (start + bound rounds differently from i·dt − start), which put a triangle's
+            // apex into an empty cruise phase (acceleration 0 instead of −σ·a).
+            const auto phaseEnd = [&](std::size_t from, double bound) {
+                std::size_t e = std::clamp(firstSampleFrom(s.start_s + bound, dt), from, stop);
+                while (e > from && !(static_cast<double>(e - 1) * dt - s.start_s < bound))
+                    --e;
+                while (e < stop && static_cast<double>(e) * dt - s.start_s < bound)
+                    ++e;
+                return e;
+            };
+            const std::size_t kCruise = phaseEnd(k, Ta);
+            const std::size_t kDecel = phaseEnd(kCruise, D - Ta);
             std::size_t i = k;
             if (p.velocity == 0) { // hold segment
                 for (; i < stop; ++i) {
