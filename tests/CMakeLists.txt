@@ -19,6 +19,8 @@ set(LPG_MODEL_TESTS
     json
     motionprofile
     scheduler
+    validation
+    listing
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
