@@ -77,10 +77,12 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
         err("task", substitute(translate("Plan", "\"task\" must be a string, got %1"), {gotText(*n)}),
             "task.type");
 
+    bool paramsMisspelt = false; // an unknown key is a typo of "params": say so only once
     for (const auto& [k, v] : value.toObject()) {
         if (std::find(std::begin(kTaskKeys), std::end(kTaskKeys), k) == std::end(kTaskKeys)) {
             std::vector<std::string_view> cands(std::begin(kTaskKeys), std::end(kTaskKeys));
             cands.push_back("duration");
+            paramsMisspelt = paramsMisspelt || closestMatch(k, cands) == "params";
             err(k, substitute(translate("Plan", "unknown key \"%1\"%2 (a task has \"task\", "
                                                 "\"task_repeats\" and \"params\")"),
                               {k, didYouMean(k, cands)}),
@@ -102,7 +104,8 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
     }
     const json::Value* params = value.find("params");
     if (!params) {
-        err("params", translate("Plan", "\"params\" is missing"), "task.missing");
+        if (!paramsMisspelt)
+            err("params", translate("Plan", "\"params\" is missing"), "task.missing");
         return t;
     }
     if (!params->isObject()) {

@@ -16,6 +16,15 @@ struct TaskChecker {
     Messages& out;
     const Task& task;
     int index;
+    //! Keys that an unknown parameter of this task is a likely typo of ("duraton" → "duration").
+    //! A missing required key listed here is not reported again: the unknown-parameter message
+    //! already says what to fix.
+    std::vector<std::string> misspelt = {};
+
+    bool isMisspelt(std::string_view key) const
+    {
+        return std::find(misspelt.begin(), misspelt.end(), key) != misspelt.end();
+    }
 
     void error(const std::string& field, const std::string& text, const char* code)
     {
@@ -31,7 +40,7 @@ struct TaskChecker {
     void positive(std::string_view key, const std::optional<double>& v, bool required, std::string_view unit)
     {
         if (!v) {
-            if (required)
+            if (required && !isMisspelt(key))
                 error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}), "task.missing");
             return;
         }
@@ -49,7 +58,7 @@ struct TaskChecker {
     void finite(std::string_view key, const std::optional<double>& v, bool required)
     {
         if (!v) {
-            if (required)
+            if (required && !isMisspelt(key))
                 error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}), "task.missing");
             return;
         }
@@ -146,6 +155,21 @@ Messages validatePlan(const Plan& plan)
                         "task.unknown");
             continue;
         }
+        std::vector<std::string_view> paramKeys(std::begin(kCommonParamKeys), std::end(kCommonParamKeys));
+        for (const TaskParamSpec& s : kind->params)
+            paramKeys.push_back(s.key);
+        for (const ContextKey& ck : machine->contextKeys())
+            paramKeys.push_back(ck.key);
+        auto isKnownExtra = [&](const std::string& key) {
+            return std::any_of(kind->params.begin(), kind->params.end(),
+                               [&](const TaskParamSpec& s) { return s.key == key; }) ||
+                   std::any_of(machine->contextKeys().begin(), machine->contextKeys().end(),
+                               [&](const ContextKey& ck) { return ck.key == key; });
+        };
+        for (const TaskParam& e : t.extra)
+            if (!isKnownExtra(e.key))
+                if (std::string m = closestMatch(e.key, paramKeys); !m.empty())
+                    c.misspelt.push_back(std::move(m));
         if (t.repeats < 1)
             c.error("task_repeats",
                     substitute(translate("Plan", "\"task_repeats\" must be ≥ 1, got %1"), {std::to_string(t.repeats)}),
@@ -209,13 +233,8 @@ Messages validatePlan(const Plan& plan)
                 continue;
             }
             if (!spec) {
-                std::vector<std::string_view> cands(std::begin(kCommonParamKeys), std::end(kCommonParamKeys));
-                for (const TaskParamSpec& s : kind->params)
-                    cands.push_back(s.key);
-                for (const ContextKey& ck : machine->contextKeys())
-                    cands.push_back(ck.key);
                 c.error(e.key,
-                        substitute(translate("Plan", "unknown parameter \"%1\"%2"), {e.key, didYouMean(e.key, cands)}),
+                        substitute(translate("Plan", "unknown parameter \"%1\"%2"), {e.key, didYouMean(e.key, paramKeys)}),
                         "task.unknown_key");
                 continue;
             }

@@ -239,8 +239,18 @@ void TestValidation::badPlans_data() {
         << plan(boomLower(R"("duraton": 3, "value_ini": 70, "value_fin": 45, "velocity_max": 15)"))
         << -1.0
         << QStringList{
-               R"(error: task 1 (boom_lower): "duration" is missing)",
                R"(error: task 1 (boom_lower): unknown parameter "duraton" (did you mean "duration"?))"};
+    // A missing key without a likely typo is still reported.
+    QTest::newRow("duration missing, unrelated unknown key")
+        << plan(boomLower(R"("value_ini": 70, "value_fin": 45, "velocity_max": 15, "speed": 3)"))
+        << -1.0
+        << QStringList{R"(error: task 1 (boom_lower): "duration" is missing)",
+                       R"(error: task 1 (boom_lower): unknown parameter "speed")"};
+    QTest::newRow("typo: velocty_max")
+        << plan(boomLower(R"("duration": 3, "value_ini": 70, "value_fin": 45, "velocty_max": 15)"))
+        << -1.0
+        << QStringList{
+               R"(error: task 1 (boom_lower): unknown parameter "velocty_max" (did you mean "velocity_max"?))"};
     QTest::newRow("typo in a task: task_repeat")
         << plan(R"({"task": "wait", "task_repeat": 2, "params": {"duration": 3}})") << -1.0
         << QStringList{
@@ -357,8 +367,10 @@ void TestValidation::badListings_data() {
     QTest::newRow("unknown key")
         << "task_list = [{'task': 'wait', 'parms': {'duration': 1}}]"
         << QStringList{
-               R"(error: task 1 (wait): unknown key "parms" (did you mean "params"?) (a task has "task", "task_repeats" and "params"))",
-               R"(error: task 1 (wait): "params" is missing)"};
+               R"(error: task 1 (wait): unknown key "parms" (did you mean "params"?) (a task has "task", "task_repeats" and "params"))"};
+    // A missing "params" without a likely typo is still reported.
+    QTest::newRow("params missing") << "task_list = [{'task': 'wait'}]"
+                                    << QStringList{R"(error: task 1 (wait): "params" is missing)"};
     QTest::newRow("a dict holding task_list is fine")
         << "{'task_list': [{'task': 'wait', 'params': {'duration': 1}}]}" << QStringList();
 }
