@@ -10,12 +10,14 @@
 #include "plan/planvalidator.h"
 #include "profile/compute.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -167,6 +169,36 @@ std::string resolvePlanPath(const std::string& arg)
     return example.empty() ? arg : example;
 }
 
+//! The messages of a plan that failed to load, plus the plan check's findings on the parts that
+//! did load, so that one run reports every problem. Findings about a task or plan field that
+//! already has a load error are left out (they would only repeat it, e.g. as "is missing").
+Messages withPlanCheck(const io::LoadedPlan& loaded)
+{
+    Messages all = loaded.messages;
+    if (!loaded.plan.machine.machine)
+        return all;
+    std::set<int> badTasks;
+    std::set<std::string> badFields;
+    for (const Message& m : loaded.messages.items()) {
+        if (m.severity != Severity::Error)
+            continue;
+        if (m.code == "io.read" || m.code == "io.syntax" || m.code == "listing.syntax" ||
+            m.code == "listing.shape" || m.code == "plan.format")
+            return all; // nothing (trustworthy) was read
+        if (m.task >= 0)
+            badTasks.insert(m.task);
+        else
+            badFields.insert(m.field);
+    }
+    const Messages check = validatePlan(loaded.plan);
+    for (const Message& m : check.items()) {
+        if (m.task >= 0 ? badTasks.count(m.task) > 0 : badFields.count(m.field) > 0)
+            continue;
+        all.add(m);
+    }
+    return all;
+}
+
 struct Loaded {
     io::LoadedPlan plan;
     PresetCatalog presets;
@@ -187,7 +219,7 @@ Loaded loadPlan(const std::string& arg)
     const std::string path = resolvePlanPath(arg);
     l.plan = io::loadPlanFile(path, l.presets);
     if (!l.plan.ok()) {
-        printMessages(l.plan.messages, false);
+        printMessages(withPlanCheck(l.plan), false);
         const bool io = !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
         l.exitCode = io ? kIoError : kPlanError;
     }
@@ -237,7 +269,8 @@ int cmdRun(const Args& a, bool checkOnly)
     }
     if (auto it = a.options.find("--repeat"); it != a.options.end()) {
         double n = 0;
-        if (!parseNumber(it->second, n) || n != static_cast<int>(n))
+        // Range-check before the cast: converting an out-of-range double to int is undefined.
+        if (!parseNumber(it->second, n) || n != std::floor(n) || std::fabs(n) > 1e9)
             return usageError("--repeat needs a whole number, got '" + it->second + "'");
         opt.schedule.cycle_repeats = static_cast<int>(n);
     }
@@ -336,7 +369,7 @@ int cmdImport(const Args& a)
     }
     io::LoadedPlan l = io::importListingFile(a.positional[0], machine->second, presets);
     if (!l.ok()) {
-        printMessages(l.messages, false);
+        printMessages(withPlanCheck(l), false);
         const bool io = !l.messages.items().empty() && l.messages.items().front().code == "io.read";
         return io ? kIoError : kPlanError;
     }
