@@ -25,3 +25,8 @@ set(LPG_MODEL_TESTS
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
 endforeach()
+
+# lpg-cli end to end: runs the built binary (LPG_BINARY_DIR/bin/lpg-cli) with QProcess.
+lpg_add_test(test_cli cli/test_cli.cpp)
+add_dependencies(test_cli lpg-cli)
+target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSION}")
