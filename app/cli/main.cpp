@@ -5,10 +5,10 @@
 #include "io/csvwriter.h"
 #include "io/files.h"
 #include "io/library.h"
-#include "json/jsonwriter.h"
 #include "plan/planjson.h"
 #include "plan/planvalidator.h"
 #include "profile/compute.h"
+#include "json/jsonwriter.h"
 
 #include <cmath>
 #include <cstdio>
@@ -80,17 +80,15 @@ struct Args {
     bool quiet = false;
 };
 
-int usageError(const std::string& why)
-{
+int usageError(const std::string& why) {
     std::cerr << "lpg-cli: " << why << "\n(try 'lpg-cli --help')\n";
     return kUsage;
 }
 
-std::optional<Args> parseArgs(int argc, char** argv, int& exitCode)
-{
+std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
     Args a;
-    static const std::vector<std::string> withValue = {"--csv", "--dt", "--repeat", "--locale",
-                                                       "-o", "--output", "--machine"};
+    static const std::vector<std::string> withValue = {"--csv", "--dt",     "--repeat", "--locale",
+                                                       "-o",    "--output", "--machine"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -142,8 +140,7 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode)
     return a;
 }
 
-void printMessages(const Messages& m, bool quiet)
-{
+void printMessages(const Messages& m, bool quiet) {
     for (const Message& msg : m.items()) {
         if (quiet && msg.severity != Severity::Error)
             continue;
@@ -152,16 +149,14 @@ void printMessages(const Messages& m, bool quiet)
     }
 }
 
-std::string countsLine(const Messages& m)
-{
+std::string countsLine(const Messages& m) {
     return std::to_string(m.count(Severity::Adjustment)) + " adjustment(s), " +
            std::to_string(m.count(Severity::Warning)) + " warning(s), " +
            std::to_string(m.count(Severity::Error)) + " error(s)";
 }
 
 //! Resolves PLAN: an existing file, or the id of a bundled example.
-std::string resolvePlanPath(const std::string& arg)
-{
+std::string resolvePlanPath(const std::string& arg) {
     std::error_code ec;
     if (std::filesystem::exists(arg, ec))
         return arg;
@@ -172,8 +167,7 @@ std::string resolvePlanPath(const std::string& arg)
 //! The messages of a plan that failed to load, plus the plan check's findings on the parts that
 //! did load, so that one run reports every problem. Findings about a task or plan field that
 //! already has a load error are left out (they would only repeat it, e.g. as "is missing").
-Messages withPlanCheck(const io::LoadedPlan& loaded)
-{
+Messages withPlanCheck(const io::LoadedPlan& loaded) {
     Messages all = loaded.messages;
     if (!loaded.plan.machine.machine)
         return all;
@@ -206,8 +200,7 @@ struct Loaded {
 };
 
 //! Loads presets and the plan; prints errors. exitCode != 0 on failure.
-Loaded loadPlan(const std::string& arg)
-{
+Loaded loadPlan(const std::string& arg) {
     Loaded l;
     Messages presetMessages;
     l.presets = io::loadPresets(presetMessages);
@@ -220,33 +213,35 @@ Loaded loadPlan(const std::string& arg)
     l.plan = io::loadPlanFile(path, l.presets);
     if (!l.plan.ok()) {
         printMessages(withPlanCheck(l.plan), false);
-        const bool io = !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
+        const bool io =
+            !l.plan.messages.items().empty() && l.plan.messages.items().front().code == "io.read";
         l.exitCode = io ? kIoError : kPlanError;
     }
     return l;
 }
 
-bool parseNumber(const std::string& s, double& out)
-{
+bool parseNumber(const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end && *end == '\0' && !s.empty();
 }
 
-void printScheduleSummary(const Plan& plan, const Computation& c)
-{
+void printScheduleSummary(const Plan& plan, const Computation& c) {
     const Schedule& s = c.schedule;
     std::cout << "plan: " << plan.name << "\n";
-    std::cout << "machine: " << plan.machine.machine->id << " (" << plan.machine.machine->type().name << ")\n";
-    std::cout << "cycle time: " << formatRounded(s.cycle_time_s, 6) << " s, " << s.cycles << " cycle(s), "
+    std::cout << "machine: " << plan.machine.machine->id << " ("
+              << plan.machine.machine->type().name << ")\n";
+    std::cout << "cycle time: " << formatRounded(s.cycle_time_s, 6) << " s, " << s.cycles
+              << " cycle(s), "
               << "end " << formatRounded(s.end_time_s, 6) << " s, " << s.samples << " samples at "
               << formatNumber(s.dt) << " s\n";
     std::cout << "tasks (cycle 1):\n";
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
         const Task& t = plan.tasks[i];
         const ScheduledTask& st = s.tasks[i];
-        std::cout << "  " << (i + 1) << " " << t.name << ": " << formatRounded(st.first_start_s) << " s → "
-                  << formatRounded(st.last_end_s) << " s (duration " << formatRounded(st.duration_s) << " s";
+        std::cout << "  " << (i + 1) << " " << t.name << ": " << formatRounded(st.first_start_s)
+                  << " s → " << formatRounded(st.last_end_s) << " s (duration "
+                  << formatRounded(st.duration_s) << " s";
         if (st.dof >= 0 && st.motion.profile.velocity > 0)
             std::cout << ", v " << formatRounded(st.motion.profile.velocity) << ", ramp "
                       << formatRounded(st.motion.profile.rampFraction(), 4);
@@ -256,8 +251,7 @@ void printScheduleSummary(const Plan& plan, const Computation& c)
     }
 }
 
-int cmdRun(const Args& a, bool checkOnly)
-{
+int cmdRun(const Args& a, bool checkOnly) {
     if (a.positional.size() != 1)
         return usageError(std::string(checkOnly ? "check" : "run") + " needs exactly one PLAN");
     ComputeOptions opt;
@@ -346,8 +340,7 @@ int cmdRun(const Args& a, bool checkOnly)
     return kOk;
 }
 
-int cmdImport(const Args& a)
-{
+int cmdImport(const Args& a) {
     if (a.positional.size() != 1)
         return usageError("import needs exactly one LISTING file");
     auto machine = a.options.find("--machine");
@@ -389,8 +382,7 @@ int cmdImport(const Args& a)
     return kOk;
 }
 
-int cmdFormat(const Args& a)
-{
+int cmdFormat(const Args& a) {
     if (a.positional.size() != 1)
         return usageError("format needs exactly one PLAN");
     Loaded l = loadPlan(a.positional[0]);
@@ -410,8 +402,7 @@ int cmdFormat(const Args& a)
     return kOk;
 }
 
-int cmdPresets()
-{
+int cmdPresets() {
     Messages m;
     PresetCatalog presets = io::loadPresets(m);
     printMessages(m, false);
@@ -424,8 +415,7 @@ int cmdPresets()
     return kOk;
 }
 
-int cmdExamples()
-{
+int cmdExamples() {
     for (const std::string& p : io::examplePlanPaths())
         std::cout << std::filesystem::path(p).filename().string().substr(
                          0, std::filesystem::path(p).filename().string().size() - 9)
@@ -435,8 +425,7 @@ int cmdExamples()
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     int exitCode = kOk;
     auto args = parseArgs(argc, argv, exitCode);
     if (!args)

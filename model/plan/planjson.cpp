@@ -12,23 +12,20 @@ namespace lpg {
 
 namespace {
 
-constexpr std::string_view kTopKeys[] = {"format", "version", "name", "machine",
-                                         "sample_interval_s", "default_ramp", "cycle_repeats",
-                                         "dynamics", "initial_pose", "task_list"};
+constexpr std::string_view kTopKeys[] = {
+    "format",       "version",       "name",     "machine",      "sample_interval_s",
+    "default_ramp", "cycle_repeats", "dynamics", "initial_pose", "task_list"};
 constexpr std::string_view kTaskKeys[] = {"task", "task_repeats", "params"};
 
-std::string taskPrefix(int index, const std::string& name)
-{
+std::string taskPrefix(int index, const std::string& name) {
     return taskLabel(index, name.empty() ? std::string("?") : name) + ": ";
 }
 
-void planError(Messages& m, const std::string& field, const std::string& text, const char* code)
-{
+void planError(Messages& m, const std::string& field, const std::string& text, const char* code) {
     m.add({Severity::Error, text, -1, field, std::nullopt, code});
 }
 
-std::string gotText(const json::Value& v)
-{
+std::string gotText(const json::Value& v) {
     switch (v.type()) {
     case json::Type::Number:
         return formatNumber(v.toNumber());
@@ -41,31 +38,31 @@ std::string gotText(const json::Value& v)
 
 } // namespace
 
-const TaskValue* Task::findExtra(std::string_view key) const
-{
+const TaskValue* Task::findExtra(std::string_view key) const {
     for (const TaskParam& p : extra)
         if (p.key == key)
             return &p.value;
     return nullptr;
 }
 
-const PoseValue* Plan::findInitialPose(std::string_view dof) const
-{
+const PoseValue* Plan::findInitialPose(std::string_view dof) const {
     for (const PoseValue& p : initial_pose)
         if (p.dof == dof)
             return &p;
     return nullptr;
 }
 
-Task taskFromJson(const json::Value& value, int index, Messages& messages)
-{
+Task taskFromJson(const json::Value& value, int index, Messages& messages) {
     Task t;
     auto err = [&](const std::string& field, const std::string& text, const char* code) {
-        messages.add({Severity::Error, taskPrefix(index, t.name) + text, index, field, std::nullopt, code});
+        messages.add(
+            {Severity::Error, taskPrefix(index, t.name) + text, index, field, std::nullopt, code});
     };
     if (!value.isObject()) {
-        err("", substitute(translate("Plan", "a task must be an object {\"task\": …, \"params\": {…}}, got %1"),
-                           {json::typeName(value.type())}),
+        err("",
+            substitute(translate("Plan",
+                                 "a task must be an object {\"task\": …, \"params\": {…}}, got %1"),
+                       {json::typeName(value.type())}),
             "task.type");
         return t;
     }
@@ -74,7 +71,8 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
     else if (!n)
         err("task", translate("Plan", "\"task\" (the task name) is missing"), "task.missing");
     else
-        err("task", substitute(translate("Plan", "\"task\" must be a string, got %1"), {gotText(*n)}),
+        err("task",
+            substitute(translate("Plan", "\"task\" must be a string, got %1"), {gotText(*n)}),
             "task.type");
 
     bool paramsMisspelt = false; // an unknown key is a typo of "params": say so only once
@@ -83,21 +81,26 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
             std::vector<std::string_view> cands(std::begin(kTaskKeys), std::end(kTaskKeys));
             cands.push_back("duration");
             paramsMisspelt = paramsMisspelt || closestMatch(k, cands) == "params";
-            err(k, substitute(translate("Plan", "unknown key \"%1\"%2 (a task has \"task\", "
-                                                "\"task_repeats\" and \"params\")"),
-                              {k, didYouMean(k, cands)}),
+            err(k,
+                substitute(translate("Plan", "unknown key \"%1\"%2 (a task has \"task\", "
+                                             "\"task_repeats\" and \"params\")"),
+                           {k, didYouMean(k, cands)}),
                 "task.unknown_key");
         }
     }
     if (const json::Value* r = value.find("task_repeats")) {
         if (!r->isNumber())
-            err("task_repeats", substitute(translate("Plan", "\"task_repeats\" must be a whole number, got %1"),
-                                           {gotText(*r)}),
-                "task.type");
-        else if (r->toNumber() != std::floor(r->toNumber()) || r->toNumber() < 1 || r->toNumber() > 1e6)
             err("task_repeats",
-                substitute(translate("Plan", "\"task_repeats\" must be a whole number in [1, 1000000], got %1"),
+                substitute(translate("Plan", "\"task_repeats\" must be a whole number, got %1"),
                            {gotText(*r)}),
+                "task.type");
+        else if (r->toNumber() != std::floor(r->toNumber()) || r->toNumber() < 1 ||
+                 r->toNumber() > 1e6)
+            err("task_repeats",
+                substitute(
+                    translate("Plan",
+                              "\"task_repeats\" must be a whole number in [1, 1000000], got %1"),
+                    {gotText(*r)}),
                 "task.range");
         else
             t.repeats = static_cast<int>(r->toNumber());
@@ -109,14 +112,18 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
         return t;
     }
     if (!params->isObject()) {
-        err("params", substitute(translate("Plan", "\"params\" must be an object, got %1"), {gotText(*params)}),
+        err("params",
+            substitute(translate("Plan", "\"params\" must be an object, got %1"),
+                       {gotText(*params)}),
             "task.type");
         return t;
     }
     for (const auto& [k, v] : params->toObject()) {
         auto number = [&](std::optional<double>& slot) {
             if (!v.isNumber())
-                err(k, substitute(translate("Plan", "\"%1\" must be a number, got %2"), {k, gotText(v)}),
+                err(k,
+                    substitute(translate("Plan", "\"%1\" must be a number, got %2"),
+                               {k, gotText(v)}),
                     "task.type");
             else
                 slot = v.toNumber();
@@ -127,12 +134,15 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
                 t.time_ini_s = v.toNumber();
             } else if (v.isString() && v.toString() == "append") {
                 t.start = StartMode::Append;
-            } else if (v.isString() && (v.toString() == "simultan" || v.toString() == "simultaneous")) {
+            } else if (v.isString() &&
+                       (v.toString() == "simultan" || v.toString() == "simultaneous")) {
                 t.start = StartMode::Simultaneous;
             } else {
-                err(k, substitute(translate("Plan", "\"time_ini\" must be a start time [s], \"append\" "
-                                                    "or \"simultan\", got %1"),
-                                  {gotText(v)}),
+                err(k,
+                    substitute(translate("Plan",
+                                         "\"time_ini\" must be a start time [s], \"append\" "
+                                         "or \"simultan\", got %1"),
+                               {gotText(v)}),
                     "task.type");
             }
         } else if (k == "duration") {
@@ -154,20 +164,22 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages)
         } else if (v.isBool()) {
             t.extra.push_back({k, v.toBool()});
         } else {
-            err(k, substitute(translate("Plan", "\"%1\" must be a number, a string or a boolean, got %2"),
-                              {k, gotText(v)}),
+            err(k,
+                substitute(
+                    translate("Plan", "\"%1\" must be a number, a string or a boolean, got %2"),
+                    {k, gotText(v)}),
                 "task.type");
         }
     }
     return t;
 }
 
-Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages& messages)
-{
+Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages& messages) {
     Plan plan;
     if (!doc.isObject()) {
         planError(messages, "",
-                  substitute(translate("Plan", "a plan must be a JSON object, got %1"), {json::typeName(doc.type())}),
+                  substitute(translate("Plan", "a plan must be a JSON object, got %1"),
+                             {json::typeName(doc.type())}),
                   "plan.type");
         return plan;
     }
@@ -178,27 +190,32 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
                       "format", std::nullopt, "plan.format"});
     } else if (!format->isString() || format->toString() != kPlanFormat) {
         planError(messages, "format",
-                  substitute(translate("Plan", "not an LPG plan: \"format\" must be \"lpg-plan\", got %1"),
-                             {gotText(*format)}),
+                  substitute(
+                      translate("Plan", "not an LPG plan: \"format\" must be \"lpg-plan\", got %1"),
+                      {gotText(*format)}),
                   "plan.format");
         return plan;
     }
     if (const json::Value* version = doc.find("version")) {
         if (!version->isNumber() || version->toNumber() != std::floor(version->toNumber())) {
             planError(messages, "version",
-                      substitute(translate("Plan", "\"version\" must be a whole number, got %1"), {gotText(*version)}),
+                      substitute(translate("Plan", "\"version\" must be a whole number, got %1"),
+                                 {gotText(*version)}),
                       "plan.format");
         } else if (version->toNumber() > kPlanVersion) {
-            planError(messages, "version",
-                      substitute(translate("Plan", "the plan was written by a newer LPG (format version %1); "
-                                                   "this LPG reads version %2"),
-                                 {gotText(*version), std::to_string(kPlanVersion)}),
-                      "plan.format");
+            planError(
+                messages, "version",
+                substitute(translate("Plan",
+                                     "the plan was written by a newer LPG (format version %1); "
+                                     "this LPG reads version %2"),
+                           {gotText(*version), std::to_string(kPlanVersion)}),
+                "plan.format");
             return plan;
         } else if (version->toNumber() < 1) {
-            planError(messages, "version",
-                      substitute(translate("Plan", "\"version\" must be 1, got %1"), {gotText(*version)}),
-                      "plan.format");
+            planError(
+                messages, "version",
+                substitute(translate("Plan", "\"version\" must be 1, got %1"), {gotText(*version)}),
+                "plan.format");
         }
     }
     for (const auto& [k, v] : doc.toObject()) {
@@ -214,7 +231,8 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
             return;
         if (!v->isNumber())
             planError(messages, key,
-                      substitute(translate("Plan", "\"%1\" must be a number, got %2"), {key, gotText(*v)}),
+                      substitute(translate("Plan", "\"%1\" must be a number, got %2"),
+                                 {key, gotText(*v)}),
                       "plan.type");
         else
             slot = static_cast<std::remove_reference_t<decltype(slot)>>(v->toNumber());
@@ -223,18 +241,23 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
         if (n->isString())
             plan.name = n->toString();
         else
-            planError(messages, "name", substitute(translate("Plan", "\"name\" must be a string, got %1"), {gotText(*n)}),
-                      "plan.type");
+            planError(
+                messages, "name",
+                substitute(translate("Plan", "\"name\" must be a string, got %1"), {gotText(*n)}),
+                "plan.type");
     }
     number("sample_interval_s", plan.sample_interval_s);
     number("default_ramp", plan.default_ramp);
     if (const json::Value* c = doc.find("cycle_repeats")) {
         if (!c->isNumber() || c->toNumber() != std::floor(c->toNumber()) || c->toNumber() < 1 ||
             c->toNumber() > 1e6)
-            planError(messages, "cycle_repeats",
-                      substitute(translate("Plan", "\"cycle_repeats\" must be a whole number in [1, 1000000], got %1"),
-                                 {gotText(*c)}),
-                      "plan.range");
+            planError(
+                messages, "cycle_repeats",
+                substitute(
+                    translate("Plan",
+                              "\"cycle_repeats\" must be a whole number in [1, 1000000], got %1"),
+                    {gotText(*c)}),
+                "plan.range");
         else
             plan.cycle_repeats = static_cast<int>(c->toNumber());
     }
@@ -244,23 +267,29 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
         else if (d->isString() && d->toString() == "rigid_body")
             plan.dynamics = Dynamics::RigidBody;
         else
-            planError(messages, "dynamics",
-                      substitute(translate("Plan", "\"dynamics\" must be \"quasi_static\" or \"rigid_body\", got %1"),
-                                 {gotText(*d)}),
-                      "plan.type");
+            planError(
+                messages, "dynamics",
+                substitute(
+                    translate("Plan",
+                              "\"dynamics\" must be \"quasi_static\" or \"rigid_body\", got %1"),
+                    {gotText(*d)}),
+                "plan.type");
     }
     if (const json::Value* pose = doc.find("initial_pose")) {
         if (!pose->isObject()) {
             planError(messages, "initial_pose",
-                      substitute(translate("Plan", "\"initial_pose\" must be an object {\"boom\": 70, …}, got %1"),
-                                 {gotText(*pose)}),
+                      substitute(
+                          translate("Plan",
+                                    "\"initial_pose\" must be an object {\"boom\": 70, …}, got %1"),
+                          {gotText(*pose)}),
                       "plan.type");
         } else {
             for (const auto& [k, v] : pose->toObject()) {
                 if (!v.isNumber())
                     planError(messages, "initial_pose." + k,
-                              substitute(translate("Plan", "initial_pose \"%1\" must be a number, got %2"),
-                                         {k, gotText(v)}),
+                              substitute(
+                                  translate("Plan", "initial_pose \"%1\" must be a number, got %2"),
+                                  {k, gotText(v)}),
                               "plan.type");
                 else
                     plan.initial_pose.push_back({k, v.toNumber()});
@@ -277,12 +306,14 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
 
     const json::Value* list = doc.find("task_list");
     if (!list) {
-        planError(messages, "task_list", translate("Plan", "\"task_list\" is missing"), "plan.missing");
+        planError(messages, "task_list", translate("Plan", "\"task_list\" is missing"),
+                  "plan.missing");
         return plan;
     }
     if (!list->isArray()) {
         planError(messages, "task_list",
-                  substitute(translate("Plan", "\"task_list\" must be a list of tasks, got %1"), {gotText(*list)}),
+                  substitute(translate("Plan", "\"task_list\" must be a list of tasks, got %1"),
+                             {gotText(*list)}),
                   "plan.type");
         return plan;
     }
@@ -293,8 +324,7 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
     return plan;
 }
 
-json::Value taskToJson(const Task& t)
-{
+json::Value taskToJson(const Task& t) {
     json::Value o{json::Object{}};
     o.set("task", json::Value(t.name));
     if (t.repeats != 1)
@@ -327,8 +357,7 @@ json::Value taskToJson(const Task& t)
     return o;
 }
 
-json::Value planToJson(const Plan& plan)
-{
+json::Value planToJson(const Plan& plan) {
     json::Value o{json::Object{}};
     o.set("format", json::Value(std::string(kPlanFormat)));
     o.set("version", json::Value(kPlanVersion));

@@ -21,32 +21,32 @@ struct TaskChecker {
     //! already says what to fix.
     std::vector<std::string> misspelt = {};
 
-    bool isMisspelt(std::string_view key) const
-    {
+    bool isMisspelt(std::string_view key) const {
         return std::find(misspelt.begin(), misspelt.end(), key) != misspelt.end();
     }
 
-    void error(const std::string& field, const std::string& text, const char* code)
-    {
-        out.add({Severity::Error, taskLabel(index, task.name) + ": " + text, index, field, std::nullopt, code});
+    void error(const std::string& field, const std::string& text, const char* code) {
+        out.add({Severity::Error, taskLabel(index, task.name) + ": " + text, index, field,
+                 std::nullopt, code});
     }
-    void warning(const std::string& field, const std::string& text, const char* code)
-    {
-        out.add({Severity::Warning, taskLabel(index, task.name) + ": " + text, index, field, std::nullopt,
-                 code});
+    void warning(const std::string& field, const std::string& text, const char* code) {
+        out.add({Severity::Warning, taskLabel(index, task.name) + ": " + text, index, field,
+                 std::nullopt, code});
     }
 
     //! A required or optional number with a range. `positive`: > 0, else ≥ 0 when `nonNegative`.
-    void positive(std::string_view key, const std::optional<double>& v, bool required, std::string_view unit)
-    {
+    void positive(std::string_view key, const std::optional<double>& v, bool required,
+                  std::string_view unit) {
         if (!v) {
             if (required && !isMisspelt(key))
-                error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}), "task.missing");
+                error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}),
+                      "task.missing");
             return;
         }
         if (!std::isfinite(*v) || *v <= 0)
             error(std::string(key),
-                  substitute(translate("Plan", "\"%1\" must be > 0 %2, got %3"), {key, unit, formatNumber(*v)}),
+                  substitute(translate("Plan", "\"%1\" must be > 0 %2, got %3"),
+                             {key, unit, formatNumber(*v)}),
                   "task.range");
         else if (*v > 1e7)
             error(std::string(key),
@@ -55,42 +55,45 @@ struct TaskChecker {
                   "task.range");
     }
 
-    void finite(std::string_view key, const std::optional<double>& v, bool required)
-    {
+    void finite(std::string_view key, const std::optional<double>& v, bool required) {
         if (!v) {
             if (required && !isMisspelt(key))
-                error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}), "task.missing");
+                error(std::string(key), substitute(translate("Plan", "\"%1\" is missing"), {key}),
+                      "task.missing");
             return;
         }
         if (!std::isfinite(*v) || std::fabs(*v) > 1e7)
             error(std::string(key),
-                  substitute(translate("Plan", "\"%1\" must be a finite number of at most 1e7 in size, got %2"),
-                             {key, formatNumber(*v)}),
+                  substitute(
+                      translate("Plan",
+                                "\"%1\" must be a finite number of at most 1e7 in size, got %2"),
+                      {key, formatNumber(*v)}),
                   "task.range");
     }
 
-    void notAllowed(std::string_view key, bool present)
-    {
+    void notAllowed(std::string_view key, bool present) {
         if (present)
-            error(std::string(key),
-                  substitute(translate("Plan", "\"%1\" is not a parameter of %2"), {key, task.name}),
-                  "task.unknown_key");
+            error(
+                std::string(key),
+                substitute(translate("Plan", "\"%1\" is not a parameter of %2"), {key, task.name}),
+                "task.unknown_key");
     }
 };
 
 } // namespace
 
-Messages validatePlan(const Plan& plan)
-{
+Messages validatePlan(const Plan& plan) {
     Messages out;
     auto planError = [&](const std::string& field, const std::string& text, const char* code) {
         out.add({Severity::Error, text, -1, field, std::nullopt, code});
     };
-    if (!std::isfinite(plan.sample_interval_s) || plan.sample_interval_s < 1e-4 || plan.sample_interval_s > 1)
-        planError("sample_interval_s",
-                  substitute(translate("Plan", "\"sample_interval_s\" must be in [0.0001, 1] s, got %1"),
-                             {formatNumber(plan.sample_interval_s)}),
-                  "plan.range");
+    if (!std::isfinite(plan.sample_interval_s) || plan.sample_interval_s < 1e-4 ||
+        plan.sample_interval_s > 1)
+        planError(
+            "sample_interval_s",
+            substitute(translate("Plan", "\"sample_interval_s\" must be in [0.0001, 1] s, got %1"),
+                       {formatNumber(plan.sample_interval_s)}),
+            "plan.range");
     if (!std::isfinite(plan.default_ramp) || plan.default_ramp <= 0 || plan.default_ramp > 0.5)
         planError("default_ramp",
                   substitute(translate("Plan", "\"default_ramp\" must be in (0, 0.5], got %1"),
@@ -98,11 +101,14 @@ Messages validatePlan(const Plan& plan)
                   "plan.range");
     if (plan.cycle_repeats < 1 || plan.cycle_repeats > 1'000'000)
         planError("cycle_repeats",
-                  substitute(translate("Plan", "\"cycle_repeats\" must be a whole number in [1, 1000000], got %1"),
-                             {std::to_string(plan.cycle_repeats)}),
+                  substitute(
+                      translate("Plan",
+                                "\"cycle_repeats\" must be a whole number in [1, 1000000], got %1"),
+                      {std::to_string(plan.cycle_repeats)}),
                   "plan.range");
     if (plan.tasks.empty())
-        planError("task_list", translate("Plan", "\"task_list\" is empty: add at least one task"), "plan.empty");
+        planError("task_list", translate("Plan", "\"task_list\" is empty: add at least one task"),
+                  "plan.empty");
     if (plan.tasks.size() > kMaxTasks)
         planError("task_list",
                   substitute(translate("Plan", "the plan has %1 tasks; at most %2 are supported"),
@@ -124,8 +130,10 @@ Messages validatePlan(const Plan& plan)
                 list += (list.empty() ? "" : ", ") + std::string(d.id);
             }
             planError("initial_pose." + p.dof,
-                      substitute(translate("Plan", "initial_pose: \"%1\" is not a joint of the %2%3 (joints: %4)"),
-                                 {p.dof, machine->type().name, didYouMean(p.dof, ids), list}),
+                      substitute(
+                          translate("Plan",
+                                    "initial_pose: \"%1\" is not a joint of the %2%3 (joints: %4)"),
+                          {p.dof, machine->type().name, didYouMean(p.dof, ids), list}),
                       "plan.unknown_key");
         } else if (!std::isfinite(p.value) || std::fabs(p.value) > 1e7) {
             planError("initial_pose." + p.dof,
@@ -155,7 +163,8 @@ Messages validatePlan(const Plan& plan)
                         "task.unknown");
             continue;
         }
-        std::vector<std::string_view> paramKeys(std::begin(kCommonParamKeys), std::end(kCommonParamKeys));
+        std::vector<std::string_view> paramKeys(std::begin(kCommonParamKeys),
+                                                std::end(kCommonParamKeys));
         for (const TaskParamSpec& s : kind->params)
             paramKeys.push_back(s.key);
         for (const ContextKey& ck : machine->contextKeys())
@@ -172,9 +181,11 @@ Messages validatePlan(const Plan& plan)
                     c.misspelt.push_back(std::move(m));
         if (t.repeats < 1)
             c.error("task_repeats",
-                    substitute(translate("Plan", "\"task_repeats\" must be ≥ 1, got %1"), {std::to_string(t.repeats)}),
+                    substitute(translate("Plan", "\"task_repeats\" must be ≥ 1, got %1"),
+                               {std::to_string(t.repeats)}),
                     "task.range");
-        if (t.start == StartMode::Absolute && (!std::isfinite(t.time_ini_s) || t.time_ini_s < 0 || t.time_ini_s > 1e7))
+        if (t.start == StartMode::Absolute &&
+            (!std::isfinite(t.time_ini_s) || t.time_ini_s < 0 || t.time_ini_s > 1e7))
             c.error("time_ini",
                     substitute(translate("Plan", "\"time_ini\" must be a start time ≥ 0 s, got %1"),
                                {formatNumber(t.time_ini_s)}),
@@ -197,25 +208,28 @@ Messages validatePlan(const Plan& plan)
             const bool valuesRequired = !kind->values_optional;
             if (kind->values_optional && (t.value_ini.has_value() != t.value_fin.has_value()))
                 c.error(t.value_ini ? "value_fin" : "value_ini",
-                        translate("Plan", "give both \"value_ini\" and \"value_fin\", or neither "
-                                          "(then the distance is velocity_max·duration·(1 − ramp))"),
+                        translate("Plan",
+                                  "give both \"value_ini\" and \"value_fin\", or neither "
+                                  "(then the distance is velocity_max·duration·(1 − ramp))"),
                         "task.missing");
             c.finite("value_ini", t.value_ini, valuesRequired);
             c.finite("value_fin", t.value_fin, valuesRequired);
             if (t.ramp && (!std::isfinite(*t.ramp) || *t.ramp <= 0 || *t.ramp > 0.5))
                 c.error(std::string(kRampKey),
-                        substitute(translate("Plan", "\"ramp %\" must be in (0, 0.5], got %1"), {formatNumber(*t.ramp)}),
+                        substitute(translate("Plan", "\"ramp %\" must be in (0, 0.5], got %1"),
+                                   {formatNumber(*t.ramp)}),
                         "task.range");
-            if (t.value_ini && t.value_fin && std::isfinite(*t.value_ini) && std::isfinite(*t.value_fin) &&
-                kind->direction != 0) {
+            if (t.value_ini && t.value_fin && std::isfinite(*t.value_ini) &&
+                std::isfinite(*t.value_fin) && kind->direction != 0) {
                 const double s = *t.value_fin - *t.value_ini;
                 if (s * kind->direction < 0)
-                    c.warning("value_fin",
-                              substitute(translate("Plan", "%1 from %2 %3 to %4 %3 moves the other way; "
-                                                           "the values decide the direction"),
-                                         {t.name, formatNumber(*t.value_ini), dofUnit(dof.kind),
-                                          formatNumber(*t.value_fin)}),
-                              "task.direction");
+                    c.warning(
+                        "value_fin",
+                        substitute(translate("Plan", "%1 from %2 %3 to %4 %3 moves the other way; "
+                                                     "the values decide the direction"),
+                                   {t.name, formatNumber(*t.value_ini), dofUnit(dof.kind),
+                                    formatNumber(*t.value_fin)}),
+                        "task.direction");
             }
         }
         for (const TaskParam& e : t.extra) {
@@ -228,13 +242,15 @@ Messages validatePlan(const Plan& plan)
                 isContext = isContext || ck.key == e.key;
             if (isContext) {
                 if (!std::holds_alternative<double>(e.value))
-                    c.error(e.key, substitute(translate("Plan", "\"%1\" must be a number [deg]"), {e.key}),
+                    c.error(e.key,
+                            substitute(translate("Plan", "\"%1\" must be a number [deg]"), {e.key}),
                             "task.type");
                 continue;
             }
             if (!spec) {
                 c.error(e.key,
-                        substitute(translate("Plan", "unknown parameter \"%1\"%2"), {e.key, didYouMean(e.key, paramKeys)}),
+                        substitute(translate("Plan", "unknown parameter \"%1\"%2"),
+                                   {e.key, didYouMean(e.key, paramKeys)}),
                         "task.unknown_key");
                 continue;
             }
@@ -242,9 +258,11 @@ Messages validatePlan(const Plan& plan)
             case TaskParamType::Number: {
                 const double* v = std::get_if<double>(&e.value);
                 if (!v) {
-                    c.error(e.key, substitute(translate("Plan", "\"%1\" must be a number"), {e.key}), "task.type");
-                } else if (!std::isfinite(*v) || (spec->min_open ? *v <= spec->min : *v < spec->min) ||
-                           *v > spec->max) {
+                    c.error(e.key,
+                            substitute(translate("Plan", "\"%1\" must be a number"), {e.key}),
+                            "task.type");
+                } else if (!std::isfinite(*v) ||
+                           (spec->min_open ? *v <= spec->min : *v < spec->min) || *v > spec->max) {
                     ParamSpec range;
                     range.min = spec->min;
                     range.max = spec->max;
@@ -259,9 +277,12 @@ Messages validatePlan(const Plan& plan)
             case TaskParamType::String: {
                 const std::string* v = std::get_if<std::string>(&e.value);
                 if (!v) {
-                    c.error(e.key, substitute(translate("Plan", "\"%1\" must be a string"), {e.key}), "task.type");
+                    c.error(e.key,
+                            substitute(translate("Plan", "\"%1\" must be a string"), {e.key}),
+                            "task.type");
                 } else if (!spec->choices.empty() &&
-                           std::find(spec->choices.begin(), spec->choices.end(), *v) == spec->choices.end()) {
+                           std::find(spec->choices.begin(), spec->choices.end(), *v) ==
+                               spec->choices.end()) {
                     std::string list;
                     for (const auto& ch : spec->choices)
                         list += (list.empty() ? "" : ", ") + std::string(ch);
@@ -274,7 +295,8 @@ Messages validatePlan(const Plan& plan)
             }
             case TaskParamType::Bool:
                 if (!std::holds_alternative<bool>(e.value))
-                    c.error(e.key, substitute(translate("Plan", "\"%1\" must be true or false"), {e.key}),
+                    c.error(e.key,
+                            substitute(translate("Plan", "\"%1\" must be true or false"), {e.key}),
                             "task.type");
                 break;
             }

@@ -14,8 +14,7 @@ namespace lpg {
 namespace {
 
 //! Jump tolerance of model.md §3 (0.01° for angles) in plan units.
-double jumpTolerance(DofKind kind)
-{
+double jumpTolerance(DofKind kind) {
     switch (kind) {
     case DofKind::Angle:
         return 0.01;
@@ -27,8 +26,7 @@ double jumpTolerance(DofKind kind)
     return 0.01;
 }
 
-std::string num(double v)
-{
+std::string num(double v) {
     return formatRounded(v, 6);
 }
 
@@ -36,15 +34,14 @@ struct MessageBuilder {
     Schedule& s;
     const Plan& plan;
 
-    void add(Severity sev, int task, const std::string& field, const std::string& text, const char* code,
-             std::optional<double> time = std::nullopt)
-    {
-        s.messages.add({sev, taskLabel(task, plan.tasks[static_cast<std::size_t>(task)].name) + ": " + text,
-                        task, field, time, code});
+    void add(Severity sev, int task, const std::string& field, const std::string& text,
+             const char* code, std::optional<double> time = std::nullopt) {
+        s.messages.add(
+            {sev, taskLabel(task, plan.tasks[static_cast<std::size_t>(task)].name) + ": " + text,
+             task, field, time, code});
     }
 
-    void motion(int task, const Task& t, const DofInfo& dof, const MotionResult& m, double start)
-    {
+    void motion(int task, const Task& t, const DofInfo& dof, const MotionResult& m, double start) {
         const std::string u(dofUnit(dof.kind));
         const std::string vu(dofUnit(dof.kind, 1));
         const std::string au(dofUnit(dof.kind, 2));
@@ -54,37 +51,42 @@ struct MessageBuilder {
         switch (m.rule) {
         case MotionRule::Extended:
             add(Severity::Adjustment, task, "duration",
-                substitute(translate("Schedule", "duration extended from %1 s to %2 s: %3 %4 at %5 %6 "
-                                                 "with \"ramp %\" %7 needs it (paper Eq. 2)"),
-                           {num(D), num(m.profile.duration_s), num(absS), u, num(v), vu, num(*t.ramp)}),
+                substitute(
+                    translate("Schedule", "duration extended from %1 s to %2 s: %3 %4 at %5 %6 "
+                                          "with \"ramp %\" %7 needs it (paper Eq. 2)"),
+                    {num(D), num(m.profile.duration_s), num(absS), u, num(v), vu, num(*t.ramp)}),
                 "motion.extend", start);
             break;
         case MotionRule::SlowedDown:
             add(Severity::Adjustment, task, "velocity_max",
-                substitute(translate("Schedule", "velocity_max reduced from %1 %2 to %3 %2: at the set "
-                                                 "speed the move would end before %4 s (paper Eq. 3)"),
+                substitute(translate("Schedule",
+                                     "velocity_max reduced from %1 %2 to %3 %2: at the set "
+                                     "speed the move would end before %4 s (paper Eq. 3)"),
                            {num(v), vu, num(m.adjustments.front().effective), num(D)}),
                 "motion.slow", start);
             break;
         case MotionRule::Triangle:
             add(Severity::Adjustment, task, "velocity_max",
-                substitute(translate("Schedule", "%1 %2 in %3 s leaves no cruise phase: \"ramp %\" set to "
-                                                 "0.5 (triangle) and velocity_max reduced from %4 %5 to %6 %5"),
+                substitute(translate("Schedule",
+                                     "%1 %2 in %3 s leaves no cruise phase: \"ramp %\" set to "
+                                     "0.5 (triangle) and velocity_max reduced from %4 %5 to %6 %5"),
                            {num(absS), u, num(D), num(v), vu, num(2 * absS / D)}),
                 "motion.triangle", start);
             break;
         case MotionRule::Unreachable:
             add(Severity::Adjustment, task, "duration",
-                substitute(translate("Schedule", "%1 %2 at %3 %4 cannot be covered in %5 s: \"ramp %\" set "
-                                                 "to default_ramp %6 and duration extended to %7 s"),
+                substitute(translate("Schedule",
+                                     "%1 %2 at %3 %4 cannot be covered in %5 s: \"ramp %\" set "
+                                     "to default_ramp %6 and duration extended to %7 s"),
                            {num(absS), u, num(v), vu, num(D), num(m.ramp_used),
                             num(absS / (v * (1 - m.ramp_used)))}),
                 "motion.unreachable", start);
             break;
         case MotionRule::DerivedRamp:
             add(Severity::Info, task, std::string(kRampKey),
-                substitute(translate("Schedule", "\"ramp %\" not given: derived %1 from duration, distance "
-                                                 "and velocity_max"),
+                substitute(translate("Schedule",
+                                     "\"ramp %\" not given: derived %1 from duration, distance "
+                                     "and velocity_max"),
                            {num(m.ramp_used)}),
                 "motion.derived", start);
             break;
@@ -93,10 +95,11 @@ struct MessageBuilder {
         }
         if (m.accel_limited) {
             add(Severity::Adjustment, task, "duration",
-                substitute(translate("Schedule", "acceleration %1 %2 exceeds a_max %3 %2: ramps lengthened to "
-                                                 "%4 s, duration %5 s → %6 s"),
-                           {num(m.accel_unlimited), au, num(m.profile.accel), num(m.profile.ramp_s), num(D),
-                            num(m.profile.duration_s)}),
+                substitute(translate("Schedule",
+                                     "acceleration %1 %2 exceeds a_max %3 %2: ramps lengthened to "
+                                     "%4 s, duration %5 s → %6 s"),
+                           {num(m.accel_unlimited), au, num(m.profile.accel), num(m.profile.ramp_s),
+                            num(D), num(m.profile.duration_s)}),
                 "motion.accel", start);
         }
     }
@@ -104,8 +107,7 @@ struct MessageBuilder {
 
 } // namespace
 
-std::size_t sampleCount(double endTime, double dt)
-{
+std::size_t sampleCount(double endTime, double dt) {
     if (!(endTime > 0) || !(dt > 0))
         return 1;
     const double n = std::ceil(endTime / dt - 1e-9);
@@ -114,8 +116,7 @@ std::size_t sampleCount(double endTime, double dt)
 
 // --- DofTimeline --------------------------------------------------------------------------
 
-void DofTimeline::evaluate(double t, double& q, double& qd, double& qdd) const
-{
+void DofTimeline::evaluate(double t, double& q, double& qd, double& qdd) const {
     // The governing segment is the last one starting at or before t (a later-starting task
     // governs the instant where two meet).
     auto it = std::upper_bound(segments.begin(), segments.end(), t + kTimeEps,
@@ -135,8 +136,7 @@ void DofTimeline::evaluate(double t, double& q, double& qd, double& qdd) const
     qd = qdd = 0;
 }
 
-double DofTimeline::valueAt(double t) const
-{
+double DofTimeline::valueAt(double t) const {
     double q = 0, qd = 0, qdd = 0;
     evaluate(t, q, qd, qdd);
     return q;
@@ -145,8 +145,7 @@ double DofTimeline::valueAt(double t) const
 namespace {
 
 //! Smallest k ≥ 0 with k·dt ≥ t − eps.
-std::size_t firstSampleFrom(double t, double dt)
-{
+std::size_t firstSampleFrom(double t, double dt) {
     const double x = (t - kTimeEps) / dt;
     if (x <= 0)
         return 0;
@@ -159,8 +158,7 @@ std::size_t firstSampleFrom(double t, double dt)
 }
 
 //! Smallest k ≥ 0 with k·dt > t + eps (the first sample after the closed interval ending at t).
-std::size_t firstSampleAfter(double t, double dt)
-{
+std::size_t firstSampleAfter(double t, double dt) {
     const double x = (t + kTimeEps) / dt;
     if (x < 0)
         return 0;
@@ -172,15 +170,14 @@ std::size_t firstSampleAfter(double t, double dt)
     return k;
 }
 
-void fill(double* p, std::size_t n, double v)
-{
+void fill(double* p, std::size_t n, double v) {
     std::fill(p, p + n, v);
 }
 
 } // namespace
 
-void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd, double* qdd) const
-{
+void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd,
+                         double* qdd) const {
     const std::size_t kEnd = k0 + n;
     // Segment governing sample k0.
     const double t0 = static_cast<double>(k0) * dt;
@@ -197,7 +194,8 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
             // Samples of this segment: up to its end, or until the next segment starts.
             std::size_t stop = std::min(kEnd, firstSampleAfter(s.end_s, dt));
             if (inside + 1 < segments.size())
-                stop = std::min(stop, std::max(k, firstSampleFrom(segments[inside + 1].start_s, dt)));
+                stop =
+                    std::min(stop, std::max(k, firstSampleFrom(segments[inside + 1].start_s, dt)));
             const MotionProfile& p = *s.profile;
             const double sigma = p.distance < 0 ? -1.0 : 1.0;
             const double sa = sigma * p.accel;
@@ -243,7 +241,8 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
                     qdd[i - k0] = 0;
                 }
                 for (; i < stop; ++i) {
-                    const double rest = std::max(0.0, D - (static_cast<double>(i) * dt - s.start_s));
+                    const double rest =
+                        std::max(0.0, D - (static_cast<double>(i) * dt - s.start_s));
                     q[i - k0] = (base + sigma * (absS - p.accel * rest * rest * 0.5)) * c;
                     qd[i - k0] = sa * rest * c;
                     qdd[i - k0] = -sa * c;
@@ -273,22 +272,21 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
 
 // --- PayloadTimeline ----------------------------------------------------------------------
 
-double PayloadTimeline::valueAt(double t) const
-{
+double PayloadTimeline::valueAt(double t) const {
     auto it = std::upper_bound(steps.begin(), steps.end(), t + kTimeEps,
                                [](double x, const Step& s) { return x < s.time_s; });
     return it == steps.begin() ? 0.0 : (it - 1)->mass_kg;
 }
 
-void PayloadTimeline::sample(std::size_t k0, std::size_t n, double dt, double* out) const
-{
+void PayloadTimeline::sample(std::size_t k0, std::size_t n, double dt, double* out) const {
     std::size_t k = k0;
     const std::size_t kEnd = k0 + n;
     auto it = std::upper_bound(steps.begin(), steps.end(), static_cast<double>(k0) * dt + kTimeEps,
                                [](double x, const Step& s) { return x < s.time_s; });
     double value = it == steps.begin() ? 0.0 : (it - 1)->mass_kg;
     while (k < kEnd) {
-        const std::size_t stop = it == steps.end() ? kEnd : std::min(kEnd, std::max(k, firstSampleFrom(it->time_s, dt)));
+        const std::size_t stop =
+            it == steps.end() ? kEnd : std::min(kEnd, std::max(k, firstSampleFrom(it->time_s, dt)));
         fill(out + (k - k0), stop - k, value);
         k = stop;
         if (it != steps.end()) {
@@ -300,15 +298,13 @@ void PayloadTimeline::sample(std::size_t k0, std::size_t n, double dt, double* o
 
 // --- ActiveTasks ----------------------------------------------------------------------------
 
-std::uint32_t ActiveTasks::setAt(std::size_t k) const
-{
+std::uint32_t ActiveTasks::setAt(std::size_t k) const {
     auto it = std::upper_bound(runs.begin(), runs.end(), k,
                                [](std::size_t x, const Run& r) { return x < r.first_sample; });
     return it == runs.begin() ? 0 : (it - 1)->set;
 }
 
-ActiveTasks Schedule::activeTasks() const
-{
+ActiveTasks Schedule::activeTasks() const {
     ActiveTasks out;
     // Events: +task at its first sample, −task after its last sample (closed intervals).
     std::vector<std::pair<std::size_t, int>> events; // (sample, ±(task+1))
@@ -360,8 +356,7 @@ ActiveTasks Schedule::activeTasks() const
 
 // --- schedulePlan ---------------------------------------------------------------------------
 
-Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
-{
+Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
     Schedule s;
     MessageBuilder msg{s, plan};
     const Machine& machine = *plan.machine.machine;
@@ -384,7 +379,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
             st.motion.profile.duration_s = D;
         } else if (!t.value_ini && !t.value_fin) {
             st.relative = true;
-            st.motion = planDistanceFromSpeed(D, t.velocity_max.value_or(0), t.ramp.value_or(plan.default_ramp));
+            st.motion = planDistanceFromSpeed(D, t.velocity_max.value_or(0),
+                                              t.ramp.value_or(plan.default_ramp));
         } else {
             MotionRequest req;
             req.duration_s = D;
@@ -413,22 +409,24 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
         latestEnd = std::max(latestEnd, st.last_end_s);
         copiesPerCycle += static_cast<std::size_t>(t.repeats);
         if (st.dof >= 0)
-            msg.motion(static_cast<int>(i), t, dofs[static_cast<std::size_t>(st.dof)], st.motion, start);
+            msg.motion(static_cast<int>(i), t, dofs[static_cast<std::size_t>(st.dof)], st.motion,
+                       start);
     }
     s.cycle_time_s = latestEnd;
     s.end_time_s = latestEnd * s.cycles;
     if (!(s.cycle_time_s > 0)) {
-        s.messages.add({Severity::Error, translate("Schedule", "the plan has no duration"), -1, "task_list",
-                        std::nullopt, "schedule.empty"});
+        s.messages.add({Severity::Error, translate("Schedule", "the plan has no duration"), -1,
+                        "task_list", std::nullopt, "schedule.empty"});
         return s;
     }
     if (copiesPerCycle * static_cast<std::size_t>(s.cycles) > kMaxInstances) {
-        s.messages.add({Severity::Error,
-                        substitute(translate("Schedule", "the plan expands to %1 task runs (task_repeats × "
-                                                         "cycle_repeats); at most %2 are supported"),
-                                   {std::to_string(copiesPerCycle * static_cast<std::size_t>(s.cycles)),
-                                    std::to_string(kMaxInstances)}),
-                        -1, "cycle_repeats", std::nullopt, "schedule.too_many"});
+        s.messages.add(
+            {Severity::Error,
+             substitute(translate("Schedule", "the plan expands to %1 task runs (task_repeats × "
+                                              "cycle_repeats); at most %2 are supported"),
+                        {std::to_string(copiesPerCycle * static_cast<std::size_t>(s.cycles)),
+                         std::to_string(kMaxInstances)}),
+             -1, "cycle_repeats", std::nullopt, "schedule.too_many"});
         return s;
     }
     s.samples = sampleCount(s.end_time_s, s.dt);
@@ -457,7 +455,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
     for (std::size_t d = 0; d < dofs.size(); ++d) {
         auto& list = cycle0[d];
         std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
-            return s.instances[static_cast<std::size_t>(a)].start_s < s.instances[static_cast<std::size_t>(b)].start_s;
+            return s.instances[static_cast<std::size_t>(a)].start_s <
+                   s.instances[static_cast<std::size_t>(b)].start_s;
         });
         int holder = -1; // instance with the latest end so far
         for (int n : list) {
@@ -470,10 +469,11 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
                     const Task& tb = plan.tasks[static_cast<std::size_t>(in.task)];
                     s.messages.add(
                         {Severity::Error,
-                         substitute(translate("Schedule", "%1 and %2 both move the %3 between %4 s and %5 s"),
+                         substitute(translate("Schedule",
+                                              "%1 and %2 both move the %3 between %4 s and %5 s"),
                                     {taskLabel(h.task, ta.name), taskLabel(in.task, tb.name),
-                                     dofs[d].id,
-                                     num(in.start_s), num(std::min(h.end_s, in.end_s))}),
+                                     dofs[d].id, num(in.start_s),
+                                     num(std::min(h.end_s, in.end_s))}),
                          in.task, "time_ini", in.start_s, "schedule.overlap"});
                 }
                 if (in.end_s > h.end_s)
@@ -496,7 +496,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
         } else {
             tl.initial = machine.defaultPose(static_cast<int>(d));
             for (int n : list) {
-                const Task& t = plan.tasks[static_cast<std::size_t>(s.instances[static_cast<std::size_t>(n)].task)];
+                const Task& t = plan.tasks[static_cast<std::size_t>(
+                    s.instances[static_cast<std::size_t>(n)].task)];
                 if (t.value_ini) {
                     tl.initial = *t.value_ini;
                     break;
@@ -509,7 +510,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
         const double tol = jumpTolerance(dofs[d].kind);
         for (int c = 0; c < s.cycles; ++c) {
             for (int n0 : list) {
-                const std::size_t n = static_cast<std::size_t>(n0) + static_cast<std::size_t>(c) * copiesPerCycle;
+                const std::size_t n =
+                    static_cast<std::size_t>(n0) + static_cast<std::size_t>(c) * copiesPerCycle;
                 const TaskInstance& in = s.instances[n];
                 const Task& t = plan.tasks[static_cast<std::size_t>(in.task)];
                 const ScheduledTask& st = s.tasks[static_cast<std::size_t>(in.task)];
@@ -525,13 +527,16 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
                     seg.value_ini = *t.value_ini;
                     if (std::fabs(seg.value_ini - current) > tol && warned.insert(in.task).second) {
                         std::string text = substitute(
-                            translate("Schedule", "starts the %1 at %2 %3 but it is at %4 %3; the joint jumps"),
+                            translate("Schedule",
+                                      "starts the %1 at %2 %3 but it is at %4 %3; the joint jumps"),
                             {dofs[d].id, num(seg.value_ini), dofUnit(dofs[d].kind), num(current)});
                         if (c > 0)
-                            text += substitute(translate("Schedule", " (from cycle %1 on: the cycle does not end "
-                                                                     "where it starts)"),
-                                               {std::to_string(c + 1)});
-                        msg.add(Severity::Warning, in.task, "value_ini", text, "schedule.jump", in.start_s);
+                            text += substitute(
+                                translate("Schedule", " (from cycle %1 on: the cycle does not end "
+                                                      "where it starts)"),
+                                {std::to_string(c + 1)});
+                        msg.add(Severity::Warning, in.task, "value_ini", text, "schedule.jump",
+                                in.start_s);
                     }
                 }
                 current = seg.valueFin();
@@ -553,7 +558,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options)
     for (std::size_t n : loadInstances) {
         const TaskInstance& in = s.instances[n];
         const double m = *plan.tasks[static_cast<std::size_t>(in.task)].load_kg;
-        if (!s.payload.steps.empty() && std::fabs(s.payload.steps.back().time_s - in.start_s) <= kTimeEps) {
+        if (!s.payload.steps.empty() &&
+            std::fabs(s.payload.steps.back().time_s - in.start_s) <= kTimeEps) {
             s.payload.steps.back().mass_kg = m;
             s.payload.steps.back().task = in.task;
         } else if (m != lastLoad || s.payload.steps.empty()) {
