@@ -12,6 +12,7 @@
 #include "core/messages.h"
 #include "io/library.h"
 #include "plan/planvalidator.h"
+#include "profile/compute.h"
 #include "schedule/scheduler.h"
 
 #include <QtTest>
@@ -543,6 +544,18 @@ void TestScheduler::gridOfAPlan() {
     QCOMPARE(r.s.samples, std::size_t(521));
     r = scheduleText(planText(tasks, R"("sample_interval_s": 0.3,)"));
     QCOMPARE(r.s.samples, std::size_t(45)); // ⌈43.33⌉ + 1
+    // The computed time column is t_k = k·Δt (multiplied, not accumulated), in every block.
+    ComputeOptions c;
+    c.block_size = 64; // the minimum: several blocks
+    c.schedule.sample_interval_s = 0.01;
+    const Computation comp = compute(r.plan, c);
+    QVERIFY(comp.ok());
+    QCOMPARE(comp.profile.size, std::size_t(1301));
+    const Eigen::ArrayXd& time = comp.profile.columns[comp.profile.layout.time];
+    for (std::size_t k = 0; k < comp.profile.size; ++k)
+        QVERIFY2(time[Eigen::Index(k)] == static_cast<double>(k) * 0.01,
+                 qPrintable(QString::number(k)));
+    QCOMPARE(time[1300], 13.0);
 }
 
 // Where one task on a joint ends at the instant the next starts, the later one governs.
