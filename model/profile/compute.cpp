@@ -251,10 +251,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                     e[k0 + i] += offset;
             }
         }
+        eventsToMessages(events, s, out.messages);
+        out.summary = summary.finish(out.messages); // before the layout it refers to moves
         p.active = s.activeTasks();
         p.layout = std::move(layout);
-        eventsToMessages(events, s, out.messages);
-        out.summary = summary.finish(out.messages);
         if (sink) {
             std::vector<const double*> cols(channels);
             for (std::size_t b = 0; b < blocks; ++b) {
