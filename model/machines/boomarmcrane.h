@@ -83,6 +83,7 @@ public:
 
     std::vector<ChannelSpec> channels() const override;
     std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
+    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
 
     enum Dof { Boom = 0, Arm = 1, Swing = 2, Travel = 3 };
 

@@ -511,3 +511,108 @@ std::unique_ptr<MachineEvaluator> BoomArmCrane::prepare(const Plan& plan) const 
 }
 
 } // namespace lpg
+
+namespace lpg {
+
+PoseDrawing BoomArmCrane::poseDrawing(std::span<const double> q, double payload_kg) const {
+    // The same geometry as the mechanics (model.md §4.1, §4.3), origin at the boom foot pin A.
+    const BoomArmParams& p = params;
+    const double th1 = q.size() > Boom ? q[Boom] : 0.0;
+    const double th2 = q.size() > Arm ? q[Arm] : std::numbers::pi;
+    const double psi = q.size() > Swing ? q[Swing] : 0.0;
+    const double phi = th1 + th2 - std::numbers::pi;
+    const Point2 A{0, 0};
+    const Point2 D{p.L_boom * std::cos(th1), p.L_boom * std::sin(th1)};
+    const Point2 E{D.x + p.L_arm * std::cos(phi), D.y + p.L_arm * std::sin(phi)};
+    const Point2 B{p.boom_cylinder.l_AB * std::cos(th1), p.boom_cylinder.l_AB * std::sin(th1)};
+    const Point2 C{p.boom_cylinder.x_c, p.boom_cylinder.y_c};
+    const double s = p.arm_cylinder.layout == ArmLayout::Direct ? 1.0 : -1.0;
+    const Point2 Bp{D.x - p.arm_cylinder.l_BD * std::cos(th1),
+                    D.y - p.arm_cylinder.l_BD * std::sin(th1)};
+    const Point2 Cp{D.x + s * p.arm_cylinder.l_DC * std::cos(phi),
+                    D.y + s * p.arm_cylinder.l_DC * std::sin(phi)};
+
+    // Proportions for the parts the parameters do not describe (drawing only).
+    const double scale = std::max(1.0, p.L_boom);
+    const double pinHeight = 0.28 * scale; // A above ground
+    const double ground = -pinHeight;
+    const double axisX = -p.r_A;
+    const double carriageL = 0.55 * scale;
+    const double carriageH = 0.16 * scale;
+    const double wheelR = 0.07 * scale;
+
+    PoseDrawing d;
+    d.tip = E;
+    d.has_top = true;
+    auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,
+                   std::string label = {}) {
+        d.side.push_back({k, std::move(actuator), std::move(pts), size, std::move(label)});
+    };
+    add(ShapeKind::Ground, "", {{axisX - 0.9 * scale, ground}, {axisX + 1.6 * scale, ground}});
+    // Undercarriage with wheels (or track rollers), then the slewing upper carriage.
+    const double chassisTop = ground + 2 * wheelR + 0.06 * scale;
+    add(ShapeKind::Body, "drive",
+        {{axisX - 0.35 * scale, ground + wheelR},
+         {axisX + 0.35 * scale, ground + wheelR},
+         {axisX + 0.35 * scale, chassisTop},
+         {axisX - 0.35 * scale, chassisTop}});
+    for (double wx : {-0.25, 0.25})
+        add(ShapeKind::Wheel, "drive", {{axisX + wx * scale, ground + wheelR}}, wheelR);
+    const double carriageBottom = chassisTop + 0.02 * scale;
+    const double back = axisX - 0.6 * carriageL;
+    add(ShapeKind::Body, "swing",
+        {{back, carriageBottom},
+         {std::max(0.05 * scale, C.x + 0.05 * scale), carriageBottom},
+         {std::max(0.05 * scale, C.x + 0.05 * scale), std::min(-0.02 * scale, C.y) + carriageH},
+         {back, carriageBottom + carriageH}});
+    add(ShapeKind::Axis, "swing",
+        {{axisX, ground - 0.05 * scale}, {axisX, carriageBottom + 2 * carriageH}});
+    // Boom, arm, grapple and payload.
+    add(ShapeKind::Link, "boom", {A, D}, 0.035 * scale);
+    add(ShapeKind::Link, "arm", {D, E}, 0.028 * scale);
+    if (s < 0) // the lever of the lever layout
+        add(ShapeKind::Link, "arm", {D, Cp}, 0.02 * scale);
+    add(ShapeKind::Cylinder, "boom", {C, B}, 0.022 * scale);
+    add(ShapeKind::Cylinder, "arm", {Bp, Cp}, 0.018 * scale);
+    const double g = 0.06 * scale;
+    if (payload_kg > 0) {
+        const double side = g * std::cbrt(std::max(1.0, payload_kg / 500.0));
+        add(ShapeKind::Payload, "",
+            {{E.x - side, E.y - 2 * g - side},
+             {E.x + side, E.y - 2 * g - side},
+             {E.x + side, E.y - 2 * g},
+             {E.x - side, E.y - 2 * g}});
+    }
+    add(ShapeKind::Link, "", {E, {E.x - g, E.y - 2 * g}}, 0.012 * scale); // grapple tines
+    add(ShapeKind::Link, "", {E, {E.x + g, E.y - 2 * g}}, 0.012 * scale);
+    add(ShapeKind::Pin, "", {A}, 0, "A");
+    add(ShapeKind::Pin, "", {B}, 0, "B");
+    add(ShapeKind::Pin, "", {C}, 0, "C");
+    add(ShapeKind::Pin, "", {D}, 0, "D");
+    add(ShapeKind::Pin, "", {E}, 0, "E");
+
+    // Top view, rotated by the swing angle ψ about the slew axis.
+    auto rot = [&](double x, double y) {
+        return Point2{x * std::cos(psi) - y * std::sin(psi), x * std::sin(psi) + y * std::cos(psi)};
+    };
+    auto topAdd = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0) {
+        d.top.push_back({k, std::move(actuator), std::move(pts), size, {}});
+    };
+    const double width = 0.3 * scale;
+    topAdd(ShapeKind::Body, "drive",
+           {{-0.4 * scale, -width},
+            {0.4 * scale, -width},
+            {0.4 * scale, width},
+            {-0.4 * scale, width}});
+    topAdd(ShapeKind::Body, "swing",
+           {rot(-0.6 * carriageL, -0.8 * width), rot(0.4 * carriageL, -0.8 * width),
+            rot(0.4 * carriageL, 0.8 * width), rot(-0.6 * carriageL, 0.8 * width)});
+    const double reachD = p.r_A + D.x;
+    const double reachE = p.r_A + E.x;
+    topAdd(ShapeKind::Link, "boom", {rot(p.r_A, 0), rot(reachD, 0)}, 0.035 * scale);
+    topAdd(ShapeKind::Link, "arm", {rot(reachD, 0), rot(reachE, 0)}, 0.028 * scale);
+    topAdd(ShapeKind::Pin, "", {rot(0, 0)});
+    return d;
+}
+
+} // namespace lpg

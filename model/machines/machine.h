@@ -9,6 +9,7 @@
 
 #include "core/messages.h"
 #include "machines/parameters.h"
+#include "machines/pose.h"
 #include "profile/channel.h"
 
 #include <cstddef>
@@ -23,6 +24,7 @@ namespace lpg {
 
 class Messages;
 struct Plan;
+struct Task;
 
 //! Physical kind of a degree of freedom; fixes its plan unit and its SI unit.
 enum class DofKind {
@@ -171,6 +173,12 @@ public:
     //! Index of a parameter by JSON path, or -1.
     int findParameter(std::string_view key) const;
 
+    //! Machine-specific checks of one task beyond the generic ones (parameter combinations,
+    //! a load above the rated capacity …). `index` is 0-based; messages name task and field.
+    virtual void validateTask(const Task& task, int index, Messages& out) const {
+        (void)task, (void)index, (void)out;
+    }
+
     //! Checks every parameter against its range and the cross-parameter rules (rod < bore …).
     //! Messages name the parameter by its JSON key.
     void validate(Messages& out) const;
@@ -178,6 +186,9 @@ public:
     // --- mechanics ---------------------------------------------------------------------
     //! The machine's channels, appended after the kinematic ones (model.md §8 order).
     virtual std::vector<ChannelSpec> channels() const = 0;
+    //! The machine drawn at a state: `q` holds every DOF's value in SI units (rad, m, rad/s)
+    //! in dofs() order, `payload_kg` the payload at the tool.
+    virtual PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const = 0;
     //! Prepares the mechanics for a validated plan on this machine.
     virtual std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const = 0;
 

@@ -302,6 +302,10 @@ Messages validatePlan(const Plan& plan) {
             }
         }
     }
+    // Machine-specific checks of each task (known task kinds only).
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i)
+        if (machine->findTaskKind(plan.tasks[i].name))
+            machine->validateTask(plan.tasks[i], static_cast<int>(i), out);
     return out;
 }
 
