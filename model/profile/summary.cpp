@@ -98,9 +98,19 @@ SummaryAccumulator::SummaryAccumulator(const Plan& plan, const Schedule& schedul
             break;
         case ChannelRole::Force:
         case ChannelRole::RodSpeed:
-        case ChannelRole::Torque:
             t.maxAbs = true;
             break;
+        case ChannelRole::Torque: {
+            // A joint torque is summarised only for actuators without a force (swing, PTO):
+            // for cylinders the force says the same and costs one reduction less.
+            bool hasForce = false;
+            for (const ChannelSpec& o : layout.specs)
+                hasForce = hasForce || (o.actuator == s.actuator && o.role == ChannelRole::Force);
+            t.maxAbs = !hasForce;
+            if (hasForce && !t.limit.active())
+                continue;
+            break;
+        }
         case ChannelRole::Pressure:
             t.max = true;
             break;
@@ -190,9 +200,12 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
             st->maxAbs[t] = {m, time[at]};
         }
         if (tr.limit.active()) {
-            // Cheap test first: the block's extremes.
-            double lo = 0, hi = 0;
-            simd::minMax(x, n, lo, hi);
+            // Cheap test first: the block's extremes (the maximum is known for upper-only limits).
+            double lo = -kInf, hi = kInf;
+            if (tr.max && !tr.limit.absolute && !std::isfinite(tr.limit.lower))
+                hi = st->max[t].value;
+            else
+                simd::minMax(x, n, lo, hi);
             if (tr.limit.violated(lo) || tr.limit.violated(hi)) {
                 Exceedance& e = st->exceed[t];
                 for (std::size_t i = 0; i < n; ++i) {
