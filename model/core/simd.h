@@ -9,6 +9,13 @@
 #define LPG_HOT_CLONES
 #endif
 
+//! Tells the vectorizer that a loop's iterations are independent (distinct output arrays).
+#if defined(__GNUC__) && !defined(__clang__)
+#define LPG_IVDEP _Pragma("GCC ivdep")
+#else
+#define LPG_IVDEP
+#endif
+
 #include <cstddef>
 
 namespace lpg::simd {

@@ -4,6 +4,7 @@
 #include "io/files.h"
 #include "plan/listingimport.h"
 #include "plan/planjson.h"
+#include "plan/planvalidator.h"
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
@@ -103,7 +104,21 @@ PresetCatalog loadPresets(Messages& messages) {
 LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
                          const PresetCatalog& presets) {
     LoadedPlan out;
-    json::ParseResult r = json::parse(text);
+    // A plan of the largest supported size (200 000 tasks) has about 2.5 million values; the
+    // limit keeps a hostile or broken file from exhausting memory while it is read.
+    constexpr std::size_t kMaxPlanValues = 4'000'000;
+    json::ParseLimits limits;
+    limits.max_values = kMaxPlanValues;
+    json::ParseResult r = json::parse(text, json::Syntax::Json, limits);
+    if (!r && r.error->message.rfind("the document has more than", 0) == 0) {
+        out.messages.add({Severity::Error,
+                          sourceName + ": " +
+                              substitute(translate("Files", "the plan is too large: more than %1 values "
+                                                            "(LPG plans hold at most %2 tasks)"),
+                                         {std::to_string(kMaxPlanValues), std::to_string(kMaxTasks)}),
+                          -1, "task_list", std::nullopt, "io.too_large"});
+        return out;
+    }
     if (!r) {
         std::string hint;
         // A paper listing handed to the JSON reader: say what to do instead.

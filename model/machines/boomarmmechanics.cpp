@@ -117,7 +117,7 @@ template <bool rigid>
     const double bAp = k.bAp, bAa = k.bAa, aAp = k.aAp, aAa = k.aAa;
     // Branch-free per-sample mechanics (vectorizes; selects instead of branches). The channels
     // are distinct arrays, so iterations are independent (ivdep).
-#pragma GCC ivdep
+    LPG_IVDEP
     for (std::size_t i = 0; i < n; ++i) {
         const double mtip = mg + payload[i];
         const double cb = c1[i];

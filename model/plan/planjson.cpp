@@ -118,7 +118,9 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages) {
             "task.type");
         return t;
     }
-    for (const auto& [k, v] : params->toObject()) {
+    for (const auto& member : params->toObject()) {
+        const std::string& k = member.first; // named, not a structured binding: lambdas below capture them
+        const json::Value& v = member.second;
         auto number = [&](std::optional<double>& slot) {
             if (!v.isNumber())
                 err(k,

@@ -431,7 +431,9 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
     s.energy_per_hour_J = s.mean_power_W * 3600;
 
     // Cylinder length range per cycle (plan check).
-    for (const auto& [id, ranges] : s.cylinder_ranges) {
+    for (const auto& cylinder : s.cylinder_ranges) {
+        const std::string& id = cylinder.first; // not a structured binding: captured below
+        const std::vector<CycleRange>& ranges = cylinder.second;
         bool same = true;
         for (const CycleRange& r : ranges)
             same = same && std::fabs(r.min - ranges.front().min) < 1e-9 &&
