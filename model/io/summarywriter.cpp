@@ -261,6 +261,22 @@ json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& mess
         tasks.push_back(std::move(x));
     }
     o.set("tasks", json::Value(std::move(tasks)));
+    json::Array ranges;
+    for (const auto& [id, list] : s.cylinder_ranges) {
+        json::Array perCycle;
+        for (const CycleRange& r : list) {
+            json::Value x{json::Object{}};
+            x.set("cycle", num(r.cycle + 1));
+            x.set("min_length_m", num(r.min));
+            x.set("max_length_m", num(r.max));
+            perCycle.push_back(std::move(x));
+        }
+        json::Value c{json::Object{}};
+        c.set("actuator", json::Value(id));
+        c.set("cycles", json::Value(std::move(perCycle)));
+        ranges.push_back(std::move(c));
+    }
+    o.set("cylinder_ranges", json::Value(std::move(ranges)));
     json::Array msgs;
     for (const Message& m : messages.items()) {
         json::Value x{json::Object{}};

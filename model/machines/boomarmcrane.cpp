@@ -30,7 +30,8 @@ ParamBinding<P> layoutBinding() {
 ParamBinding<P> undercarriageBinding() {
     ParamBinding<P> b;
     b.spec = spec::choice("undercarriage", "Drive", "Undercarriage", {"wheels", "tracks"},
-                          "Wheels or tracks; sets the usual rotating-mass factor δ (1.05 / 1.10).");
+                          "Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own "
+                          "parameter, usually 1.05 for wheels and 1.10 for tracks).");
     b.getChoice = [](const P& p) -> std::string {
         return p.undercarriage == Undercarriage::Wheels ? "wheels" : "tracks";
     };

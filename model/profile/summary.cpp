@@ -441,7 +441,7 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
         auto text = [&](const CycleRange& r) {
             return substitute(translate("Check", "%1 cylinder length %2 … %3 m (stroke used %4 m)"),
                               {id, formatRounded(r.min, 4), formatRounded(r.max, 4),
-                               formatRounded(r.max - r.min, 4)});
+                               formatRounded(r.max - r.min > 1e-9 ? r.max - r.min : 0.0, 4)});
         };
         if (same || ranges.size() == 1) {
             messages.add({Severity::Info,
@@ -460,7 +460,7 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
             if (ranges.size() > 5)
                 messages.add(
                     {Severity::Info,
-                     substitute(translate("Check", "%1 cylinder: %2 more cycles (see the summary)"),
+                     substitute(translate("Check", "%1 cylinder: %2 more cycles (all of them in the summary JSON)"),
                                 {id, std::to_string(ranges.size() - 5)}),
                      -1, "", std::nullopt, "check.cylinder_range"});
         }

@@ -498,14 +498,14 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
         if (const PoseValue* p = plan.findInitialPose(dofs[d].id)) {
             tl.initial = p->value;
         } else {
+            // model.md §3: value_ini of the first task (in time) that moves the joint; a drive
+            // without end values has none, and then the machine's default pose applies.
             tl.initial = machine.defaultPose(static_cast<int>(d));
-            for (int n : list) {
+            if (!list.empty()) {
                 const Task& t = plan.tasks[static_cast<std::size_t>(
-                    s.instances[static_cast<std::size_t>(n)].task)];
-                if (t.value_ini) {
+                    s.instances[static_cast<std::size_t>(list.front())].task)];
+                if (t.value_ini)
                     tl.initial = *t.value_ini;
-                    break;
-                }
             }
         }
         tl.segments.reserve(list.size() * static_cast<std::size_t>(s.cycles));
