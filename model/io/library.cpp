@@ -111,12 +111,13 @@ LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
     limits.max_values = kMaxPlanValues;
     json::ParseResult r = json::parse(text, json::Syntax::Json, limits);
     if (!r && r.error->message.rfind("the document has more than", 0) == 0) {
-        out.messages.add({Severity::Error,
-                          sourceName + ": " +
-                              substitute(translate("Files", "the plan is too large: more than %1 values "
-                                                            "(LPG plans hold at most %2 tasks)"),
-                                         {std::to_string(kMaxPlanValues), std::to_string(kMaxTasks)}),
-                          -1, "task_list", std::nullopt, "io.too_large"});
+        out.messages.add(
+            {Severity::Error,
+             sourceName + ": " +
+                 substitute(translate("Files", "the plan is too large: more than %1 values "
+                                               "(LPG plans hold at most %2 tasks)"),
+                            {std::to_string(kMaxPlanValues), std::to_string(kMaxTasks)}),
+             -1, "task_list", std::nullopt, "io.too_large"});
         return out;
     }
     if (!r) {

@@ -29,9 +29,10 @@ ParamBinding<P> layoutBinding() {
 
 ParamBinding<P> undercarriageBinding() {
     ParamBinding<P> b;
-    b.spec = spec::choice("undercarriage", "Drive", "Undercarriage", {"wheels", "tracks"},
-                          "Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own "
-                          "parameter, usually 1.05 for wheels and 1.10 for tracks).");
+    b.spec =
+        spec::choice("undercarriage", "Drive", "Undercarriage", {"wheels", "tracks"},
+                     "Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own "
+                     "parameter, usually 1.05 for wheels and 1.10 for tracks).");
     b.getChoice = [](const P& p) -> std::string {
         return p.undercarriage == Undercarriage::Wheels ? "wheels" : "tracks";
     };
@@ -294,7 +295,7 @@ void BoomArmCrane::validateExtra(Messages& out) const {
                 {Severity::Error,
                  substitute(translate("Machine", "machine %1: \"%2\" must be smaller than the "
                                                  "bore (%3 mm), got %4 mm"),
-                            {name.empty() ? id : name, key, formatNumber(bore), formatNumber(rod)}),
+                            {id.empty() ? name : id, key, formatNumber(bore), formatNumber(rod)}),
                  -1, std::string("machine.") + key, std::nullopt, "machine.rod"});
     };
     rodCheck("boom_cylinder.rod_mm", params.boom_cylinder.rod_mm, params.boom_cylinder.bore_mm);
@@ -306,12 +307,12 @@ void BoomArmCrane::validateExtra(Messages& out) const {
             {Severity::Error,
              substitute(translate("Machine", "machine %1: the boom cylinder's base pin C "
                                              "(x_c, y_c) must not coincide with the boom foot A"),
-                        {name.empty() ? id : name}),
+                        {id.empty() ? name : id}),
              -1, "machine.boom_cylinder.x_c", std::nullopt, "machine.geometry"});
     if (params.mu > 0 && !(params.D_L > 0))
         out.add({Severity::Error,
                  substitute(translate("Machine", "machine %1: \"D_L\" must be > 0 when \"mu\" > 0"),
-                            {name.empty() ? id : name}),
+                            {id.empty() ? name : id}),
                  -1, "machine.D_L", std::nullopt, "machine.range"});
 }
 

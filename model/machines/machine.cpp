@@ -105,7 +105,7 @@ void Machine::validate(Messages& out) const {
                 out.add(
                     {Severity::Error,
                      substitute(translate("Machine", "machine %1: \"%2\" must be %3 %4, got %5"),
-                                {name.empty() ? id : name, s.key,
+                                {id.empty() ? name : id, s.key,
                                  s.integer ? translate("Machine", "a whole number in")
                                            : translate("Machine", "in"),
                                  s.rangeText(), formatNumber(v)}),
@@ -123,7 +123,7 @@ void Machine::validate(Messages& out) const {
                 out.add({Severity::Error,
                          substitute(translate("Machine",
                                               "machine %1: \"%2\" must be one of %3, got \"%4\""),
-                                    {name.empty() ? id : name, s.key, list, c}),
+                                    {id.empty() ? name : id, s.key, list, c}),
                          -1, field, std::nullopt, "machine.choice"});
         } else {
             const auto list = boxes(i);
@@ -135,7 +135,7 @@ void Machine::validate(Messages& out) const {
                          substitute(
                              translate("Machine",
                                        "machine %1: %2 %3 (\"%4\"): \"%5\" must be %6, got %7"),
-                             {name.empty() ? id : name, s.key, std::to_string(b + 1), box.name,
+                             {id.empty() ? name : id, s.key, std::to_string(b + 1), box.name,
                               member,
                               positive ? translate("Machine", "> 0") : translate("Machine", ">= 0"),
                               formatNumber(v)}),
@@ -153,7 +153,7 @@ void Machine::validate(Messages& out) const {
                          substitute(
                              translate("Machine",
                                        "machine %1: %2 %3 (\"%4\"): \"d\" must be finite, got %5"),
-                             {name.empty() ? id : name, s.key, std::to_string(b + 1), box.name,
+                             {id.empty() ? name : id, s.key, std::to_string(b + 1), box.name,
                               formatNumber(box.d)}),
                          -1, field, std::nullopt, "machine.range"});
             }

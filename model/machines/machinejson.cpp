@@ -475,6 +475,9 @@ MachineRef resolveMachine(const json::Value& value, const PresetCatalog& presets
             ok = false;
         }
     }
+    if (!ok)
+        return ref; // the messages so far say what to fix; the merged machine would only repeat
+                    // them
     json::Value merged = machineToJson(*base);
     json::deepMerge(merged, *overrides);
     auto m = machineFromJson(merged, messages, "machine overrides");

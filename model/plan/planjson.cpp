@@ -119,7 +119,8 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages) {
         return t;
     }
     for (const auto& member : params->toObject()) {
-        const std::string& k = member.first; // named, not a structured binding: lambdas below capture them
+        const std::string& k =
+            member.first; // named, not a structured binding: lambdas below capture them
         const json::Value& v = member.second;
         auto number = [&](std::optional<double>& slot) {
             if (!v.isNumber())
@@ -308,8 +309,14 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
 
     const json::Value* list = doc.find("task_list");
     if (!list) {
-        planError(messages, "task_list", translate("Plan", "\"task_list\" is missing"),
-                  "plan.missing");
+        // Not again when an unknown key already said "did you mean task_list".
+        bool misspelt = false;
+        for (const auto& member : doc.toObject())
+            misspelt = misspelt || closestMatch(member.first, {std::begin(kTopKeys),
+                                                               std::end(kTopKeys)}) == "task_list";
+        if (!misspelt)
+            planError(messages, "task_list", translate("Plan", "\"task_list\" is missing"),
+                      "plan.missing");
         return plan;
     }
     if (!list->isArray()) {

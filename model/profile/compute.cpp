@@ -150,7 +150,8 @@ void mergeEvents(std::vector<EvalEvent>& all, const std::vector<EvalEvent>& bloc
     }
 }
 
-void eventsToMessages(const std::vector<EvalEvent>& events, const Schedule& s, Messages& out) {
+void eventsToMessages(const std::vector<EvalEvent>& events, const Plan& plan, const Schedule& s,
+                      Messages& out) {
     for (const EvalEvent& e : events) {
         int task = -1;
         for (const TaskInstance& in : s.instances)
@@ -160,6 +161,8 @@ void eventsToMessages(const std::vector<EvalEvent>& events, const Schedule& s, M
             }
         std::string text =
             substitute(translate("Check", "at t = %1 s: %2"), {formatRounded(e.time_s), e.text});
+        if (task >= 0)
+            text = taskLabel(task, plan.tasks[static_cast<std::size_t>(task)].name) + ": " + text;
         if (e.count > 1)
             text += substitute(translate("Check", " (%1 samples)"), {std::to_string(e.count)});
         out.add({e.severity, text, task, e.actuator, e.time_s, e.code});
@@ -251,7 +254,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                     e[k0 + i] += offset;
             }
         }
-        eventsToMessages(events, s, out.messages);
+        eventsToMessages(events, plan, s, out.messages);
         out.summary = summary.finish(out.messages); // before the layout it refers to moves
         p.active = s.activeTasks();
         p.layout = std::move(layout);
@@ -341,7 +344,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             }
         }
     }
-    eventsToMessages(events, s, out.messages);
+    eventsToMessages(events, plan, s, out.messages);
     out.summary = summary.finish(out.messages);
     out.profile.dt = s.dt;
     out.profile.size = N;

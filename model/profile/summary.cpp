@@ -460,8 +460,10 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
             if (ranges.size() > 5)
                 messages.add(
                     {Severity::Info,
-                     substitute(translate("Check", "%1 cylinder: %2 more cycles (all of them in the summary JSON)"),
-                                {id, std::to_string(ranges.size() - 5)}),
+                     substitute(
+                         translate("Check",
+                                   "%1 cylinder: %2 more cycles (all of them in the summary JSON)"),
+                         {id, std::to_string(ranges.size() - 5)}),
                      -1, "", std::nullopt, "check.cylinder_range"});
         }
     }
