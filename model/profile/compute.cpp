@@ -236,10 +236,11 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                     e[k0 + i] += offset;
             }
         }
-        p.active = s.activeTasks();
-        p.layout = std::move(layout);
+        // finish() reads the layout through the accumulator: move it only afterwards.
         eventsToMessages(events, s, out.messages);
         out.summary = summary.finish(out.messages);
+        p.active = s.activeTasks();
+        p.layout = std::move(layout);
         if (sink) {
             std::vector<const double*> cols(channels);
             for (std::size_t b = 0; b < blocks; ++b) {
