@@ -18,6 +18,8 @@ endfunction()
 set(LPG_MODEL_TESTS
     json
     motionprofile
+    mechanics
+    energy
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
