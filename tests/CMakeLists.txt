@@ -20,7 +20,10 @@ set(LPG_MODEL_TESTS
     motionprofile
     mechanics
     energy
+    scaling
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
 endforeach()
+# These run lpg-cli.
+add_dependencies(test_scaling lpg-cli)
