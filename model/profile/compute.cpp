@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace lpg {
@@ -142,11 +143,14 @@ void mergeEvents(std::vector<EvalEvent>& all, const std::vector<EvalEvent>& bloc
 
 void eventsToMessages(const std::vector<EvalEvent>& events, const Schedule& s, Messages& out) {
     for (const EvalEvent& e : events) {
+        // The later-starting task governs an instant where one ends and the next starts (§3).
         int task = -1;
+        double latest = -std::numeric_limits<double>::infinity();
         for (const TaskInstance& in : s.instances)
-            if (in.start_s <= e.time_s + kTimeEps && e.time_s <= in.end_s + kTimeEps) {
+            if (in.start_s <= e.time_s + kTimeEps && e.time_s <= in.end_s + kTimeEps &&
+                in.start_s > latest) {
                 task = in.task;
-                break;
+                latest = in.start_s;
             }
         std::string text =
             substitute(translate("Check", "at t = %1 s: %2"), {formatRounded(e.time_s), e.text});

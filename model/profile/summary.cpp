@@ -377,12 +377,15 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
         if (d->exceed[t].any) {
             const Exceedance& e = d->exceed[t];
             const double sc = spec.scale;
-            // Task active when the limit is first exceeded, for the GUI to select.
+            // Task active when the limit is first exceeded, for the GUI to select; at an instant
+            // where one task ends and the next starts, the later-starting one governs (§3).
             int task = -1;
+            double latest = -kInf;
             for (const TaskInstance& in : sch.instances)
-                if (in.start_s <= e.first_time + kTimeEps && e.first_time <= in.end_s + kTimeEps) {
+                if (in.start_s <= e.first_time + kTimeEps && e.first_time <= in.end_s + kTimeEps &&
+                    in.start_s > latest) {
                     task = in.task;
-                    break;
+                    latest = in.start_s;
                 }
             messages.add(
                 {Severity::Warning,
