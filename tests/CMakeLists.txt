@@ -21,9 +21,11 @@ set(LPG_MODEL_TESTS
     mechanics
     energy
     scaling
+    reports
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
 endforeach()
 # These run lpg-cli.
 add_dependencies(test_scaling lpg-cli)
+add_dependencies(test_reports lpg-cli)
