@@ -188,9 +188,10 @@ std::string sequentialTasks() {
 constexpr double kTaskStart[] = {0, 3, 6, 9, 14, 19, 20, 24, 29};
 constexpr double kTaskEnd[] = {3, 6, 9, 14, 19, 20, 24, 29, 31};
 
-std::string sequentialPlan() {
+//! The sequential plan; Δt = 1 ms gives 31001 samples, several blocks of compute() (8192).
+std::string sequentialPlan(double dt = 0.01) {
     return planText(preset(kMH), "{\"boom\": 70, \"arm\": 60, \"swing\": 0, \"travel\": 0}",
-                    sequentialTasks());
+                    sequentialTasks(), dt);
 }
 
 //! Section rows of a summary CSV: section → rows (its header first). A section's header row
@@ -241,6 +242,7 @@ private slots:
     void initTestCase();
     void timeSeries_data();
     void timeSeries();
+    void activeTasks();
     void cliLocale();
     void summaryFromCsv();
     void ledger();
@@ -317,8 +319,35 @@ void TestReports::timeSeries() {
     QCOMPARE(rows[1 + 1950][static_cast<std::size_t>(active)], std::string("6"));
 }
 
+// active_tasks (§8): 1-based indices joined by '+', empty when idle, copies reuse their task's
+// index. Tasks: 1 boom_lift 0 … 3 s, 2 rotate "simultan" 0 … 3 s, 3 wait from t = 5 s (absolute)
+// for 1 s with task_repeats 2 (5 … 6, 6 … 7 s).
+void TestReports::activeTasks() {
+    const std::string tasks =
+        "{\"task\": \"boom_lift\", \"params\": {\"time_ini\": 0, \"duration\": 3, \"value_ini\": "
+        "45, \"value_fin\": 60, \"velocity_max\": 7.5}},"
+        "{\"task\": \"rotate\", \"params\": {\"time_ini\": \"simultan\", \"duration\": 3, "
+        "\"value_ini\": 0, \"value_fin\": 20, \"velocity_max\": 10}},"
+        "{\"task\": \"wait\", \"task_repeats\": 2, \"params\": {\"time_ini\": 5, \"duration\": 1}}";
+    LPG_RUN(r, planText(preset(kMH), "{\"boom\": 45, \"arm\": 90, \"swing\": 0}", tasks));
+    const QString path = dir_.filePath("active.csv");
+    std::string error;
+    QVERIFY(lpg::io::writeProfileCsv(r->c.profile, path.toStdString(), {}, error));
+    const auto rows = parseCsv(readAll(path), ',');
+    QCOMPARE(rows.size(), std::size_t(702)); // 0 … 7 s
+    auto at = [&](double t) {
+        return rows[1 + static_cast<std::size_t>(std::llround(t * 100))][1];
+    };
+    QCOMPARE(at(1.0), std::string("1+2"));
+    QCOMPARE(at(4.0), std::string(""));
+    QCOMPARE(at(5.5), std::string("3"));
+    QCOMPARE(at(6.5), std::string("3"));
+}
+
 // lpg-cli run … --csv F [--locale de] [--summary S]: the German file has ';' and decimal commas
-// and reads back to exactly the same numbers; both summaries parse.
+// and reads back to exactly the same numbers; both summaries parse. At --dt 0.001 the CLI
+// streams several blocks; its CSV equals the in-memory profile's (cumulative energy joined
+// across blocks).
 void TestReports::cliLocale() {
     const QString plan = dir_.filePath("sequential.lpg.json");
     {
@@ -330,8 +359,11 @@ void TestReports::cliLocale() {
     const QString sj = dir_.filePath("cli_summary.json");
     const QString sc = dir_.filePath("cli_summary_de.csv");
     QByteArray err;
-    QCOMPARE(runCli({"run", plan, "--csv", en, "--summary", sj, "-q"}, &err), 0);
-    QCOMPARE(runCli({"run", plan, "--csv", de, "--locale", "de", "--summary", sc, "-q"}, &err), 0);
+    QCOMPARE(runCli({"run", plan, "--dt", "0.001", "--csv", en, "--summary", sj, "-q"}, &err), 0);
+    QCOMPARE(
+        runCli({"run", plan, "--dt", "0.001", "--csv", de, "--locale", "de", "--summary", sc, "-q"},
+               &err),
+        0);
     const std::string tEn = readAll(en);
     const std::string tDe = readAll(de);
     const auto rEn = parseCsv(tEn, ',');
@@ -341,6 +373,9 @@ void TestReports::cliLocale() {
     QCOMPARE(rDe.size(), rEn.size());
     QVERIFY(tDe.find(',') != std::string::npos); // decimal commas …
     QVERIFY(tDe.find('.') == std::string::npos); // … and no decimal points at all
+    LPG_RUN(mem, sequentialPlan(0.001));
+    QCOMPARE(rEn.size(), mem->c.profile.size + 1);
+    QCOMPARE(rEn.size(), std::size_t(31002));
     for (std::size_t k = 1; k < rEn.size(); ++k) {
         QCOMPARE(rDe[k].size(), rEn[k].size());
         for (std::size_t c = 0; c < rEn[k].size(); ++c) {
@@ -352,6 +387,11 @@ void TestReports::cliLocale() {
             QVERIFY(toNumber(rEn[k][c], '.', a));
             QVERIFY(toNumber(rDe[k][c], ',', b));
             QCOMPARE(b, a);
+            const std::string& name = rEn[0][c];
+            const double expected =
+                mem->col(name)[static_cast<Eigen::Index>(k - 1)] * csvScale(name);
+            QVERIFY2(near(a, expected, 1e-11, 1e-300),
+                     (name + " at row " + std::to_string(k) + ": " + rEn[k][c]).c_str());
         }
     }
     // The summaries: JSON parses; the German CSV has the same total energy.
@@ -372,9 +412,10 @@ void TestReports::cliLocale() {
 }
 
 // The summary's energies from the CSV alone: trapezoid of each demand / recoverable column over
-// the time column (the CSV's 12 digits leave ~1e-11 relative; tested at 1e-9).
+// the time column (the CSV's 12 digits leave ~1e-11 relative; tested at 1e-9). Δt = 1 ms, so
+// the summary is merged from several blocks.
 void TestReports::summaryFromCsv() {
-    LPG_RUN(r, sequentialPlan());
+    LPG_RUN(r, sequentialPlan(0.001));
     const QString path = dir_.filePath("summary_source.csv");
     std::string error;
     QVERIFY(lpg::io::writeProfileCsv(r->c.profile, path.toStdString(), {}, error));
@@ -452,7 +493,7 @@ void TestReports::summaryFromCsv() {
 // interval exactly once, so per actuator the task energies add up to the actuator's energy;
 // each task's entry is the trapezoid of the actuator's demand over the task's window.
 void TestReports::ledger() {
-    LPG_RUN(r, sequentialPlan());
+    LPG_RUN(r, sequentialPlan(0.001));
     const lpg::Summary& s = r->c.summary;
     QCOMPARE(s.tasks.size(), std::size_t(9));
     const double h = r->c.profile.dt;
