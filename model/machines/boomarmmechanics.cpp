@@ -232,7 +232,8 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
             const double dx = Bx - xc;
             const double dy = By - yc;
             const double l = std::sqrt(dx * dx + dy * dy);
-            const double r = (Bx * dy - By * dx) / l;
+            // l = 0 (B on C) has no cylinder line: no moment arm, and no NaN rod speed.
+            const double r = l > 0 ? (Bx * dy - By * dx) / l : 0.0;
             double F = 0;
             if (std::fabs(r) < kMinArm || !(l > 0))
                 vanished(b, i, "boom", r, boomReported);
@@ -259,7 +260,7 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
             const double ex = Cx - Bx;
             const double ey = Cy - By;
             const double l = std::sqrt(ex * ex + ey * ey);
-            const double r = (Cx * ey - Cy * ex) / l;
+            const double r = l > 0 ? (Cx * ey - Cy * ex) / l : 0.0;
             double F = 0;
             if (std::fabs(r) < kMinArm || !(l > 0))
                 vanished(b, i, "arm", r, armReported);
