@@ -666,17 +666,26 @@ void TestReports::vanishingMomentArm_data() {
     QTest::addColumn<QString>("pose");
     QTest::addColumn<QString>("task");
     QTest::addColumn<QString>("actuator");
+    QTest::addColumn<bool>("hugeForceNearby"); // the neighbours' tiny moment arm
     QTest::newRow("boom, C on the boom line")
         << QString("{\"boom_cylinder\": {\"x_c\": 1, \"y_c\": 0}}")
         << QString("{\"boom\": 10, \"arm\": 90}")
         << QString("{\"task\": \"boom_lower\", \"params\": {\"time_ini\": 0, \"duration\": 2, "
                    "\"value_ini\": 10, \"value_fin\": -10, \"velocity_max\": 20}}")
-        << QString("boom");
+        << QString("boom") << true;
+    // Degenerate: |C| = l_AB = 3 with C = (3, 0), so at θ1 = 0 the pin B lies on C and the
+    // cylinder has length 0 — no line, no moment arm; the neighbours have r ≈ 3 m.
+    QTest::newRow("boom, zero cylinder length")
+        << QString("{\"boom_cylinder\": {\"x_c\": 3, \"y_c\": 0}}")
+        << QString("{\"boom\": 10, \"arm\": 90}")
+        << QString("{\"task\": \"boom_lower\", \"params\": {\"time_ini\": 0, \"duration\": 2, "
+                   "\"value_ini\": 10, \"value_fin\": -10, \"velocity_max\": 20}}")
+        << QString("boom") << false;
     QTest::newRow("arm, straight") << QString() << QString("{\"boom\": 45, \"arm\": 170}")
                                    << QString("{\"task\": \"arm_lift\", \"params\": {\"time_ini\": "
                                               "0, \"duration\": 2, \"value_ini\": 170, "
                                               "\"value_fin\": 190, \"velocity_max\": 20}}")
-                                   << QString("arm");
+                                   << QString("arm") << true;
 }
 
 void TestReports::vanishingMomentArm() {
@@ -684,6 +693,7 @@ void TestReports::vanishingMomentArm() {
     QFETCH(QString, pose);
     QFETCH(QString, task);
     QFETCH(QString, actuator);
+    QFETCH(bool, hugeForceNearby);
     const std::string text =
         planText(preset(kMH, overrides.toStdString()), pose.toStdString(), task.toStdString());
     std::string why;
@@ -704,10 +714,19 @@ void TestReports::vanishingMomentArm() {
     QVERIFY2(m.text.find("t = 1 s") != std::string::npos, m.text.c_str());
     // Never an infinite or NaN force, pressure or power.
     const std::string a = actuator.toStdString();
-    for (const char* c : {"_cyl_force_kN", "_cyl_pressure_bar", "_power_kW", "_demand_kW"})
+    for (const char* c : {"_cyl_length_m", "_cyl_speed_m_s", "_cyl_force_kN", "_cyl_pressure_bar",
+                          "_power_kW", "_demand_kW", "_recoverable_kW"})
         QVERIFY2(r->col(a + c).isFinite().all(), (a + c).c_str());
+    // The message names a finite moment arm ("(0 m)"), never "nan".
+    QVERIFY2(m.text.find("nan") == std::string::npos, m.text.c_str());
     // Around t = 1 s the moment arm is tiny and the force large, but finite.
-    QVERIFY(std::fabs(r->col(a + "_cyl_force_kN")[99]) > 1e7);
+    if (hugeForceNearby)
+        QVERIFY(std::fabs(r->col(a + "_cyl_force_kN")[99]) > 1e7);
+    // The profile can still be written (the CSV writer refuses non-finite values).
+    std::string error;
+    QVERIFY2(lpg::io::writeProfileCsv(r->c.profile, dir_.filePath("vanish.csv").toStdString(), {},
+                                      error),
+             error.c_str());
 }
 
 // Cylinder length range per cycle (model.md §8 plan check): material_handler_cycle moves the
