@@ -5,6 +5,7 @@
 
 #include "mechtestsupport.h"
 
+#include <QFileInfo>
 #include <QtTest>
 
 #include <algorithm>
@@ -485,40 +486,37 @@ void TestMechanics::poseTable() {
 // P = τ·θ̇ = F·v at every sample of the bundled example plans, and the demand and recoverable
 // channels follow §4.3 from P and v at every sample.
 void TestMechanics::powerIdentity_data() {
-    QTest::addColumn<QString>("example");
-    QTest::addColumn<double>("boomPiston");  // [m²]
-    QTest::addColumn<double>("boomAnnulus"); // [m²]
-    QTest::addColumn<double>("armPiston");
-    QTest::addColumn<double>("armAnnulus");
-    // Areas by hand (n·π·D²/4, n·π·(D² − d²)/4): material handler boom 2 × Ø150/Ø100, arm
-    // 1 × Ø160/Ø110; forwarder boom 1 × Ø140/Ø80, arm 1 × Ø110/Ø60.
-    const double mhB[2] = {0.0353429174, 0.0196349541};
-    const double mhA[2] = {0.0201061930, 0.0106028752};
-    const double ffB[2] = {0.0153938040, 0.0103672558};
-    const double ffA[2] = {0.0095033178, 0.0066758844};
-    QTest::newRow("material_handler_cycle")
-        << QString("material_handler_cycle") << mhB[0] << mhB[1] << mhA[0] << mhA[1];
-    QTest::newRow("material_handler_listing2")
-        << QString("material_handler_listing2") << mhB[0] << mhB[1] << mhA[0] << mhA[1];
-    QTest::newRow("forest_forwarder_cycle")
-        << QString("forest_forwarder_cycle") << ffB[0] << ffB[1] << ffA[0] << ffA[1];
-    QTest::newRow("forest_forwarder_listing3")
-        << QString("forest_forwarder_listing3") << ffB[0] << ffB[1] << ffA[0] << ffA[1];
+    QTest::addColumn<QString>("path");
+    const std::vector<std::string> paths = lpg::io::examplePlanPaths();
+    QVERIFY(paths.size() >= 4); // the four plans of model.md §7 at least
+    for (const std::string& p : paths)
+        QTest::newRow(QFileInfo(QString::fromStdString(p)).fileName().toUtf8().constData())
+            << QString::fromStdString(p);
 }
 
 void TestMechanics::powerIdentity() {
-    QFETCH(QString, example);
-    QFETCH(double, boomPiston);
-    QFETCH(double, boomAnnulus);
-    QFETCH(double, armPiston);
-    QFETCH(double, armAnnulus);
-    const std::string path = lpg::io::examplePlanPath(example.toStdString());
-    QVERIFY2(!path.empty(), qPrintable(example));
+    QFETCH(QString, path);
     std::string error;
-    const auto text = lpg::io::readFile(path, error);
+    const auto text = lpg::io::readFile(path.toStdString(), error);
     QVERIFY2(text, error.c_str());
     LPG_RUN(r, *text);
-    const double pBack = 2.5e5; // both presets: 2.5 bar
+    // Areas from the machine's cylinder parameters, n·π·D²/4 and n·π·(D² − d²)/4 (for the
+    // presets: boom 0.03534292 | 0.01963495 m², arm 0.02010619 | 0.01060288 m² on the material
+    // handler; boom 0.0153938 | 0.01036726 m², arm 0.009503318 | 0.006675884 m² on the forwarder).
+    const lpg::Machine& machine = *r->plan().machine.machine;
+    auto value = [&](const std::string& key) {
+        return machine.number(static_cast<std::size_t>(machine.findParameter(key)));
+    };
+    auto areas = [&](const std::string& c) {
+        const double n = value(c + ".n");
+        const double D = value(c + ".bore_mm") * 1e-3;
+        const double d = value(c + ".rod_mm") * 1e-3;
+        return std::pair<double, double>(n * std::numbers::pi * D * D / 4,
+                                         n * std::numbers::pi * (D * D - d * d) / 4);
+    };
+    const auto [boomPiston, boomAnnulus] = areas("boom_cylinder");
+    const auto [armPiston, armAnnulus] = areas("arm_cylinder");
+    const double pBack = value("p_back_bar") * 1e5;
     int lowering = 0;
     struct Cyl {
         const char* id;

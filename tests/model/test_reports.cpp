@@ -399,6 +399,16 @@ void TestReports::cliLocale() {
     QVERIFY(j);
     const lpg::json::Value* e = j.value.find("plan")->find("energy_demand_kWh");
     QVERIFY(e && e->isNumber());
+    // The streamed summary equals the in-memory one.
+    LPG_NEAR("CLI summary energy", e->toNumber(), mem->c.summary.energy_demand_J / 3.6e6, 1e-11, 0);
+    for (const lpg::json::Value& x : j.value.find("actuators")->toArray()) {
+        const lpg::ActuatorSummary* a = mem->c.summary.findActuator(x.find("id")->toString());
+        QVERIFY(a);
+        LPG_NEAR("CLI actuator energy", x.find("energy_demand_kJ")->toNumber(),
+                 a->energy_demand_J / 1e3, 1e-11, 0);
+        LPG_NEAR("CLI actuator peak demand", x.find("peak_demand_kW")->toNumber(),
+                 a->peak_demand.value / 1e3, 1e-11, 0);
+    }
     const auto sections = summarySections(readAll(sc), ';');
     bool found = false;
     for (const auto& row : sections.at("plan"))
