@@ -16,9 +16,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 using namespace lpgtest;
 
