@@ -21,10 +21,17 @@ set(LPG_MODEL_TESTS
     scheduler
     validation
     listing
+    mechanics
+    energy
+    scaling
+    reports
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
 endforeach()
+# These run lpg-cli.
+add_dependencies(test_scaling lpg-cli)
+add_dependencies(test_reports lpg-cli)
 
 # lpg-cli end to end: runs the built binary (LPG_BINARY_DIR/bin/lpg-cli) with QProcess.
 lpg_add_test(test_cli cli/test_cli.cpp)

@@ -156,7 +156,7 @@ template <bool rigid>
             const double dx = Bx - xc;
             const double dy = By - yc;
             const double l = std::sqrt(dx * dx + dy * dy);
-            const double r = (Bx * dy - By * dx) / l;
+            const double r = l > 0 ? (Bx * dy - By * dx) / l : 0.0; // B on C: no moment arm
             const bool ok = std::fabs(r) >= kMinArm;
             const double F = ok ? tauA / r : 0.0;
             const double v = r * w1[i];
@@ -181,7 +181,7 @@ template <bool rigid>
             const double ex = Cx - Bx;
             const double ey = Cy - By;
             const double l = std::sqrt(ex * ex + ey * ey);
-            const double r = (Cx * ey - Cy * ex) / l;
+            const double r = l > 0 ? (Cx * ey - Cy * ex) / l : 0.0;
             const bool ok = std::fabs(r) >= kMinArm;
             const double F = ok ? tauD / r : 0.0;
             const double v = r * w2[i];
