@@ -22,3 +22,15 @@ set(LPG_MODEL_TESTS
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
 endforeach()
+
+# Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
+if(LPG_BUILD_GUI)
+    set(LPG_UI_TESTS
+        plandocument
+    )
+    foreach(t IN LISTS LPG_UI_TESTS)
+        lpg_add_test(test_ui_${t} ui/test_${t}.cpp LIBS lpg::ui)
+        target_include_directories(test_ui_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+        lpg_qt_defines(test_ui_${t})
+    endforeach()
+endif()

@@ -1,0 +1,49 @@
+#pragma once
+
+// Shared helpers of the UI tests: the presets of the build tree, loading an example into a
+// document, and settings that do not touch the user's.
+
+#include "plandocument.h"
+
+#include "core/messages.h"
+#include "io/library.h"
+
+#include <QCoreApplication>
+#include <QStandardPaths>
+#include <QtTest>
+
+#include <memory>
+
+namespace lpg::ui::test {
+
+inline void isolateSettings() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("LPG-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("LPG-tests"));
+}
+
+inline std::shared_ptr<const PresetCatalog> presets() {
+    static const std::shared_ptr<const PresetCatalog> catalog = [] {
+        Messages m;
+        auto c = std::make_shared<const PresetCatalog>(io::loadPresets(m));
+        if (m.hasErrors())
+            qFatal("presets could not be loaded");
+        return c;
+    }();
+    return catalog;
+}
+
+inline QString examplePath(const char* id) {
+    return QString::fromStdString(io::examplePlanPath(id));
+}
+
+//! Loads an example into the document and waits for its computation.
+inline bool loadExample(PlanDocument& doc, const char* id) {
+    io::LoadedPlan l = io::loadPlanFile(io::examplePlanPath(id), doc.presets());
+    if (!l.ok())
+        return false;
+    doc.reset(std::move(l.plan), {});
+    return doc.waitForComputation();
+}
+
+} // namespace lpg::ui::test

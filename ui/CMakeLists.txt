@@ -1,0 +1,40 @@
+# lpg::ui — the desktop application as a library (Tiled's src/tiled): the document, its undo
+# commands, the item models and widgets. app/gui/main.cpp only constructs the main window, so
+# the tests in tests/ui drive the same widgets.
+add_library(lpg_ui STATIC
+    boxtablemodel.cpp boxtablemodel.h
+    checkmessagemodel.cpp checkmessagemodel.h
+    checkpanel.cpp checkpanel.h
+    coretranslation.cpp coretranslation.h
+    inserttaskscommand.cpp inserttaskscommand.h
+    machineeditor.cpp machineeditor.h
+    machinevariant.cpp machinevariant.h
+    machineparameterdelegate.cpp machineparameterdelegate.h
+    machineparametermodel.cpp machineparametermodel.h
+    mainwindow.cpp mainwindow.h
+    movetaskscommand.cpp movetaskscommand.h
+    plandocument.cpp plandocument.h
+    planeditor.cpp planeditor.h
+    plantabledelegate.cpp plantabledelegate.h
+    plantablemodel.cpp plantablemodel.h
+    quantityspinbox.cpp quantityspinbox.h
+    preferences.cpp preferences.h
+    removetaskscommand.cpp removetaskscommand.h
+    reportexport.cpp reportexport.h
+    setmachinecommand.cpp setmachinecommand.h
+    settaskcommand.cpp settaskcommand.h
+    startedit.cpp startedit.h
+    taskclipboard.cpp taskclipboard.h
+    taskdefaults.cpp taskdefaults.h
+    taskselector.cpp taskselector.h
+    taskselectormodel.cpp taskselectormodel.h
+    undocommands.h
+    units.cpp units.h
+)
+add_library(lpg::ui ALIAS lpg_ui)
+target_include_directories(lpg_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(lpg_ui PUBLIC cxx_std_20)
+target_link_libraries(lpg_ui PUBLIC lpg::io Qt6::Widgets Qt6::Concurrent)
+target_compile_definitions(lpg_ui PRIVATE LPG_VERSION="${PROJECT_VERSION}")
+lpg_set_warnings(lpg_ui)
+lpg_qt_defines(lpg_ui)

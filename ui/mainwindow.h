@@ -1,0 +1,105 @@
+#pragma once
+
+// LPG's main window: the plan editor in the centre; the working-task selector, the machine
+// editor, the plan check and the undo history in docks; the File, Edit, View and Help menus.
+//
+// Two layers: loadFile/saveFile/importListingFile/exportCsv do the work and report problems
+// as text (tests call them); open/save/saveAs/importListing/exportCsvReport are the menu
+// actions that ask the user and show the problems in dialogs.
+
+#include "machines/machinejson.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+
+namespace lpg {
+class Messages;
+}
+
+namespace lpg::ui {
+
+class CheckPanel;
+class MachineEditor;
+class PlanDocument;
+class PlanEditor;
+class TaskSelector;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    PlanDocument* document() const { return document_; }
+    PlanEditor* planEditor() const { return planEditor_; }
+    TaskSelector* taskSelector() const { return taskSelector_; }
+    MachineEditor* machineEditor() const { return machineEditor_; }
+    CheckPanel* checkPanel() const { return checkPanel_; }
+    QDockWidget* taskSelectorDock() const { return taskDock_; }
+    QDockWidget* machineDock() const { return machineDock_; }
+    QDockWidget* checkDock() const { return checkDock_; }
+
+    // --- work without dialogs (false + a message naming the file and the problem) ---------
+    //! Reads a plan; on failure the current document stays as it is. An example (a file in
+    //! the data directory's examples/) opens as an untitled copy, so Save never overwrites it.
+    bool loadFile(const QString& path, QString& error);
+    //! The bundled default example (material_handler_cycle).
+    bool loadDefaultPlan(QString& error);
+    bool saveFile(const QString& path, QString& error);
+    bool importListingFile(const QString& path, const QString& presetId, QString& error);
+    bool exportCsv(const QString& path, bool germanFormat, QString& error);
+
+    //! Path of the example plan an id names ("material_handler_cycle"), or "".
+    static QString examplePath(const QString& id);
+
+public slots:
+    // --- menu actions (ask, and show errors in dialogs) ------------------------------------
+    void newPlan();
+    void open();
+    //! Opens a file after asking about unsaved changes; shows errors in a dialog.
+    bool openFile(const QString& path);
+    bool save();
+    bool saveAs();
+    void importListing();
+    void exportCsvReport();
+    void about();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createDocks();
+    void createMenus();
+    void restoreSettings();
+    void saveSettings();
+    void updateTitle();
+    void updateStatus();
+    void updateRecentMenu();
+    void updateExamplesMenu();
+    //! Save / Discard / Cancel when the plan has unsaved changes. True = go on.
+    bool maybeSave();
+    void showError(const QString& title, const QString& text);
+    static QString messagesText(const Messages& messages, int limit = 25);
+
+    PlanDocument* document_;
+    PlanEditor* planEditor_;
+    TaskSelector* taskSelector_ = nullptr;
+    MachineEditor* machineEditor_ = nullptr;
+    CheckPanel* checkPanel_ = nullptr;
+    QDockWidget* taskDock_ = nullptr;
+    QDockWidget* machineDock_ = nullptr;
+    QDockWidget* checkDock_ = nullptr;
+    QDockWidget* historyDock_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* examplesMenu_ = nullptr;
+    QLabel* statusSummary_ = nullptr;
+};
+
+} // namespace lpg::ui

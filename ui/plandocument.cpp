@@ -1,0 +1,171 @@
+#include "plandocument.h"
+
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+
+namespace lpg::ui {
+
+PlanDocument::PlanDocument(std::shared_ptr<const PresetCatalog> presets, QObject* parent)
+    : QObject(parent)
+    , presets_(std::move(presets)) {
+    if (!presets_)
+        presets_ = std::make_shared<const PresetCatalog>();
+    recomputeTimer_.setSingleShot(true);
+    recomputeTimer_.setInterval(0);
+    connect(&recomputeTimer_, &QTimer::timeout, this, &PlanDocument::startComputation);
+    connect(&watcher_, &QFutureWatcher<Result>::finished, this, &PlanDocument::computationFinished);
+    planChanged();
+}
+
+PlanDocument::~PlanDocument() {
+    // The worker owns a snapshot of the plan, so it cannot dangle; waiting keeps it from
+    // outliving the application's thread pool teardown.
+    watcher_.waitForFinished();
+}
+
+QString PlanDocument::displayName() const {
+    if (!filePath_.isEmpty())
+        return QFileInfo(filePath_).fileName();
+    if (!displayName_.isEmpty())
+        return displayName_;
+    return tr("Untitled");
+}
+
+void PlanDocument::reset(Plan plan, const QString& filePath, const QString& displayName) {
+    emit planAboutToBeReset();
+    plan_ = std::move(plan);
+    filePath_ = filePath;
+    displayName_ = displayName;
+    undoStack_.clear();
+    planChanged();
+    emit planReset();
+    emit machineChanged();
+    emit filePathChanged();
+}
+
+void PlanDocument::setSaved(const QString& path) {
+    filePath_ = path;
+    undoStack_.setClean();
+    emit filePathChanged();
+}
+
+ComputeOptions PlanDocument::computeOptions() const {
+    ComputeOptions options;
+    options.keep_profile = true; // the charts and the CSV export read the whole profile
+    return options;
+}
+
+void PlanDocument::setTask(int index, Task task) {
+    plan_.tasks.at(static_cast<std::size_t>(index)) = std::move(task);
+    planChanged();
+    emit taskChanged(index);
+}
+
+void PlanDocument::insertTasks(int index, std::vector<Task> tasks) {
+    if (tasks.empty())
+        return;
+    index = std::clamp(index, 0, taskCount());
+    const int last = index + static_cast<int>(tasks.size()) - 1;
+    emit tasksAboutToBeInserted(index, last);
+    plan_.tasks.insert(plan_.tasks.begin() + index, std::make_move_iterator(tasks.begin()),
+                       std::make_move_iterator(tasks.end()));
+    planChanged();
+    emit tasksInserted(index, last);
+}
+
+std::vector<Task> PlanDocument::removeTasks(int index, int count) {
+    std::vector<Task> removed;
+    if (count <= 0 || index < 0 || index + count > taskCount())
+        return removed;
+    const int last = index + count - 1;
+    emit tasksAboutToBeRemoved(index, last);
+    const auto first = plan_.tasks.begin() + index;
+    removed.assign(std::make_move_iterator(first), std::make_move_iterator(first + count));
+    plan_.tasks.erase(first, first + count);
+    planChanged();
+    emit tasksRemoved(index, last);
+    return removed;
+}
+
+void PlanDocument::moveTask(int from, int to) {
+    if (from == to || from < 0 || to < 0 || from >= taskCount() || to >= taskCount())
+        return;
+    emit taskAboutToBeMoved(from, to);
+    Task t = std::move(plan_.tasks[static_cast<std::size_t>(from)]);
+    plan_.tasks.erase(plan_.tasks.begin() + from);
+    plan_.tasks.insert(plan_.tasks.begin() + to, std::move(t));
+    planChanged();
+    emit taskMoved(from, to);
+}
+
+void PlanDocument::setMachineRef(MachineRef ref) {
+    plan_.machine = std::move(ref);
+    planChanged();
+    emit machineChanged();
+}
+
+void PlanDocument::planChanged() {
+    ++generation_;
+    if (!recomputeTimer_.isActive())
+        recomputeTimer_.start();
+}
+
+void PlanDocument::startComputation() {
+    recomputeTimer_.stop();
+    if (watcher_.isRunning())
+        return; // computationFinished() starts the next one
+    const std::uint64_t generation = generation_;
+    const ComputeOptions options = computeOptions();
+    // The worker gets its own snapshot; the machine is shared but immutable (copy-on-write).
+    watcher_.setFuture(QtConcurrent::run([plan = plan_, options, generation]() {
+        auto c = std::make_shared<Computation>();
+        // Machine files are checked when they are read; a machine edited here is checked now
+        // (ranges and the cross-parameter rules) and is not computed while it has errors.
+        Messages machineMessages;
+        if (plan.machine.machine)
+            plan.machine.machine->validate(machineMessages);
+        if (machineMessages.hasErrors()) {
+            c->messages = std::move(machineMessages);
+        } else {
+            *c = compute(plan, options); // moves: the schedule's internal pointers stay valid
+            if (!machineMessages.empty()) {
+                machineMessages.append(c->messages);
+                c->messages = std::move(machineMessages);
+            }
+        }
+        return Result{generation, std::shared_ptr<const Computation>(std::move(c))};
+    }));
+    emit computationStarted();
+}
+
+void PlanDocument::computationFinished() {
+    const Result result = watcher_.future().result();
+    if (result.generation == generation_) {
+        computation_ = result.computation;
+        computedGeneration_ = result.generation;
+        emit computationChanged();
+    } else if (!recomputeTimer_.isActive()) {
+        startComputation(); // the result is stale: drop it and compute the current plan
+    }
+}
+
+bool PlanDocument::waitForComputation(int timeoutMs) {
+    const QDeadlineTimer deadline(timeoutMs);
+    while (!isComputationCurrent()) {
+        if (recomputeTimer_.isActive())
+            startComputation();
+        if (deadline.hasExpired())
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (watcher_.isRunning())
+            watcher_.future().waitForFinished();
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    return true;
+}
+
+} // namespace lpg::ui

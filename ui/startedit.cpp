@@ -1,0 +1,69 @@
+#include "startedit.h"
+
+#include "quantityspinbox.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+
+namespace lpg::ui {
+
+namespace {
+enum Mode { Append = 0, Simultaneous = 1, Absolute = 2 };
+}
+
+StartEdit::StartEdit(QWidget* parent)
+    : QWidget(parent)
+    , mode_(new QComboBox(this))
+    , time_(new QuantitySpinBox(this)) {
+    setAutoFillBackground(true);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    mode_->addItem(tr("append"), QStringLiteral("append"));
+    mode_->addItem(tr("simultaneous"), QStringLiteral("simultan"));
+    mode_->addItem(tr("at time"), QString());
+    mode_->setToolTip(tr("append: after all earlier tasks; simultaneous: with the previous "
+                         "task; at time: at a fixed time within the cycle"));
+    time_->setUnit(QStringLiteral("s"));
+    time_->setRange(0, 1e7);
+    time_->setDecimals(3);
+    layout->addWidget(mode_, 1);
+    layout->addWidget(time_, 1);
+    setFocusProxy(mode_);
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
+        updateTimeBox();
+        if (mode_->currentIndex() == Absolute)
+            time_->setFocus();
+    });
+    updateTimeBox();
+}
+
+void StartEdit::updateTimeBox() {
+    time_->setVisible(mode_->currentIndex() == Absolute);
+}
+
+QVariant StartEdit::value() const {
+    switch (mode_->currentIndex()) {
+    case Append:
+        return QStringLiteral("append");
+    case Simultaneous:
+        return QStringLiteral("simultan");
+    default:
+        return time_->value();
+    }
+}
+
+void StartEdit::setValue(const QVariant& value) {
+    const QString s = value.typeId() == QMetaType::QString ? value.toString() : QString();
+    if (s == QLatin1StringView("append")) {
+        mode_->setCurrentIndex(Append);
+    } else if (s == QLatin1StringView("simultan")) {
+        mode_->setCurrentIndex(Simultaneous);
+    } else {
+        mode_->setCurrentIndex(Absolute);
+        time_->setValue(value.toDouble());
+    }
+    updateTimeBox();
+}
+
+} // namespace lpg::ui

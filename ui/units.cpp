@@ -1,0 +1,48 @@
+#include "units.h"
+
+#include <QLocale>
+
+#include <cmath>
+
+namespace lpg::ui {
+
+QString toQString(std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+QString formatNumber(double value, int significant) {
+    if (!std::isfinite(value))
+        return value > 0   ? QStringLiteral("∞")
+               : value < 0 ? QStringLiteral("−∞")
+                           : QStringLiteral("–");
+    if (value == 0)
+        value = 0; // no "-0"
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(value, 'g', significant);
+}
+
+QString unitText(std::string_view unit) {
+    QString u = toQString(unit);
+    if (u == QLatin1StringView("deg"))
+        return QStringLiteral("°");
+    if (u.startsWith(QLatin1StringView("deg/")))
+        return QStringLiteral("°") + u.mid(3);
+    return u;
+}
+
+QString unitSuffix(const QString& unit) {
+    if (unit.isEmpty() || unit.startsWith(QChar(u'°')) || unit == QLatin1StringView("%"))
+        return unit;
+    return QLatin1Char(' ') + unit;
+}
+
+QString formatQuantity(double value, const QString& unit, int significant) {
+    return formatNumber(value, significant) + unitSuffix(unit);
+}
+
+QString dofUnitText(DofKind kind, int derivative) {
+    return unitText(dofUnit(kind, derivative));
+}
+
+} // namespace lpg::ui
