@@ -26,6 +26,7 @@ endforeach()
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
+        mainwindow
         plandocument
     )
     foreach(t IN LISTS LPG_UI_TESTS)

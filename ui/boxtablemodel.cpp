@@ -85,13 +85,13 @@ QVariant BoxTableModel::headerData(int section, Qt::Orientation orientation, int
         case Column::Name:
             return tr("Block");
         case Column::Mass:
-            return tr("Mass [kg]");
+            return tr("Mass\n[kg]");
         case Column::Length:
-            return tr("Length [m]");
+            return tr("Length\n[m]");
         case Column::Width:
-            return tr("Width [m]");
+            return tr("Width\n[m]");
         case Column::Offset:
-            return tr("d [m]");
+            return tr("d\n[m]");
         case Column::Count:
             break;
         }

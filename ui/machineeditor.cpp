@@ -43,6 +43,7 @@ MachineEditor::MachineEditor(PlanDocument* document, QWidget* parent)
     view_->setItemDelegate(new MachineParameterDelegate(view_));
     view_->setAlternatingRowColors(true);
     view_->setUniformRowHeights(true);
+    view_->setIndentation(12);
     view_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                            QAbstractItemView::SelectedClicked | QAbstractItemView::AnyKeyPressed);
     view_->header()->setStretchLastSection(false);
@@ -51,9 +52,6 @@ MachineEditor::MachineEditor(PlanDocument* document, QWidget* parent)
         QHeaderView::Stretch);
     view_->header()->setSectionResizeMode(
         MachineParameterModel::column(MachineParameterModel::Column::Value),
-        QHeaderView::ResizeToContents);
-    view_->header()->setSectionResizeMode(
-        MachineParameterModel::column(MachineParameterModel::Column::Symbol),
         QHeaderView::ResizeToContents);
     view_->expandAll();
     connect(model_, &QAbstractItemModel::modelReset, view_, &QTreeView::expandAll);
@@ -119,9 +117,9 @@ void MachineEditor::rebuildBoxTables() {
         table->verticalHeader()->hide();
         table->setSelectionBehavior(QAbstractItemView::SelectRows);
         table->setSelectionMode(QAbstractItemView::SingleSelection);
-        table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-        table->horizontalHeader()->setSectionResizeMode(
-            BoxTableModel::column(BoxTableModel::Column::Name), QHeaderView::ResizeToContents);
+        table->setWordWrap(false);
+        table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+        table->horizontalHeader()->setStretchLastSection(true);
         const int rowHeight = table->verticalHeader()->defaultSectionSize();
         table->setFixedHeight(table->horizontalHeader()->sizeHint().height() + 3 * rowHeight + 4);
         auto* add = new QPushButton(tr("Add Block"), boxArea_);

@@ -234,8 +234,6 @@ QVariant MachineParameterModel::data(const QModelIndex& index, int role) const {
             return labelText(s);
         case Column::Value:
             return valueText(*m, p);
-        case Column::Symbol:
-            return toQString(s.symbol);
         case Column::Count:
             break;
         }
@@ -262,7 +260,7 @@ QVariant MachineParameterModel::data(const QModelIndex& index, int role) const {
     case ParameterIndexRole:
         return p;
     case Qt::TextAlignmentRole:
-        if (c == Column::Value && s.type == ParamType::Number)
+        if (c == Column::Value)
             return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
         return {};
     case Qt::BackgroundRole: {
@@ -314,8 +312,6 @@ QVariant MachineParameterModel::headerData(int section, Qt::Orientation orientat
         return tr("Parameter");
     case Column::Value:
         return tr("Value");
-    case Column::Symbol:
-        return tr("Symbol");
     case Column::Count:
         break;
     }

@@ -22,7 +22,7 @@ class MachineParameterModel : public QAbstractItemModel {
     Q_OBJECT
 
 public:
-    enum class Column { Parameter, Value, Symbol, Count };
+    enum class Column { Parameter, Value, Count }; //!< the symbol is in the tooltip
     static constexpr int column(Column c) { return static_cast<int>(c); }
     enum Role {
         ParameterIndexRole = Qt::UserRole + 1 //!< index into parameterSpecs(), −1 for a group

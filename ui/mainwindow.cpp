@@ -30,6 +30,8 @@
 #include <QTableView>
 #include <QUndoView>
 
+#include <algorithm>
+
 namespace lpg::ui {
 
 namespace {
@@ -73,6 +75,9 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
     setObjectName(QStringLiteral("MainWindow"));
     setCentralWidget(planEditor_);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+    // The side docks run the full height; the plan check sits under the plan only.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     createDocks();
     createMenus();
     statusSummary_ = new QLabel(this);
@@ -130,10 +135,6 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::RightDockWidgetArea, historyDock_);
     tabifyDockWidget(machineDock_, historyDock_);
     machineDock_->raise();
-
-    // First-run sizes; restoreSettings() replaces them with the user's.
-    resizeDocks({taskDock_, machineDock_}, {250, 360}, Qt::Horizontal);
-    resizeDocks({checkDock_}, {170}, Qt::Vertical);
 }
 
 void MainWindow::createMenus() {
@@ -194,8 +195,32 @@ void MainWindow::restoreSettings() {
     if (!geometry.isEmpty())
         restoreGeometry(geometry);
     const QByteArray state = preferences::mainWindowState.get();
-    if (!state.isEmpty())
-        restoreState(state);
+    layoutRestored_ = !state.isEmpty() && restoreState(state);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (shown_)
+        return;
+    shown_ = true;
+    if (layoutRestored_)
+        return;
+    // First run: side docks in proportion to the window, so the plan keeps most of the room
+    // on a small screen too.
+    const int w = width();
+    if (w < 1200) {
+        // Too narrow for three columns: the machine shares the left side with the selector.
+        addDockWidget(Qt::LeftDockWidgetArea, machineDock_);
+        tabifyDockWidget(taskDock_, machineDock_);
+        tabifyDockWidget(taskDock_, historyDock_);
+        taskDock_->raise();
+        resizeDocks({taskDock_}, {std::clamp(w * 28 / 100, 240, 320)}, Qt::Horizontal);
+    } else {
+        resizeDocks({taskDock_, machineDock_},
+                    {std::clamp(w * 16 / 100, 200, 260), std::clamp(w * 25 / 100, 300, 380)},
+                    Qt::Horizontal);
+    }
+    resizeDocks({checkDock_}, {std::clamp(height() * 16 / 100, 90, 160)}, Qt::Vertical);
 }
 
 void MainWindow::saveSettings() {

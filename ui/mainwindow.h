@@ -73,6 +73,7 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void createDocks();
@@ -100,6 +101,8 @@ private:
     QMenu* recentMenu_ = nullptr;
     QMenu* examplesMenu_ = nullptr;
     QLabel* statusSummary_ = nullptr;
+    bool layoutRestored_ = false; //!< the user's dock layout came from the settings
+    bool shown_ = false;
 };
 
 } // namespace lpg::ui

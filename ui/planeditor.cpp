@@ -113,6 +113,7 @@ PlanEditor::PlanEditor(PlanDocument* document, QWidget* parent)
         updateActions();
     });
     connect(document_, &PlanDocument::machineChanged, this, &PlanEditor::fitColumns);
+    connect(document_, &PlanDocument::computationChanged, this, &PlanEditor::growColumns);
     connect(model_, &QAbstractItemModel::rowsRemoved, this, &PlanEditor::updateActions);
     fitColumns();
     updateActions();
@@ -128,7 +129,7 @@ void PlanEditor::fitColumns() {
         h->resizeSection(i, std::max(h->sectionSize(i), chars * em));
     };
     atLeast(Column::Task, 8);
-    atLeast(Column::Start, 9);
+    atLeast(Column::Start, 6);
     atLeast(Column::Duration, 5);
     atLeast(Column::From, 4);
     atLeast(Column::To, 4);
@@ -137,6 +138,17 @@ void PlanEditor::fitColumns() {
     atLeast(Column::Load, 5);
     atLeast(Column::EffectiveStart, 5);
     atLeast(Column::EffectiveEnd, 5);
+}
+
+void PlanEditor::growColumns() {
+    QHeaderView* h = view_->horizontalHeader();
+    // The last column stretches; the others grow to fit their cells and header.
+    for (int c = 0; c + 1 < model_->columnCount(); ++c) {
+        const QAbstractItemView* view = view_; // sizeHintForColumn is public here
+        const int wanted = std::max(view->sizeHintForColumn(c), h->sectionSizeHint(c));
+        if (wanted > h->sectionSize(c))
+            h->resizeSection(c, wanted);
+    }
 }
 
 std::vector<int> PlanEditor::selectedRows() const {

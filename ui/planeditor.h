@@ -54,6 +54,9 @@ public:
 
     //! Fits the columns to their contents (after a new plan or machine).
     void fitColumns();
+    //! Widens columns whose contents grew (computed values arrive after the plan); never
+    //! narrows, so the table does not jump while the user edits.
+    void growColumns();
 
 signals:
     //! A short note for the status bar ("Pasted 3 tasks").

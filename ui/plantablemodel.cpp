@@ -323,7 +323,7 @@ QVariant PlanTableModel::displayData(int row, Column c) const {
             worst = std::max(worst, m->severity);
         if (!comp)
             return QString();
-        return worst == Severity::Info ? tr("ok") : severityText(worst);
+        return worst == Severity::Info ? QStringLiteral("✓") : severityText(worst);
     }
     case Column::Count:
         break;
@@ -344,6 +344,7 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
     case Qt::TextAlignmentRole:
         if (c == Column::Task || c == Column::Start || c == Column::Status)
             return QVariant::fromValue(Qt::AlignLeft | Qt::AlignVCenter);
+
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
     case Qt::DecorationRole:
         if (c == Column::Status) {
@@ -415,7 +416,7 @@ QVariant PlanTableModel::headerData(int section, Qt::Orientation orientation, in
         case Column::Start:
             return tr("Start");
         case Column::Duration:
-            return tr("Duration [s]");
+            return tr("Duration\n[s]");
         case Column::From:
             return tr("From");
         case Column::To:
@@ -425,13 +426,13 @@ QVariant PlanTableModel::headerData(int section, Qt::Orientation orientation, in
         case Column::Ramp:
             return tr("Ramp");
         case Column::Load:
-            return tr("Load [kg]");
+            return tr("Load\n[kg]");
         case Column::Repeats:
             return tr("Repeats");
         case Column::EffectiveStart:
-            return tr("Starts [s]");
+            return tr("Starts\n[s]");
         case Column::EffectiveEnd:
-            return tr("Ends [s]");
+            return tr("Ends\n[s]");
         case Column::Status:
             return tr("Check");
         case Column::Count:

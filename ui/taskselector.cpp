@@ -21,6 +21,7 @@ TaskSelector::TaskSelector(PlanDocument* document, QWidget* parent)
     view_->setModel(model_);
     view_->setHeaderHidden(true);
     view_->setUniformRowHeights(true);
+    view_->setIndentation(14);
     view_->setDragEnabled(true);
     view_->setDragDropMode(QAbstractItemView::DragOnly);
     view_->setDefaultDropAction(Qt::CopyAction);

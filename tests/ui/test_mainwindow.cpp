@@ -1,0 +1,350 @@
+// The main window: files (open → save round trip, failing loads, import, CSV export against
+// lpg-cli), the title's modified mark, and screenshots that prove text really rendered.
+
+#include "checkmessagemodel.h"
+#include "checkpanel.h"
+#include "mainwindow.h"
+#include "plandocument.h"
+#include "planeditor.h"
+#include "plantablemodel.h"
+#include "removetaskscommand.h"
+#include "uitestsupport.h"
+
+#include "io/library.h"
+
+#include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QFontInfo>
+#include <QPainter>
+#include <QProcess>
+#include <QSet>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace lpg;
+using namespace lpg::ui;
+
+namespace {
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+//! Runs lpg-cli with `args`; returns its exit code.
+int runCli(const QStringList& args, QByteArray* output = nullptr) {
+    QProcess p;
+    p.setProgram(QStringLiteral(LPG_BINARY_DIR "/bin/lpg-cli"));
+    p.setArguments(args);
+    p.start();
+    if (!p.waitForFinished(60000))
+        return -1;
+    if (output)
+        *output = p.readAllStandardOutput();
+    return p.exitCode();
+}
+
+//! Number of distinct colours in an image (a blank or single-colour image has 1 or 2).
+int colourCount(const QImage& image) {
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 2)
+        for (int x = 0; x < image.width(); x += 2)
+            colours.insert(image.pixel(x, y));
+    return static_cast<int>(colours.size());
+}
+
+QImage renderText(const QString& text, const QFont& font) {
+    QImage image(240, 60, QImage::Format_ARGB32);
+    image.fill(Qt::white);
+    QPainter p(&image);
+    p.setFont(font);
+    p.setPen(Qt::black);
+    p.drawText(image.rect(), Qt::AlignCenter, text);
+    return image;
+}
+
+int inkPixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            n += qGray(image.pixel(x, y)) < 128;
+    return n;
+}
+
+QString screenshotDir() {
+    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
+    QDir().mkpath(dir);
+    return dir;
+}
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void opensTheDefaultPlan();
+    void roundTrip_data();
+    void roundTrip();
+    void failedLoadKeepsTheDocument();
+    void titleShowsModified();
+    void importListing();
+    void exportCsvMatchesCli_data();
+    void exportCsvMatchesCli();
+    void exportRefusesAPlanWithErrors();
+    void checkModel();
+    void fontsRender();
+    void screenshots();
+
+private:
+    std::unique_ptr<MainWindow> newWindow();
+    QTemporaryDir tmp_;
+};
+
+void TestMainWindow::initTestCase() {
+    test::isolateSettings();
+    QSettings().clear();
+    QVERIFY(tmp_.isValid());
+}
+
+std::unique_ptr<MainWindow> TestMainWindow::newWindow() {
+    auto w = std::make_unique<MainWindow>(test::presets());
+    QString error;
+    if (!w->loadDefaultPlan(error))
+        qWarning("%s", qPrintable(error));
+    w->document()->waitForComputation();
+    return w;
+}
+
+void TestMainWindow::opensTheDefaultPlan() {
+    auto w = newWindow();
+    QCOMPARE(w->document()->taskCount(), 9);
+    QCOMPARE(w->document()->plan().machine.preset, std::string("material_handler_35t"));
+    QVERIFY(w->document()->filePath().isEmpty()); // an example opens as an untitled copy
+    QVERIFY(w->windowTitle().contains(QStringLiteral("material_handler_cycle")));
+    QVERIFY(!w->isWindowModified());
+}
+
+void TestMainWindow::roundTrip_data() {
+    QTest::addColumn<QString>("path");
+    for (const std::string& p : io::examplePlanPaths())
+        QTest::newRow(QFileInfo(QString::fromStdString(p)).fileName().toLatin1().constData())
+            << QString::fromStdString(p);
+}
+
+void TestMainWindow::roundTrip() {
+    QFETCH(QString, path);
+    auto w = newWindow();
+    QString error;
+    QVERIFY2(w->loadFile(path, error), qPrintable(error));
+    const QString first = tmp_.filePath(QStringLiteral("first.lpg.json"));
+    const QString second = tmp_.filePath(QStringLiteral("second.lpg.json"));
+    QVERIFY2(w->saveFile(first, error), qPrintable(error));
+    QCOMPARE(w->document()->filePath(), QFileInfo(first).absoluteFilePath());
+    // The saved text is the canonical form, exactly what lpg-cli format writes.
+    QByteArray canonical;
+    QCOMPARE(runCli({QStringLiteral("format"), path}, &canonical), 0);
+    QCOMPARE(readAll(first), canonical);
+    // And it survives a second round trip byte for byte.
+    QVERIFY2(w->loadFile(first, error), qPrintable(error));
+    QVERIFY2(w->saveFile(second, error), qPrintable(error));
+    QCOMPARE(readAll(second), readAll(first));
+}
+
+void TestMainWindow::failedLoadKeepsTheDocument() {
+    auto w = newWindow();
+    const std::string before = io::planText(w->document()->plan());
+    const QString bad = tmp_.filePath(QStringLiteral("typo.lpg.json"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "lpg-plan", "version": 1, "machine": {"preset": "material_handler_35t"},
+               "task_list": [{"task": "wait", "params": {"duraton": 2}}]})");
+    f.close();
+    // Whether it is the reader or the check that rejects the typo, the file does not replace
+    // the document unless it can be read; an unreadable file certainly cannot.
+    const QString broken = tmp_.filePath(QStringLiteral("broken.lpg.json"));
+    QFile g(broken);
+    QVERIFY(g.open(QIODevice::WriteOnly));
+    g.write("{\"format\": \"lpg-plan\", \"task_list\": [");
+    g.close();
+    QString error;
+    QVERIFY(!w->loadFile(broken, error));
+    QVERIFY(error.contains(QStringLiteral("broken.lpg.json")));
+    QVERIFY(error.contains(QStringLiteral("line")));
+    QCOMPARE(io::planText(w->document()->plan()), before);
+    QVERIFY(!w->loadFile(tmp_.filePath(QStringLiteral("missing.lpg.json")), error));
+    QVERIFY(error.contains(QStringLiteral("missing.lpg.json")));
+    QCOMPARE(io::planText(w->document()->plan()), before);
+    // An unknown preset is a structural error too.
+    const QString unknown = tmp_.filePath(QStringLiteral("unknown.lpg.json"));
+    QFile h(unknown);
+    QVERIFY(h.open(QIODevice::WriteOnly));
+    h.write(R"({"format": "lpg-plan", "version": 1, "machine": {"preset": "no_such_machine"},
+               "task_list": [{"task": "wait", "params": {"duration": 2}}]})");
+    h.close();
+    QVERIFY(!w->loadFile(unknown, error));
+    QVERIFY(error.contains(QStringLiteral("no_such_machine")));
+    QCOMPARE(io::planText(w->document()->plan()), before);
+    QVERIFY(w->document()->filePath().isEmpty());
+}
+
+void TestMainWindow::titleShowsModified() {
+    auto w = newWindow();
+    QVERIFY(w->windowTitle().contains(QStringLiteral("[*]")));
+    QVERIFY(!w->isWindowModified());
+    w->document()->undoStack()->push(new RemoveTasksCommand(w->document(), {0}));
+    QVERIFY(w->isWindowModified());
+    QString error;
+    const QString path = tmp_.filePath(QStringLiteral("title.lpg.json"));
+    QVERIFY(w->saveFile(path, error));
+    QVERIFY(!w->isWindowModified());
+    QVERIFY(w->windowTitle().startsWith(QStringLiteral("title.lpg.json")));
+    w->document()->undoStack()->undo();
+    QVERIFY(w->isWindowModified()); // the saved state had the task removed
+}
+
+void TestMainWindow::importListing() {
+    auto w = newWindow();
+    const QString listing = QString::fromStdString(io::dataDirectory()) +
+                            QStringLiteral("/listings/paper_listing3.txt");
+    QString error;
+    QVERIFY2(w->importListingFile(listing, QStringLiteral("forest_forwarder_crane"), error),
+             qPrintable(error));
+    QVERIFY(w->document()->taskCount() > 0);
+    QCOMPARE(w->document()->machine()->type().id, std::string_view("forest_forwarder"));
+    QVERIFY(w->isWindowModified()); // imported, not saved
+    QVERIFY(w->document()->filePath().isEmpty());
+    QVERIFY(!w->importListingFile(listing, QStringLiteral("no_such_preset"), error));
+    QVERIFY(error.contains(QStringLiteral("paper_listing3.txt")));
+}
+
+void TestMainWindow::exportCsvMatchesCli_data() {
+    QTest::addColumn<QString>("example");
+    QTest::addColumn<bool>("german");
+    QTest::newRow("material handler") << QStringLiteral("material_handler_cycle") << false;
+    QTest::newRow("material handler, de") << QStringLiteral("material_handler_cycle") << true;
+    QTest::newRow("forwarder") << QStringLiteral("forest_forwarder_cycle") << false;
+    QTest::newRow("listing 2") << QStringLiteral("material_handler_listing2") << false;
+}
+
+void TestMainWindow::exportCsvMatchesCli() {
+    QFETCH(QString, example);
+    QFETCH(bool, german);
+    auto w = newWindow();
+    const QString plan = MainWindow::examplePath(example);
+    QString error;
+    QVERIFY2(w->loadFile(plan, error), qPrintable(error));
+    const QString gui = tmp_.filePath(example + QStringLiteral("-gui.csv"));
+    const QString cli = tmp_.filePath(example + QStringLiteral("-cli.csv"));
+    QVERIFY2(w->exportCsv(gui, german, error), qPrintable(error));
+    QStringList args = {QStringLiteral("run"), plan, QStringLiteral("--csv"), cli,
+                        QStringLiteral("-q")};
+    if (german)
+        args << QStringLiteral("--locale") << QStringLiteral("de");
+    QCOMPARE(runCli(args), 0);
+    const QByteArray a = readAll(gui);
+    QVERIFY(a.size() > 1000);
+    QCOMPARE(a, readAll(cli));
+    QCOMPARE(a.startsWith(german ? "time_s;" : "time_s,"), true);
+}
+
+void TestMainWindow::exportRefusesAPlanWithErrors() {
+    auto w = newWindow();
+    Task t = w->document()->task(0);
+    t.ramp = 0.9; // out of (0, 0.5]
+    w->document()->setTask(0, t);
+    QString error;
+    const QString path = tmp_.filePath(QStringLiteral("refused.csv"));
+    QVERIFY(!w->exportCsv(path, false, error));
+    QVERIFY(error.contains(QStringLiteral("refused.csv")));
+    QVERIFY(!QFileInfo::exists(path));
+}
+
+void TestMainWindow::checkModel() {
+    auto w = newWindow();
+    CheckMessageModel* model = w->checkPanel()->model();
+    QAbstractItemModelTester tester(model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QCOMPARE(model->rowCount(), 2); // the two adjusted rotations; info is hidden
+    QCOMPARE(
+        model->index(0, CheckMessageModel::column(CheckMessageModel::Column::Task)).data().toInt(),
+        4);
+    model->setShowInfo(true);
+    QVERIFY(model->rowCount() > 2);
+    Task t = w->document()->task(1);
+    t.velocity_max.reset();
+    w->document()->undoStack()->push(new RemoveTasksCommand(w->document(), {1}));
+    QVERIFY(w->document()->waitForComputation());
+    QVERIFY(model->rowCount() > 0);
+}
+
+void TestMainWindow::fontsRender() {
+    // Without fonts every glyph renders as the same box (or nothing), silently.
+    QVERIFY(!QFontDatabase::families().isEmpty());
+    const QFont font = QApplication::font();
+    QVERIFY(!QFontInfo(font).family().isEmpty());
+    const QImage text = renderText(QStringLiteral("LPG 0123 Boom lift 45°"), font);
+    QVERIFY(inkPixels(text) > 100);
+    QVERIFY(renderText(QStringLiteral("I"), font) != renderText(QStringLiteral("W"), font));
+    QVERIFY(inkPixels(renderText(QStringLiteral("W"), font)) >
+            inkPixels(renderText(QStringLiteral("I"), font)));
+}
+
+void TestMainWindow::screenshots() {
+    struct Shot {
+        const char* example;
+        QSize size;
+        const char* file;
+    };
+    const Shot shots[] = {
+        {"material_handler_cycle", {1400, 850}, "main-window.png"},
+        {"material_handler_cycle", {1024, 640}, "main-window-small.png"},
+        {"forest_forwarder_cycle", {1400, 850}, "forwarder.png"},
+    };
+    for (const Shot& s : shots) {
+        auto w = newWindow();
+        QString error;
+        QVERIFY2(w->loadFile(MainWindow::examplePath(QString::fromLatin1(s.example)), error),
+                 qPrintable(error));
+        w->resize(s.size);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QVERIFY(w->document()->waitForComputation());
+        w->planEditor()->selectRows({3});
+        QTest::qWait(50);
+        const QImage image = w->grab().toImage();
+        QCOMPARE(image.size(), s.size * image.devicePixelRatio());
+        QVERIFY2(colourCount(image) > 40, s.file); // not blank
+        const QString path = screenshotDir() + QLatin1Char('/') + QString::fromLatin1(s.file);
+        QVERIFY(image.save(path));
+        // The docks are there and not collapsed.
+        for (QDockWidget* dock : {w->taskSelectorDock(), w->machineDock(), w->checkDock()}) {
+            if (!dock->isVisible()) {
+                // On a small screen the machine shares a tabbed dock with the selector.
+                QVERIFY(w->tabifiedDockWidgets(w->taskSelectorDock()).contains(dock));
+                continue;
+            }
+            QVERIFY(dock->width() > 150);
+            QVERIFY(dock->height() > 80);
+        }
+        // The table shows every column with room for its header text.
+        QTableView* table = w->planEditor()->view();
+        for (int c = 0; c < table->model()->columnCount(); ++c) {
+            const QString header = table->model()->headerData(c, Qt::Horizontal).toString();
+            for (const QString& line : header.split(QLatin1Char('\n')))
+                QVERIFY2(table->columnWidth(c) >= table->fontMetrics().horizontalAdvance(line),
+                         qPrintable(header));
+        }
+    }
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "test_mainwindow.moc"
