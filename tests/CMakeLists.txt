@@ -26,8 +26,12 @@ endforeach()
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
+        machineeditor
         mainwindow
         plandocument
+        plantablemodel
+        taskclipboard
+        taskselector
     )
     foreach(t IN LISTS LPG_UI_TESTS)
         lpg_add_test(test_ui_${t} ui/test_${t}.cpp LIBS lpg::ui)

@@ -44,7 +44,6 @@ PlanEditor::PlanEditor(PlanDocument* document, QWidget* parent)
                            QAbstractItemView::SelectedClicked | QAbstractItemView::AnyKeyPressed);
     view_->setAlternatingRowColors(true);
     view_->setWordWrap(false);
-    view_->verticalHeader()->hide();
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 10);
     view_->horizontalHeader()->setStretchLastSection(true);
     view_->horizontalHeader()->setHighlightSections(false);

@@ -279,8 +279,6 @@ QVariant PlanTableModel::displayData(int row, Column c) const {
         return formatQuantity(*v, rowUnit(row, derivative));
     };
     switch (c) {
-    case Column::Index:
-        return row + 1;
     case Column::Task:
         return kind ? toQString(kind->label) : QString::fromStdString(t.name);
     case Column::Start:
@@ -357,8 +355,7 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
     case Qt::ForegroundRole: {
         const Task& t = document_->task(row);
         const bool derived = (c == Column::Ramp && !t.ramp) || (c == Column::Load && !t.load_kg) ||
-                             c == Column::Index || c == Column::EffectiveStart ||
-                             c == Column::EffectiveEnd;
+                             c == Column::EffectiveStart || c == Column::EffectiveEnd;
         if (derived)
             return QApplication::palette().brush(QPalette::Disabled, QPalette::Text);
         return {};
@@ -402,15 +399,20 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant PlanTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-    if (orientation != Qt::Horizontal)
-        return role == Qt::DisplayRole ? QVariant(section + 1) : QVariant();
+    if (orientation != Qt::Horizontal) {
+        if (role == Qt::DisplayRole)
+            return section + 1; // the task number, as in the plan check's messages
+        if (role == Qt::ToolTipRole)
+            return tr("Task %1").arg(section + 1);
+        if (role == Qt::TextAlignmentRole)
+            return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+        return {};
+    }
     if (section < 0 || section >= columnCount())
         return {};
     const Column c = columnAt(section);
     if (role == Qt::DisplayRole) {
         switch (c) {
-        case Column::Index:
-            return tr("#");
         case Column::Task:
             return tr("Task");
         case Column::Start:
@@ -441,8 +443,6 @@ QVariant PlanTableModel::headerData(int section, Qt::Orientation orientation, in
     }
     if (role == Qt::ToolTipRole) {
         switch (c) {
-        case Column::Index:
-            return tr("Task number (as in the plan check's messages)");
         case Column::Task:
             return tr("Operational function of the machine");
         case Column::Start:

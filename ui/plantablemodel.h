@@ -24,8 +24,8 @@ class PlanTableModel : public QAbstractTableModel {
     Q_OBJECT
 
 public:
+    //! The task number (#) is the vertical header, so column 0 moves with its task.
     enum class Column {
-        Index,          //!< 1-based task number
         Task,           //!< task kind (label; edit role: the task name)
         Start,          //!< append / simultaneous / absolute time
         Duration,       //!< set duration [s]

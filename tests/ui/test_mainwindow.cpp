@@ -3,6 +3,7 @@
 
 #include "checkmessagemodel.h"
 #include "checkpanel.h"
+#include "coretranslation.h"
 #include "mainwindow.h"
 #include "plandocument.h"
 #include "planeditor.h"
@@ -10,7 +11,10 @@
 #include "removetaskscommand.h"
 #include "uitestsupport.h"
 
+#include "core/messages.h"
+#include "core/text.h"
 #include "io/library.h"
+#include "preferences.h"
 
 #include <QAbstractItemModelTester>
 #include <QApplication>
@@ -25,6 +29,7 @@
 #include <QSet>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 
 using namespace lpg;
@@ -102,6 +107,8 @@ private slots:
     void exportCsvMatchesCli();
     void exportRefusesAPlanWithErrors();
     void checkModel();
+    void settingsRestoreTheLayout();
+    void coreMessagesAreTranslatable();
     void fontsRender();
     void screenshots();
 
@@ -284,6 +291,47 @@ void TestMainWindow::checkModel() {
     w->document()->undoStack()->push(new RemoveTasksCommand(w->document(), {1}));
     QVERIFY(w->document()->waitForComputation());
     QVERIFY(model->rowCount() > 0);
+}
+
+void TestMainWindow::settingsRestoreTheLayout() {
+    {
+        auto w = newWindow();
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        w->checkDock()->hide();
+        QVERIFY(w->close()); // clean document: no question; saves geometry and docks
+    }
+    QVERIFY(!preferences::mainWindowState.get().isEmpty());
+    {
+        auto w = newWindow();
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QVERIFY(!w->checkDock()->isVisible());
+        QVERIFY(w->machineDock()->isVisible());
+    }
+    preferences::mainWindowState.clear();
+    preferences::mainWindowGeometry.clear();
+}
+
+void TestMainWindow::coreMessagesAreTranslatable() {
+    class German : public QTranslator {
+    public:
+        bool isEmpty() const override { return false; }
+        QString translate(const char* context, const char* source, const char*,
+                          int) const override {
+            if (QByteArray(context) == "Messages" && QByteArray(source) == "warning")
+                return QStringLiteral("Warnung");
+            return {};
+        }
+    };
+    installCoreTranslation();
+    German german;
+    QCoreApplication::installTranslator(&german);
+    QCOMPARE(severityName(Severity::Warning), std::string("Warnung"));
+    QCOMPARE(severityName(Severity::Error), std::string("error"));
+    QCoreApplication::removeTranslator(&german);
+    QCOMPARE(severityName(Severity::Warning), std::string("warning"));
+    setTranslateHook(nullptr);
 }
 
 void TestMainWindow::fontsRender() {
