@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QLineEdit>
 
+#include <algorithm>
 #include <cmath>
 
 namespace lpg::ui {
@@ -95,6 +96,26 @@ void MachineParameterDelegate::setModelData(QWidget* editor, QAbstractItemModel*
     } else {
         QStyledItemDelegate::setModelData(editor, model, index);
     }
+}
+
+QSize MachineParameterDelegate::sizeHint(const QStyleOptionViewItem& option,
+                                         const QModelIndex& index) const {
+    QSize size = QStyledItemDelegate::sizeHint(option, index);
+    size.setHeight(std::max(size.height(), option.fontMetrics.height() + 6));
+    return size;
+}
+
+void MachineParameterDelegate::updateEditorGeometry(QWidget* editor,
+                                                    const QStyleOptionViewItem& option,
+                                                    const QModelIndex& index) const {
+    Q_UNUSED(index)
+    // The value column is sized to its text; the editor needs room for arrows and unit. It
+    // grows to the left, since the value column is the last one.
+    QRect r = option.rect;
+    const int wanted = editor->sizeHint().width();
+    if (wanted > r.width())
+        r.setLeft(std::max(0, r.right() - wanted));
+    editor->setGeometry(r);
 }
 
 } // namespace lpg::ui

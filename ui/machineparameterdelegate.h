@@ -23,6 +23,10 @@ public:
     void setEditorData(QWidget* editor, const QModelIndex& index) const override;
     void setModelData(QWidget* editor, QAbstractItemModel* model,
                       const QModelIndex& index) const override;
+    //! Rows tall enough for a spin box editor.
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override;
+    void updateEditorGeometry(QWidget* editor, const QStyleOptionViewItem& option,
+                              const QModelIndex& index) const override;
 
     //! Configures a spin box for a Number parameter (unit, range, decimals, tooltip).
     static void configure(QuantitySpinBox* box, const ParamSpec& spec);

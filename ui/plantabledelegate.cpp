@@ -149,12 +149,14 @@ void PlanTableDelegate::setModelData(QWidget* editor, QAbstractItemModel* model,
 
 void PlanTableDelegate::updateEditorGeometry(QWidget* editor, const QStyleOptionViewItem& option,
                                              const QModelIndex& index) const {
-    QRect r = option.rect;
-    // The start editor needs room for the mode and the time side by side.
-    if (qobject_cast<StartEdit*>(editor))
-        r.setWidth(std::max(r.width(), editor->sizeHint().width()));
-    editor->setGeometry(r);
     Q_UNUSED(index)
+    // Narrow columns ("To", "v max") would crush a spin box or the start editor: give the
+    // editor the width it asks for, kept inside the view.
+    QRect r = option.rect;
+    r.setWidth(std::max(r.width(), editor->sizeHint().width()));
+    if (const QWidget* area = editor->parentWidget(); area && r.right() > area->width())
+        r.moveRight(std::max(area->width(), option.rect.right()));
+    editor->setGeometry(r);
 }
 
 } // namespace lpg::ui

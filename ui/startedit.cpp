@@ -5,6 +5,8 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 
+#include <algorithm>
+
 namespace lpg::ui {
 
 namespace {
@@ -40,6 +42,12 @@ StartEdit::StartEdit(QWidget* parent)
 
 void StartEdit::updateTimeBox() {
     time_->setVisible(mode_->currentIndex() == Absolute);
+}
+
+QSize StartEdit::sizeHint() const {
+    const QSize m = mode_->sizeHint();
+    const QSize t = time_->sizeHint();
+    return {m.width() + t.width() + layout()->spacing(), std::max(m.height(), t.height())};
 }
 
 QVariant StartEdit::value() const {

@@ -20,6 +20,9 @@ public:
     QVariant value() const;
     void setValue(const QVariant& value);
 
+    //! Room for the mode and the time side by side, whichever mode is shown.
+    QSize sizeHint() const override;
+
     QComboBox* modeBox() const { return mode_; }
     QuantitySpinBox* timeBox() const { return time_; }
 

@@ -4,11 +4,15 @@
 #include "checkmessagemodel.h"
 #include "checkpanel.h"
 #include "coretranslation.h"
+#include "machineeditor.h"
+#include "machineparametermodel.h"
 #include "mainwindow.h"
 #include "plandocument.h"
 #include "planeditor.h"
 #include "plantablemodel.h"
+#include "quantityspinbox.h"
 #include "removetaskscommand.h"
+#include "startedit.h"
 #include "uitestsupport.h"
 
 #include "core/messages.h"
@@ -18,6 +22,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -30,6 +35,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTranslator>
+#include <QTreeView>
 #include <QtTest>
 
 using namespace lpg;
@@ -373,6 +379,49 @@ void TestMainWindow::screenshots() {
         QVERIFY2(colourCount(image) > 40, s.file); // not blank
         const QString path = screenshotDir() + QLatin1Char('/') + QString::fromLatin1(s.file);
         QVERIFY(image.save(path));
+        if (QByteArray(s.file) == "main-window.png") {
+            // Editors in their cells: the start editor in "at time" mode and a unit spin box.
+            QTableView* table = w->planEditor()->view();
+            auto* model = w->planEditor()->model();
+            table->edit(model->index(4, PlanTableModel::column(PlanTableModel::Column::Start)));
+            if (auto* start = table->findChild<StartEdit*>()) {
+                start->modeBox()->setCurrentIndex(2);
+                start->timeBox()->setValue(14.5);
+            }
+            QTest::qWait(20);
+            QVERIFY(
+                w->grab().toImage().save(screenshotDir() + QStringLiteral("/editing-start.png")));
+            auto closeEditor = [table] {
+                for (QWidget* e :
+                     table->viewport()->findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+                    if (e->isVisible())
+                        emit table->itemDelegate()->closeEditor(
+                            e, QAbstractItemDelegate::RevertModelCache);
+            };
+            closeEditor();
+            table->setCurrentIndex(
+                model->index(6, PlanTableModel::column(PlanTableModel::Column::To)));
+            table->edit(model->index(6, PlanTableModel::column(PlanTableModel::Column::To)));
+            QTest::qWait(20);
+            QVERIFY(
+                w->grab().toImage().save(screenshotDir() + QStringLiteral("/editing-value.png")));
+            closeEditor();
+            table->setCurrentIndex(
+                model->index(2, PlanTableModel::column(PlanTableModel::Column::Task)));
+            table->edit(model->index(2, PlanTableModel::column(PlanTableModel::Column::Task)));
+            QTest::qWait(20);
+            QVERIFY(
+                w->grab().toImage().save(screenshotDir() + QStringLiteral("/editing-task.png")));
+            closeEditor();
+            QTreeView* tree = w->machineEditor()->view();
+            const QModelIndex bore =
+                w->machineEditor()->model()->indexOfKey(QStringLiteral("boom_cylinder.bore_mm"));
+            tree->setCurrentIndex(bore);
+            tree->edit(bore);
+            QTest::qWait(20);
+            QVERIFY(
+                w->grab().toImage().save(screenshotDir() + QStringLiteral("/editing-machine.png")));
+        }
         // The docks are there and not collapsed.
         for (QDockWidget* dock : {w->taskSelectorDock(), w->machineDock(), w->checkDock()}) {
             if (!dock->isVisible()) {
