@@ -29,11 +29,14 @@
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QFontInfo>
+#include <QMessageBox>
 #include <QPainter>
 #include <QProcess>
+#include <QPushButton>
 #include <QSet>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTranslator>
 #include <QTreeView>
 #include <QtTest>
@@ -108,6 +111,7 @@ private slots:
     void roundTrip();
     void failedLoadKeepsTheDocument();
     void titleShowsModified();
+    void unsavedChangesAsk();
     void importListing();
     void exportCsvMatchesCli_data();
     void exportCsvMatchesCli();
@@ -223,6 +227,56 @@ void TestMainWindow::titleShowsModified() {
     QVERIFY(w->windowTitle().startsWith(QStringLiteral("title.lpg.json")));
     w->document()->undoStack()->undo();
     QVERIFY(w->isWindowModified()); // the saved state had the task removed
+}
+
+namespace {
+//! Answers the next message box with `button` once it is shown; records its text.
+void answerNextMessageBox(QMessageBox::StandardButton button, QString* text) {
+    QTimer::singleShot(0, [button, text] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) {
+            answerNextMessageBox(button, text); // not shown yet
+            return;
+        }
+        if (text)
+            *text = box->text();
+        box->button(button)->click();
+    });
+}
+} // namespace
+
+void TestMainWindow::unsavedChangesAsk() {
+    auto w = newWindow();
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    PlanDocument* doc = w->document();
+    doc->undoStack()->push(new RemoveTasksCommand(doc, {0}));
+    const QString forwarder = MainWindow::examplePath(QStringLiteral("forest_forwarder_cycle"));
+    // Cancel: nothing happens.
+    QString question;
+    answerNextMessageBox(QMessageBox::Cancel, &question);
+    QVERIFY(!w->openFile(forwarder));
+    QVERIFY(question.contains(QStringLiteral("unsaved changes")));
+    QCOMPARE(doc->taskCount(), 8);
+    answerNextMessageBox(QMessageBox::Cancel, nullptr);
+    QVERIFY(!w->close());
+    QVERIFY(w->isVisible());
+    // Discard: the other plan opens.
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    QVERIFY(w->openFile(forwarder));
+    QCOMPARE(doc->machine()->type().id, std::string_view("forest_forwarder"));
+    QVERIFY(!w->isWindowModified());
+    // A file that fails to load says so, naming the file; the document stays.
+    const QString broken = tmp_.filePath(QStringLiteral("broken-dialog.lpg.json"));
+    QFile f(broken);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("not json");
+    f.close();
+    QString error;
+    answerNextMessageBox(QMessageBox::Ok, &error);
+    QVERIFY(!w->openFile(broken));
+    QVERIFY(error.contains(QStringLiteral("broken-dialog.lpg.json")));
+    QCOMPARE(doc->machine()->type().id, std::string_view("forest_forwarder"));
 }
 
 void TestMainWindow::importListing() {
