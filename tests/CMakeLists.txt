@@ -37,3 +37,20 @@ add_dependencies(test_reports lpg-cli)
 lpg_add_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli lpg-cli)
 target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSION}")
+
+# Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
+if(LPG_BUILD_GUI)
+    set(LPG_UI_TESTS
+        machineeditor
+        mainwindow
+        plandocument
+        plantablemodel
+        taskclipboard
+        taskselector
+    )
+    foreach(t IN LISTS LPG_UI_TESTS)
+        lpg_add_test(test_ui_${t} ui/test_${t}.cpp LIBS lpg::ui)
+        target_include_directories(test_ui_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+        lpg_qt_defines(test_ui_${t})
+    endforeach()
+endif()
