@@ -337,12 +337,17 @@ bool MainWindow::importListingFile(const QString& path, const QString& presetId,
 bool MainWindow::exportCsv(const QString& path, bool germanFormat, QString& error) {
     ReportOptions options;
     options.timeSeriesPath = path;
+    options.summaryPath = summaryPathFor(path);
     options.format = germanFormat ? io::CsvFormat::german() : io::CsvFormat();
     QString why;
     if (!exportReports(*document_, options, why)) {
         error = tr("Could not export %1:\n\n%2").arg(QDir::toNativeSeparators(path), why);
         return false;
     }
+    statusBar()->showMessage(
+        tr("Exported %1 and %2")
+            .arg(QDir::toNativeSeparators(path), QDir::toNativeSeparators(options.summaryPath)),
+        6000);
     return true;
 }
 

@@ -2,7 +2,11 @@
 
 #include "plandocument.h"
 
+#include "io/summarywriter.h"
+
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 
 namespace lpg::ui {
 
@@ -27,9 +31,19 @@ bool exportReports(PlanDocument& document, const ReportOptions& options, QString
         error = QString::fromStdString(why);
         return false;
     }
-    // The summary CSV (model.md §8: per actuator, per task, plan totals) plugs in here once the
-    // core computes the Summary.
+    if (!options.summaryPath.isEmpty() &&
+        !io::writeSummary(options.summaryPath.toStdString(), document.plan(), computation->summary,
+                          computation->messages, options.format, why)) {
+        error = QString::fromStdString(why);
+        return false;
+    }
     return true;
+}
+
+QString summaryPathFor(const QString& timeSeriesPath) {
+    const QFileInfo info(timeSeriesPath);
+    const QString suffix = info.suffix().isEmpty() ? QStringLiteral("csv") : info.suffix();
+    return info.dir().filePath(info.completeBaseName() + QStringLiteral("_summary.") + suffix);
 }
 
 } // namespace lpg::ui

@@ -11,13 +11,16 @@ class PlanDocument;
 //! What File → Export CSV Report writes.
 struct ReportOptions {
     QString timeSeriesPath; //!< the time-series CSV (model.md §8 columns)
+    QString summaryPath;    //!< the summary CSV (per actuator, per task, plan); empty = none
     io::CsvFormat format;   //!< "," and "." or, for German spreadsheets, ";" and ","
 };
 
-//! Writes the reports of the document's current computation (waits for it). Today that is the
-//! time series, identical to `lpg-cli run PLAN --csv FILE` (with --locale de for the German
-//! format). The summary CSV of model.md §8 is not written yet: it will be added here, next to
-//! the time series, when the core provides the Summary. Returns false with a one-line reason.
+//! The summary file that goes with a time-series file: "cycle.csv" → "cycle_summary.csv".
+QString summaryPathFor(const QString& timeSeriesPath);
+
+//! Writes the reports of the document's current computation (waits for it): the time series and
+//! the summary, identical to `lpg-cli run PLAN --csv FILE --summary SUMMARY` (with --locale de
+//! for the German format). Each file is written atomically. Returns false with a one-line reason.
 bool exportReports(PlanDocument& document, const ReportOptions& options, QString& error);
 
 } // namespace lpg::ui

@@ -12,6 +12,7 @@
 #include "plantablemodel.h"
 #include "quantityspinbox.h"
 #include "removetaskscommand.h"
+#include "reportexport.h"
 #include "startedit.h"
 #include "uitestsupport.h"
 
@@ -313,8 +314,9 @@ void TestMainWindow::exportCsvMatchesCli() {
     const QString gui = tmp_.filePath(example + QStringLiteral("-gui.csv"));
     const QString cli = tmp_.filePath(example + QStringLiteral("-cli.csv"));
     QVERIFY2(w->exportCsv(gui, german, error), qPrintable(error));
-    QStringList args = {QStringLiteral("run"), plan, QStringLiteral("--csv"), cli,
-                        QStringLiteral("-q")};
+    const QString cliSummary = tmp_.filePath(example + QStringLiteral("-cli-summary.csv"));
+    QStringList args = {QStringLiteral("run"),       plan,       QStringLiteral("--csv"), cli,
+                        QStringLiteral("--summary"), cliSummary, QStringLiteral("-q")};
     if (german)
         args << QStringLiteral("--locale") << QStringLiteral("de");
     QCOMPARE(runCli(args), 0);
@@ -322,6 +324,11 @@ void TestMainWindow::exportCsvMatchesCli() {
     QVERIFY(a.size() > 1000);
     QCOMPARE(a, readAll(cli));
     QCOMPARE(a.startsWith(german ? "time_s;" : "time_s,"), true);
+    // The summary next to it ("…-gui_summary.csv") is the CLI's --summary file.
+    const QByteArray summary = readAll(summaryPathFor(gui));
+    QVERIFY(
+        summary.startsWith(german ? "section;quantity;value;unit" : "section,quantity,value,unit"));
+    QCOMPARE(summary, readAll(cliSummary));
 }
 
 void TestMainWindow::exportRefusesAPlanWithErrors() {
