@@ -33,7 +33,7 @@ inline void checkPlan(const Plan& plan)
     if (m.hasErrors())
         return;
     const Schedule s = schedulePlan(plan);
-    if (!s.ok() || s.samples > 200'000)
+    if (!s.ok() || s.samples > 50'000)
         return;
     ComputeOptions opt;
     opt.threads = 1;

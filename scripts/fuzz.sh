@@ -27,5 +27,6 @@ for t in "${targets[@]}"; do
   echo "== $t for ${seconds} s"
   build/fuzz/bin/$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="fuzz/artifacts/$t-" -print_final_stats=1 \
-    "fuzz/work/$corpus" "fuzz/corpus/$corpus" "fuzz/regression/$corpus" 2>&1 | tail -n 25
+    "fuzz/work/$corpus" "fuzz/corpus/$corpus" "fuzz/regression/$corpus" > "fuzz/work/$t.log" 2>&1 || true
+  grep -E "DONE|^stat::|ERROR|SUMMARY|Test unit written" "fuzz/work/$t.log" | tail -n 12
 done
