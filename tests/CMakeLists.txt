@@ -54,3 +54,7 @@ if(LPG_BUILD_GUI)
         lpg_qt_defines(test_ui_${t})
     endforeach()
 endif()
+
+# The bad-input corpus: exit code, message, no output file, CPU time and memory of lpg-cli.
+lpg_add_test(test_badinput cli/test_badinput.cpp)
+add_dependencies(test_badinput lpg-cli)

@@ -39,12 +39,20 @@ std::optional<std::string> readFile(const std::string& path, std::string& error,
                            {path, std::to_string(f.size() >> 20), std::to_string(maxBytes >> 20)});
         return std::nullopt;
     }
-    const QByteArray data = f.readAll();
-    if (f.error() != QFileDevice::NoError) {
+    // Read straight into the string (no second copy of a large file).
+    std::string data(static_cast<std::size_t>(f.size()), '\0');
+    qint64 got = 0;
+    while (got < f.size()) {
+        const qint64 n = f.read(data.data() + got, f.size() - got);
+        if (n <= 0)
+            break;
+        got += n;
+    }
+    if (f.error() != QFileDevice::NoError || got != f.size()) {
         error = substitute(translate("Files", "%1: read error (%2)"), {path, s(f.errorString())});
         return std::nullopt;
     }
-    return std::string(data.constData(), static_cast<std::size_t>(data.size()));
+    return data;
 }
 
 bool checkWritable(const std::string& path, std::string& error) {

@@ -104,19 +104,20 @@ PresetCatalog loadPresets(Messages& messages) {
 LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
                          const PresetCatalog& presets) {
     LoadedPlan out;
-    // A plan of the largest supported size (200 000 tasks) has about 2.5 million values; the
-    // limit keeps a hostile or broken file from exhausting memory while it is read.
-    constexpr std::size_t kMaxPlanValues = 4'000'000;
+    // A hostile or broken file must not exhaust memory while it is read: no list may be longer
+    // than the largest supported task list, and the document has a bounded number of values.
     json::ParseLimits limits;
-    limits.max_values = kMaxPlanValues;
+    limits.max_values = 4'000'000;
+    limits.max_array = kMaxTasks;
     json::ParseResult r = json::parse(text, json::Syntax::Json, limits);
-    if (!r && r.error->message.rfind("the document has more than", 0) == 0) {
+    if (!r && (r.error->message.rfind("the document has more than", 0) == 0 ||
+               r.error->message.rfind("a list has more than", 0) == 0)) {
         out.messages.add(
             {Severity::Error,
              sourceName + ": " +
-                 substitute(translate("Files", "the plan is too large: more than %1 values "
-                                               "(LPG plans hold at most %2 tasks)"),
-                            {std::to_string(kMaxPlanValues), std::to_string(kMaxTasks)}),
+                 substitute(translate("Files", "the plan is too large: %1 (LPG plans hold at most "
+                                               "%2 tasks)"),
+                            {r.error->message, std::to_string(kMaxTasks)}),
              -1, "task_list", std::nullopt, "io.too_large"});
         return out;
     }

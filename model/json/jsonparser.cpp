@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace lpg::json {
@@ -143,10 +144,13 @@ private:
     [[noreturn]] void fail(std::string message) const { failAt(pos_, std::move(message)); }
 
     [[noreturn]] void failAt(std::size_t offset, std::string message) const {
-        throw Failure{ParseError{locationOf(offset), std::move(message)}};
+        throw Failure{ParseError{locationOf(offset, true), std::move(message)}};
     }
 
-    Location locationOf(std::size_t offset) const {
+    //! Line and column of a byte offset. Columns count characters for error messages
+    //! (`exact`) and bytes for the locations stored in values, so that reading a long
+    //! one-line file stays linear.
+    Location locationOf(std::size_t offset, bool exact = false) const {
         if (lineStarts_.empty()) {
             lineStarts_.push_back(0);
             for (std::size_t i = 0; i < s_.size(); ++i)
@@ -156,6 +160,10 @@ private:
         offset = std::min(offset, s_.size());
         const auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset) - 1;
         Location loc{static_cast<int>(it - lineStarts_.begin()) + 1, 1};
+        if (!exact) {
+            loc.column = static_cast<int>(std::min<std::size_t>(offset - *it + 1, INT32_MAX));
+            return loc;
+        }
         for (std::size_t i = *it; i < offset; ++i)
             if ((static_cast<unsigned char>(s_[i]) & 0xC0) != 0x80)
                 ++loc.column;
@@ -478,6 +486,8 @@ private:
             if (atEnd())
                 failAt(start, "unexpected end of file: the list opened here is not closed with '" +
                                   std::string(1, close) + "'");
+            if (arr.size() >= limits_.max_array)
+                fail("a list has more than " + std::to_string(limits_.max_array) + " entries");
             arr.push_back(parseValue(depth));
             skipSpace();
             if (peek() == ',') {

@@ -30,8 +30,9 @@ struct ParseResult {
 
 //! Limits that keep a hostile or broken file from exhausting the machine.
 struct ParseLimits {
-    int max_depth = 64;                  //!< deepest nesting of lists/objects [-]
-    std::size_t max_values = 20'000'000; //!< total number of values [-]
+    int max_depth = 64;                                   //!< deepest nesting of lists/objects [-]
+    std::size_t max_values = 20'000'000;                  //!< total number of values [-]
+    std::size_t max_array = static_cast<std::size_t>(-1); //!< entries of one list [-]
 };
 
 //! Parses one complete document; trailing text other than whitespace is an error.
