@@ -88,22 +88,25 @@ void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const Cha
     block.events = events;
     // Per-thread scratch for the governing-task indices (no allocation per block).
     thread_local std::vector<std::int32_t> taskScratch;
-    taskScratch.resize(s.timelines.size() * n);
+    taskScratch.resize(2 * s.timelines.size() * n);
     block.q.reserve(s.timelines.size());
     block.qd.reserve(s.timelines.size());
     block.qdd.reserve(s.timelines.size());
     block.dof_task.reserve(s.timelines.size());
+    block.dof_last_task.reserve(s.timelines.size());
     block.out.reserve(layout.machine_count);
     for (std::size_t d = 0; d < s.timelines.size(); ++d) {
-        std::int32_t* tasks = taskScratch.data() + d * n;
+        std::int32_t* tasks = taskScratch.data() + 2 * d * n;
+        std::int32_t* last = tasks + n;
         double* q = cols[layout.first_dof + 3 * d];
         double* qd = cols[layout.first_dof + 3 * d + 1];
         double* qdd = cols[layout.first_dof + 3 * d + 2];
-        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd, tasks);
+        s.timelines[d].sample(k0, n, s.dt, q, qd, qdd, tasks, last);
         block.q.push_back(q);
         block.qd.push_back(qd);
         block.qdd.push_back(qdd);
         block.dof_task.push_back(tasks);
+        block.dof_last_task.push_back(last);
     }
     block.payload = cols[layout.payload];
     s.payload.sample(k0, n, s.dt, block.payload);

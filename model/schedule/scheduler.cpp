@@ -177,7 +177,7 @@ void fill(double* p, std::size_t n, double v) {
 } // namespace
 
 void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd,
-                         double* qdd, std::int32_t* task) const {
+                         double* qdd, std::int32_t* task, std::int32_t* last) const {
     const std::size_t kEnd = k0 + n;
     // Segment governing sample k0.
     const double t0 = static_cast<double>(k0) * dt;
@@ -250,6 +250,8 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
             }
             if (task)
                 std::fill(task + (k - k0), task + (stop - k0), static_cast<std::int32_t>(s.task));
+            if (last)
+                std::fill(last + (k - k0), last + (stop - k0), static_cast<std::int32_t>(s.task));
             k = stop;
             hold = s.valueFin();
             j = inside + 1;
@@ -268,6 +270,9 @@ void DofTimeline::sample(std::size_t k0, std::size_t n, double dt, double* q, do
         fill(qdd + (k - k0), stop - k, 0.0);
         if (task)
             std::fill(task + (k - k0), task + (stop - k0), std::int32_t{-1});
+        if (last)
+            std::fill(last + (k - k0), last + (stop - k0),
+                      j == 0 ? std::int32_t{-1} : static_cast<std::int32_t>(segments[j - 1].task));
         k = stop;
         if (j < segments.size() && k < kEnd)
             inside = j;

@@ -56,10 +56,12 @@ struct DofTimeline {
     void evaluate(double t, double& q, double& qd, double& qdd) const;
     double valueAt(double t) const;
 
-    //! Fills SI values for grid samples k0 … k0+n−1 (t_k = k·dt) and, if `task` is given, the
-    //! index of the task governing each sample (-1 while the joint holds).
+    //! Fills SI values for grid samples k0 … k0+n−1 (t_k = k·dt); if `task` is given, the
+    //! index of the task governing each sample (-1 while the joint holds); if `last` is given,
+    //! the task governing the sample or, while the joint holds, the task that moved it last
+    //! (-1 before its first task).
     void sample(std::size_t k0, std::size_t n, double dt, double* q, double* qd, double* qdd,
-                std::int32_t* task = nullptr) const;
+                std::int32_t* task = nullptr, std::int32_t* last = nullptr) const;
 };
 
 //! Payload as a step function of time.
