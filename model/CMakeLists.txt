@@ -10,15 +10,18 @@ add_library(lpg_model STATIC
     json/jsonparser.cpp json/jsonparser.h
     json/jsonvalue.cpp json/jsonvalue.h
     json/jsonwriter.cpp json/jsonwriter.h
+    machines/actuators.cpp machines/actuators.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h
     machines/boomarmmechanics.cpp
     machines/forestforwarder.cpp
+    machines/forklift.cpp machines/forklift.h
     machines/machine.cpp machines/machine.h
     machines/machinebase.h
     machines/machinejson.cpp machines/machinejson.h
     machines/machinetypes.cpp machines/machinetypes.h
     machines/materialhandler.cpp
     machines/parameters.cpp machines/parameters.h
+    machines/tractor.cpp machines/tractor.h
     motion/motionprofile.cpp motion/motionprofile.h
     plan/listingimport.cpp plan/listingimport.h
     plan/plan.h

@@ -1,14 +1,16 @@
 #include "machines/machinetypes.h"
 
-#include <array>
+#include <span>
 
 namespace lpg {
 
 std::span<const MachineType* const> machineTypes() {
     // The one list of machine types. A new type adds its descriptor here and nowhere else.
-    static const std::array<const MachineType*, 2> types = {
+    static const MachineType* const types[] = {
         &materialHandlerType(),
         &forestForwarderType(),
+        &tractorType(),
+        &forkliftType(),
     };
     return types;
 }

@@ -8,5 +8,7 @@ namespace lpg {
 
 const MachineType& materialHandlerType();
 const MachineType& forestForwarderType();
+const MachineType& tractorType();
+const MachineType& forkliftType();
 
 } // namespace lpg
