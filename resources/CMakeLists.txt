@@ -1,13 +1,17 @@
 # Machine presets and example plans, copied to <build>/share/lpg and installed to share/lpg.
 set(LPG_PRESETS
     machines/forest_forwarder_crane.json
+    machines/forklift_2_5t.json
     machines/material_handler_35t.json
+    machines/tractor_120kw.json
 )
 set(LPG_EXAMPLES
     examples/forest_forwarder_cycle.lpg.json
     examples/forest_forwarder_listing3.lpg.json
+    examples/forklift_vdi60_cycle.lpg.json
     examples/material_handler_cycle.lpg.json
     examples/material_handler_listing2.lpg.json
+    examples/tractor_ploughing_pass.lpg.json
 )
 set(LPG_LISTINGS
     listings/paper_listing2.txt
