@@ -417,7 +417,7 @@ void TestCli::badInput_data() {
     row("unknown key", run, "unknown_key.lpg.json", 1,
         R"(error: task 1 (boom_lower): unknown parameter "duraton" (did you mean "duration"?))");
     row("unknown preset", run, "unknown_preset.lpg.json", 1,
-        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)");
+        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: %presets)");
     row("overlapping tasks", run, "overlap.lpg.json", 1,
         "error: task 1 (boom_lower) and task 2 (boom_lift) both move the boom between 2 s and 3 s");
     row("empty task list", run, "empty_task_list.lpg.json", 1,
@@ -439,7 +439,7 @@ void TestCli::badInput_data() {
     row("import onto an unknown preset",
         QStringList{"import", "%in", "--machine", "material_handler_53t", "-o", "%out"},
         kListings + "paper_listing2.txt", 1,
-        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)");
+        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: %presets)");
     row("output directory missing (run)",
         QStringList{"run", "%in", "--csv", "%dir/missing/out.csv"},
         kExamples + "material_handler_cycle.lpg.json", 3,
@@ -472,6 +472,11 @@ void TestCli::badInput() {
     const QString input = a.at(1);
     reason.replace(QStringLiteral("%in"), input);
     reason.replace(QStringLiteral("%dir"), dir);
+    // "%presets": the bundled preset ids (file names), sorted, as the catalog lists them.
+    QStringList ids = QDir(QStringLiteral(LPG_BINARY_DIR "/share/lpg/machines"))
+                          .entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    ids.replaceInStrings(QRegularExpression(QStringLiteral("\\.json$")), QString());
+    reason.replace(QStringLiteral("%presets"), ids.join(QStringLiteral(", ")));
 
     // 1. No output file before: none after.
     Result r = lpg(a);

@@ -234,7 +234,7 @@ void TestValidation::badPlans_data() {
     QTest::newRow("unknown preset")
         << plan(T1, {}, QStringLiteral(R"({"preset": "material_handler_53t"})")) << -1.0
         << QStringList{
-               R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)"};
+               R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: %presets)"};
     QTest::newRow("typo in params: duraton")
         << plan(boomLower(R"("duraton": 3, "value_ini": 70, "value_fin": 45, "velocity_max": 15)"))
         << -1.0
@@ -322,6 +322,11 @@ void TestValidation::badPlans() {
     if (dtOverride >= 0)
         o.schedule.sample_interval_s = dtOverride;
     const Messages m = check(text, o);
+    // "%presets": the ids of every bundled preset, in catalog order (machine types add presets).
+    QStringList ids;
+    for (const std::string& id : presets().ids())
+        ids << QString::fromStdString(id);
+    expected.replaceInStrings(QStringLiteral("%presets"), ids.join(QStringLiteral(", ")));
     QCOMPARE(problems(m), expected);
     const bool onlyWarnings = std::all_of(expected.begin(), expected.end(), [](const QString& s) {
         return s.startsWith(QLatin1String("warning:"));
