@@ -171,7 +171,7 @@ std::span<const DofInfo> Forklift::dofs() const {
     static const DofInfo d[] = {
         {"travel", "Travel", "x", DofKind::Length, "travel_position_m", "travel_speed_m_s",
          "travel_accel_m_s2"},
-        {"lift", "Lift", "h", DofKind::Length, "lift_height_m", "lift_speed_m_s",
+        {"lift", "Lift", "h", DofKind::Length, "lift_position_m", "lift_speed_m_s",
          "lift_accel_m_s2"},
         {"tilt", "Tilt", "β", DofKind::Angle, "tilt_angle_deg", "tilt_rate_deg_s",
          "tilt_accel_deg_s2"},
@@ -514,7 +514,7 @@ PoseDrawing Forklift::poseDrawing(std::span<const double> q, double payload_kg) 
     const double rFront = 0.33 * s;
     const double rRear = 0.27 * s;
     const double wheelbase = 1.65 * s;
-    const double frontX = -0.10 * s;
+    const double frontX = -0.30 * s; // drive axle, just behind the mast
     PoseDrawing d;
     d.has_top = false;
     auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,

@@ -120,12 +120,12 @@ struct SampleBlock {
     std::vector<const double*> qd;             //!< per DOF: rate
     std::vector<const double*> qdd;            //!< per DOF: acceleration
     std::vector<const std::int32_t*> dof_task; //!< per DOF: task governing the sample, -1 = holding
-    //! Per DOF: the task governing the sample or, while the DOF holds, the task that moved it
-    //! last (-1 before its first task) — for settings that outlast their task (a PTO implement).
-    std::vector<const std::int32_t*> dof_last_task;
     double* payload = nullptr;                 //!< [kg]; a machine may change it (dig, dump)
     std::vector<double*> out;                  //!< one per channel of Machine::channels()
     std::vector<EvalEvent>* events = nullptr;  //!< block-local; record the first of each kind
+    //! Per DOF: the task governing the sample or, while the DOF holds, the task that moved it
+    //! last (-1 before its first task) — for settings that outlast their task (a PTO implement).
+    std::vector<const std::int32_t*> dof_last_task;
 };
 
 //! A machine prepared for one plan: parameters converted to SI, per-task settings resolved.

@@ -197,6 +197,7 @@ private slots:
     void scalingKeepsPressures();
     void poseDrawing();
     void examplesRoundTrip();
+    void columns();
 };
 
 // Check (a): per raise [(m_L + m_c)·g·Δh + m_im·g·Δh/2]/η_m = 56.90 kJ demand; per lowering
@@ -305,7 +306,7 @@ void TestForklift::powerIdentities() {
     const Eigen::ArrayXd& hd = col(r, "lift_speed_m_s");
     const Eigen::ArrayXd& bd = col(r, "tilt_rate_deg_s");
     const Eigen::ArrayXd& b = col(r, "tilt_angle_deg");
-    const Eigen::ArrayXd& h = col(r, "lift_height_m");
+    const Eigen::ArrayXd& h = col(r, "lift_position_m");
     const Eigen::ArrayXd& mL = col(r, "payload_kg");
     const double Q = (2500 + 250) * kG + 300 * kG / 2;
     for (Eigen::Index k = 0; k < hd.size(); ++k) {
@@ -500,6 +501,52 @@ void TestForklift::examplesRoundTrip() {
     QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
     QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
     QVERIFY(!validatePlan(l.plan).hasErrors());
+}
+
+// The columns the machine writes (model.md §8 naming: <dof>_position_m / _angle_deg …,
+// <actuator>_cyl_force_kN …); a machine writes only the columns it has.
+void TestForklift::columns() {
+    const Run r = runExample("forklift_vdi60_cycle");
+    QVERIFY(r.ok);
+    QStringList names;
+    for (const ChannelSpec& c : r.c.profile.layout.specs)
+        names << QString::fromStdString(c.name);
+    const QStringList expected{"time_s",
+                               "active_tasks",
+                               "travel_position_m",
+                               "travel_speed_m_s",
+                               "travel_accel_m_s2",
+                               "lift_position_m",
+                               "lift_speed_m_s",
+                               "lift_accel_m_s2",
+                               "tilt_angle_deg",
+                               "tilt_rate_deg_s",
+                               "tilt_accel_deg_s2",
+                               "payload_kg",
+                               "lift_cyl_speed_m_s",
+                               "lift_cyl_force_kN",
+                               "lift_cyl_pressure_bar",
+                               "lift_power_kW",
+                               "lift_demand_kW",
+                               "lift_recoverable_kW",
+                               "tilt_torque_kNm",
+                               "tilt_cyl_speed_m_s",
+                               "tilt_cyl_force_kN",
+                               "tilt_cyl_pressure_bar",
+                               "tilt_power_kW",
+                               "tilt_demand_kW",
+                               "tilt_recoverable_kW",
+                               "drive_force_kN",
+                               "drive_power_kW",
+                               "drive_demand_kW",
+                               "drive_recoverable_kW",
+                               "total_demand_kW",
+                               "total_recoverable_kW",
+                               "energy_demand_kWh"};
+    // active_tasks is not a channel: it is written from the run-length encoded task sets.
+    QStringList withoutActive = expected;
+    withoutActive.removeAll(QStringLiteral("active_tasks"));
+    QCOMPARE(names, withoutActive);
 }
 
 QTEST_APPLESS_MAIN(TestForklift)

@@ -201,6 +201,7 @@ private slots:
     void scalingKeepsPressures();
     void poseDrawing();
     void examplesRoundTrip();
+    void columns();
 };
 
 // Check (c): D = 0.70·(652 + 5.1·7.0²)·2.0·25 = 31 566.5 N.
@@ -623,6 +624,51 @@ void TestTractor::examplesRoundTrip() {
     QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
     QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
     QVERIFY(!validatePlan(l.plan).hasErrors());
+}
+
+// The columns the machine writes (model.md §8 naming: <dof>_position_m / _angle_deg …,
+// <actuator>_cyl_force_kN …); a machine writes only the columns it has.
+void TestTractor::columns() {
+    const Run r = runExample("tractor_ploughing_pass");
+    QVERIFY(r.ok);
+    QStringList names;
+    for (const ChannelSpec& c : r.c.profile.layout.specs)
+        names << QString::fromStdString(c.name);
+    const QStringList expected{"time_s",
+                               "active_tasks",
+                               "travel_position_m",
+                               "travel_speed_m_s",
+                               "travel_accel_m_s2",
+                               "hitch_position_m",
+                               "hitch_speed_m_s",
+                               "hitch_accel_m_s2",
+                               "pto_speed_rpm",
+                               "pto_accel_rpm_s",
+                               "pto_jerk_rpm_s2",
+                               "payload_kg",
+                               "hitch_cyl_speed_m_s",
+                               "hitch_cyl_force_kN",
+                               "hitch_cyl_pressure_bar",
+                               "hitch_power_kW",
+                               "hitch_demand_kW",
+                               "hitch_recoverable_kW",
+                               "pto_torque_kNm",
+                               "pto_power_kW",
+                               "pto_demand_kW",
+                               "pto_recoverable_kW",
+                               "draft_force_kN",
+                               "drive_force_kN",
+                               "drawbar_power_kW",
+                               "drive_axle_power_kW",
+                               "drive_demand_kW",
+                               "drive_recoverable_kW",
+                               "total_demand_kW",
+                               "total_recoverable_kW",
+                               "energy_demand_kWh"};
+    // active_tasks is not a channel: it is written from the run-length encoded task sets.
+    QStringList withoutActive = expected;
+    withoutActive.removeAll(QStringLiteral("active_tasks"));
+    QCOMPARE(names, withoutActive);
 }
 
 QTEST_APPLESS_MAIN(TestTractor)
