@@ -504,6 +504,11 @@ void TestMechanics::powerIdentity() {
     // presets: boom 0.03534292 | 0.01963495 m², arm 0.02010619 | 0.01060288 m² on the material
     // handler; boom 0.0153938 | 0.01036726 m², arm 0.009503318 | 0.006675884 m² on the forwarder).
     const lpg::Machine& machine = *r->plan().machine.machine;
+    // This identity is written for the boom–arm crane's two cylinders (the other machine types
+    // check theirs in their own suites).
+    if (machine.findParameter("boom_cylinder.n") < 0 ||
+        machine.findParameter("arm_cylinder.layout") < 0)
+        QSKIP("not a boom-arm crane");
     auto value = [&](const std::string& key) {
         return machine.number(static_cast<std::size_t>(machine.findParameter(key)));
     };
