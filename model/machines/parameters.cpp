@@ -18,6 +18,8 @@ double scaleFactor(ScaleLaw law, double k) {
         return std::pow(k, 2.0 / 3.0);
     case ScaleLaw::Bore:
         return std::sqrt(k);
+    case ScaleLaw::Inertia:
+        return std::pow(k, 5.0 / 3.0);
     }
     return 1.0;
 }

@@ -18,7 +18,8 @@ enum class ScaleLaw {
     Mass,   //!< × k
     Length, //!< × k^(1/3)
     Area,   //!< × k^(2/3)
-    Bore    //!< × k^(1/2): cylinder bores and rods, so that pressures stay unchanged
+    Bore,   //!< × k^(1/2): cylinder bores and rods, so that pressures stay unchanged
+    Inertia //!< × k^(5/3): moments of inertia (mass × length²) and what must grow with them
 };
 
 double scaleFactor(ScaleLaw law, double k);
