@@ -12,6 +12,7 @@ add_library(lpg_model STATIC
     json/jsonwriter.cpp json/jsonwriter.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h
     machines/boomarmmechanics.cpp
+    machines/excavator.cpp machines/excavator.h
     machines/forestforwarder.cpp
     machines/machine.cpp machines/machine.h
     machines/machinebase.h
@@ -19,6 +20,8 @@ add_library(lpg_model STATIC
     machines/machinetypes.cpp machines/machinetypes.h
     machines/materialhandler.cpp
     machines/parameters.cpp machines/parameters.h
+    machines/planarmechanics.cpp machines/planarmechanics.h
+    machines/wheelloader.cpp machines/wheelloader.h
     motion/motionprofile.cpp motion/motionprofile.h
     plan/listingimport.cpp plan/listingimport.h
     plan/plan.h

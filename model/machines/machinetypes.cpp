@@ -6,9 +6,11 @@ namespace lpg {
 
 std::span<const MachineType* const> machineTypes() {
     // The one list of machine types. A new type adds its descriptor here and nowhere else.
-    static const std::array<const MachineType*, 2> types = {
+    static const std::array types = {
         &materialHandlerType(),
         &forestForwarderType(),
+        &excavatorType(),
+        &wheelLoaderType(),
     };
     return types;
 }

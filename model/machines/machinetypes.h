@@ -8,5 +8,7 @@ namespace lpg {
 
 const MachineType& materialHandlerType();
 const MachineType& forestForwarderType();
+const MachineType& excavatorType();
+const MachineType& wheelLoaderType();
 
 } // namespace lpg

@@ -1,0 +1,84 @@
+#pragma once
+
+// Wheel loader (machines.md §2): travel x, lift arm θ1 at the frame pin A, bucket attitude ψ
+// with parallel lift (the tilt cylinder follows θ_rel = ψ − θ1); penetration into the pile
+// while digging, breakout while curling in the pile. Mechanics, parameters and drawing:
+// wheelloader.cpp; preset: resources/machines/wheel_loader_19t.json.
+
+#include "machines/machinebase.h"
+#include "machines/planarmechanics.h"
+
+#include <vector>
+
+namespace lpg {
+
+struct WheelLoaderJoints {
+    double travel = 0; //!< x [m | m/s²]
+    double lift = 0;   //!< θ1 [deg | deg/s²]
+    double bucket = 0; //!< ψ [deg | deg/s²]
+};
+
+struct WheelLoaderParams {
+    double operating_mass = 0;  //!< m₀ [kg]
+    double engine_power_kW = 0; //!< rated engine power (for comparison with the demand) [kW]
+    double L_arm = 0;           //!< lift arm A–E, L [m]
+    double L_bucket = 0;        //!< bucket hinge E to cutting edge T, L_k [m]
+    double pin_height = 0;      //!< lift-arm pin A above ground [m]
+    double m_arm = 0;           //!< lift arm, centre of mass at E/2 [kg]
+    double m_bucket = 0;        //!< empty bucket m_k, with the payload at (E + T)/2 [kg]
+    PinCylinderParams lift_cylinder;
+    ConstantArmCylinderParams tilt_cylinder;
+    double p_back_bar = 2.5; //!< pressure held while a load lowers itself [bar]
+    double p_max_bar = 0;    //!< relief pressure [bar]
+    struct {
+        double volume = 0;    //!< heaped capacity [m³]
+        double width = 0;     //!< b [m]
+        double rho_loose = 0; //!< loose density of the material [kg/m³]
+    } bucket;
+    double K_p_gravel_kN_m2 = 0;    //!< penetration resistance, gravel [kN/m²]
+    double K_p_rock_kN_m2 = 0;      //!< penetration resistance, blasted rock [kN/m²]
+    double k_c_pile_kPa = 0;        //!< cutting resistance of the pile during breakout [kPa]
+    double h_bo = 0;                //!< chip thickness during breakout [m]
+    double f_pen = 0;               //!< fill fraction reached by penetration [-]
+    double adhesion = 0;            //!< traction limit / weight (plan check) [-]
+    double delta = 1;               //!< rotating-mass factor δ [-]
+    double f = 0;                   //!< rolling resistance [-]
+    double c_dA = 0;                //!< drag area [m²]
+    double eta_drive = 1;           //!< axles and final drives η_d [-]
+    WheelLoaderJoints a_max;        //!< acceleration limits [m/s², deg/s²], 0 = none
+    WheelLoaderJoints default_pose; //!< [m, deg]
+
+    //! m_max = V·ρ_loose [kg].
+    double maxPayload() const { return bucket.volume * bucket.rho_loose; }
+};
+
+class WheelLoader final : public MachineBase<WheelLoader, WheelLoaderParams> {
+public:
+    explicit WheelLoader(const MachineType& type)
+        : type_(&type) {}
+
+    static const std::vector<ParamBinding<WheelLoaderParams>>& bindings();
+
+    const MachineType& type() const override { return *type_; }
+    std::span<const DofInfo> dofs() const override;
+    std::span<const TaskKind> taskKinds() const override;
+    double defaultPose(int dof) const override;
+    double accelLimit(int dof) const override;
+    double operatingMass() const override { return params.operating_mass; }
+
+    void validateTask(const Task& task, int index, Messages& out) const override;
+
+    std::vector<ChannelSpec> channels() const override;
+    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
+    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
+
+    enum Dof { Travel = 0, Lift = 1, Bucket = 2 };
+
+protected:
+    void validateExtra(Messages& out) const override;
+
+private:
+    const MachineType* type_;
+};
+
+} // namespace lpg
