@@ -1,13 +1,17 @@
 # Machine presets and example plans, copied to <build>/share/lpg and installed to share/lpg.
 set(LPG_PRESETS
+    machines/excavator_20t.json
     machines/forest_forwarder_crane.json
     machines/material_handler_35t.json
+    machines/wheel_loader_19t.json
 )
 set(LPG_EXAMPLES
+    examples/excavator_truck_loading.lpg.json
     examples/forest_forwarder_cycle.lpg.json
     examples/forest_forwarder_listing3.lpg.json
     examples/material_handler_cycle.lpg.json
     examples/material_handler_listing2.lpg.json
+    examples/wheel_loader_v_cycle.lpg.json
 )
 set(LPG_LISTINGS
     listings/paper_listing2.txt
