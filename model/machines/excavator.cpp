@@ -679,8 +679,9 @@ void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
                 s.q1 != s.q0 ? std::clamp((th3 - s.q0) / (s.q1 - s.q0), 0.0, 1.0) : 1.0;
             const double m0 = dump_.start(bucketTask, progress, payload_.mass);
             payload_.mass = m0 * (1 - progress);
+            dump_.final_mass = 0;
         } else {
-            dump_.end();
+            dump_.end(payload_.mass);
         }
         const double mp = payload_.mass;
         b.payload[i] = mp;

@@ -67,23 +67,33 @@ struct PayloadState {
     }
 };
 
-//! The run of a task that changes the payload with its progress (a dump, a breakout): the
-//! payload when the run started. A new run starts when the governing task changes or its
-//! progress falls back (the next copy of a repeated task).
+//! The run of a task that changes the payload with its progress (a dig, a breakout, a dump):
+//! the payload when the run started and the payload the task ends with. A new run starts when
+//! the governing task changes or its progress falls back (the next copy of a repeated task).
+//! A run that ends sets its final payload, also when the task's end falls between two samples.
 struct TaskRun {
-    int task = -1;       //!< task of the run, -1 = none
-    double from = 0;     //!< payload at its start [kg]
-    double progress = 0; //!< progress at the previous sample [-]
+    int task = -1;         //!< task of the run, -1 = none
+    double from = 0;       //!< payload at its start [kg]
+    double progress = 0;   //!< progress at the previous sample [-]
+    double final_mass = 0; //!< payload at the task's end, set by the caller every sample [kg]
 
-    double start(int t, double p, double mass) {
+    //! The payload at the start of the run of task `t` at progress `p` (`mass` = the current
+    //! payload; a previous run is completed first).
+    double start(int t, double p, double& mass) {
         if (t != task || p < progress - 1e-12) {
+            end(mass);
             task = t;
             from = mass;
         }
         progress = p;
         return from;
     }
-    void end() { task = -1; }
+    //! No run governs this sample: a run that was active completes.
+    void end(double& mass) {
+        if (task >= 0)
+            mass = final_mass;
+        task = -1;
+    }
 };
 
 struct Vec2 {

@@ -564,15 +564,17 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
         if (ts && ts->kind == TaskSetting::Dig) {
             const double m0 =
                 travelRun_.start(travelTask, progressOf(x, ts->x0, ts->x1), payload_.mass);
+            auto filled = [&](double depth) {
+                const double fill = ts->f_pen * m_max_ * std::clamp(depth / ts->s_p, 0.0, 1.0);
+                return std::max(m0, std::min(m_max_, m0 + fill));
+            };
             const double depth = x - ts->x_pile;
-            if (depth > 0) {
-                if (xd > 0)
-                    Fpen = ts->K_p * bw * depth;
-                payload_.mass = std::max(
-                    m0, std::min(m_max_, m0 + ts->f_pen * m_max_ * std::min(depth / ts->s_p, 1.0)));
-            }
+            if (depth > 0 && xd > 0)
+                Fpen = ts->K_p * bw * depth;
+            payload_.mass = filled(depth);
+            travelRun_.final_mass = filled(ts->x1 - ts->x_pile);
         } else {
-            travelRun_.end();
+            travelRun_.end(payload_.mass);
         }
         double Ft = 0;
         if (bs && (bs->kind == TaskSetting::Breakout || bs->kind == TaskSetting::Dump)) {
@@ -580,12 +582,15 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
             const double m0 = bucketRun_.start(bucketTask, prog, payload_.mass);
             if (bs->kind == TaskSetting::Dump) {
                 payload_.mass = m0 * (1 - prog);
+                bucketRun_.final_mass = 0;
             } else {
-                payload_.mass = m0 < m_max_ ? m0 + (m_max_ - m0) * prog : m0;
+                const double full = std::max(m0, m_max_);
+                payload_.mass = m0 + (full - m0) * prog;
+                bucketRun_.final_mass = full;
                 Ft = bs->k_c * bw * bs->h_bo;
             }
         } else {
-            bucketRun_.end();
+            bucketRun_.end(payload_.mass);
         }
         const double mp = payload_.mass;
         b.payload[i] = mp;
