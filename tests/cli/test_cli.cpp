@@ -417,7 +417,7 @@ void TestCli::badInput_data() {
     row("unknown key", run, "unknown_key.lpg.json", 1,
         R"(error: task 1 (boom_lower): unknown parameter "duraton" (did you mean "duration"?))");
     row("unknown preset", run, "unknown_preset.lpg.json", 1,
-        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)");
+        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: excavator_20t, forest_forwarder_crane, material_handler_35t, wheel_loader_19t)");
     row("overlapping tasks", run, "overlap.lpg.json", 1,
         "error: task 1 (boom_lower) and task 2 (boom_lift) both move the boom between 2 s and 3 s");
     row("empty task list", run, "empty_task_list.lpg.json", 1,
@@ -439,7 +439,7 @@ void TestCli::badInput_data() {
     row("import onto an unknown preset",
         QStringList{"import", "%in", "--machine", "material_handler_53t", "-o", "%out"},
         kListings + "paper_listing2.txt", 1,
-        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)");
+        R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: excavator_20t, forest_forwarder_crane, material_handler_35t, wheel_loader_19t)");
     row("output directory missing (run)",
         QStringList{"run", "%in", "--csv", "%dir/missing/out.csv"},
         kExamples + "material_handler_cycle.lpg.json", 3,
@@ -521,7 +521,7 @@ void TestCli::exitCodes_data() {
         << R"(info: task 1 (boom_lower): "ramp %" not given: derived 0.444444 from duration, distance and velocity_max)";
     QTest::newRow("presets")
         << QStringList{"presets"} << 0
-        << "forest_forwarder_crane\tforest_forwarder\tForest forwarder crane (paper Table 3)";
+        << "excavator_20t\texcavator\tExcavator 20 t (CAT 320 class), crawler";
     QTest::newRow("no command") << QStringList() << 2 << "lpg-cli: no command given";
     QTest::newRow("unknown command")
         << QStringList{"frobnicate"} << 2 << "lpg-cli: unknown command 'frobnicate'";

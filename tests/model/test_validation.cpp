@@ -234,7 +234,7 @@ void TestValidation::badPlans_data() {
     QTest::newRow("unknown preset")
         << plan(T1, {}, QStringLiteral(R"({"preset": "material_handler_53t"})")) << -1.0
         << QStringList{
-               R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: forest_forwarder_crane, material_handler_35t)"};
+               R"(error: machine: unknown machine preset "material_handler_53t" (did you mean "material_handler_35t"?); available: excavator_20t, forest_forwarder_crane, material_handler_35t, wheel_loader_19t)"};
     QTest::newRow("typo in params: duraton")
         << plan(boomLower(R"("duraton": 3, "value_ini": 70, "value_fin": 45, "velocity_max": 15)"))
         << -1.0
