@@ -21,6 +21,8 @@ set(LPG_MODEL_TESTS
     scheduler
     validation
     listing
+    excavator
+    wheelloader
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
