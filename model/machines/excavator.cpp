@@ -563,6 +563,7 @@ private:
     double p_back_ = 0;
     double m_max_ = 0;
     std::vector<TaskSetting> tasks_;
+    bool rigidRequested_ = false; //!< the plan asked for rigid-body dynamics (not available)
     // State carried from sample to sample (sequential evaluation).
     mutable PayloadState payload_;
     mutable TaskRun dump_;
@@ -582,6 +583,7 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
                 p.bucket_cylinder.q_at_l_min_deg * kDeg};
     p_back_ = p.p_back_bar * 1e5;
     m_max_ = p.maxPayload();
+    rigidRequested_ = plan.dynamics == Dynamics::RigidBody;
     tasks_.resize(plan.tasks.size());
     const Machine& machine = *plan.machine.machine;
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
@@ -626,6 +628,8 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
 void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
     using D = Excavator::Dof;
     if (b.first == 0) {
+        if (rigidRequested_)
+            reportQuasiStaticOnly(b, "excavator");
         payload_ = PayloadState{};
         dump_ = TaskRun{};
         lastRate_ = 0;

@@ -25,6 +25,19 @@ void VanishedArm::report(const SampleBlock& b) const {
     b.events->push_back(std::move(e));
 }
 
+void reportQuasiStaticOnly(const SampleBlock& b, std::string_view machineName) {
+    if (!b.events || b.first != 0 || b.size == 0)
+        return;
+    EvalEvent e;
+    e.severity = Severity::Warning;
+    e.code = "mechanics.dynamics";
+    e.time_s = b.time[0];
+    e.text = substitute(translate("Mechanics", "\"dynamics\": \"rigid_body\" is not available for "
+                                               "the %1; its joint torques are quasi-static"),
+                        {machineName});
+    b.events->push_back(std::move(e));
+}
+
 double surfaceRollingResistance(const std::string& s) {
     if (s == "asphalt")
         return 0.015;

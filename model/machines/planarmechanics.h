@@ -211,6 +211,10 @@ struct VanishedArm {
     void report(const SampleBlock& b) const;
 };
 
+//! Warns (once, in the block at t = 0) that a plan asked for "dynamics": "rigid_body" on a
+//! machine whose torques are quasi-static only.
+void reportQuasiStaticOnly(const SampleBlock& b, std::string_view machineName);
+
 //! Rolling resistance of a named surface (model.md §4.5), or −1 for an unknown name.
 double surfaceRollingResistance(const std::string& surface);
 

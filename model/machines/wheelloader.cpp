@@ -464,6 +464,7 @@ private:
     double p_back_ = 0;
     double m_max_ = 0;
     std::vector<TaskSetting> tasks_;
+    bool rigidRequested_ = false; //!< the plan asked for rigid-body dynamics (not available)
     // State carried from sample to sample (sequential evaluation).
     mutable PayloadState payload_;
     mutable TaskRun travelRun_, bucketRun_;
@@ -478,6 +479,7 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
     tiltC_ = {p.tilt_cylinder.rho, p.tilt_cylinder.l_min, p.tilt_cylinder.q_at_l_min_deg * kDeg};
     p_back_ = p.p_back_bar * 1e5;
     m_max_ = p.maxPayload();
+    rigidRequested_ = plan.dynamics == Dynamics::RigidBody;
     tasks_.resize(plan.tasks.size());
     const Machine& machine = *plan.machine.machine;
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
@@ -533,6 +535,8 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
 void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
     using D = WheelLoader::Dof;
     if (b.first == 0) {
+        if (rigidRequested_)
+            reportQuasiStaticOnly(b, "wheel loader");
         payload_ = PayloadState{};
         travelRun_ = TaskRun{};
         bucketRun_ = TaskRun{};

@@ -113,6 +113,8 @@ private slots:
     void drive();
     void scaling();
     void drawing();
+    void sequentialBlocks();
+    void rigidBodyNotAvailable();
 };
 
 void TestExcavator::typeAndTasks() {
@@ -660,6 +662,59 @@ void TestExcavator::drawing() {
         for (const PoseShape& sh : d.top)
             QVERIFY2(actuators.count(sh.actuator), sh.actuator.c_str());
     }
+}
+
+// The payload is a state carried from sample to sample: the result must not depend on the
+// block size or the thread count, and every cycle of a repeated plan digs and dumps alike.
+void TestExcavator::sequentialBlocks() {
+    const Run a = runExample("excavator_truck_loading");
+    ComputeOptions o;
+    o.block_size = 64;
+    o.threads = 2;
+    const Run b = runExample("excavator_truck_loading", o);
+    QVERIFY2(a.ok() && b.ok(), qPrintable(allTexts(b.messages)));
+    QCOMPARE(a.c.profile.columns.size(), b.c.profile.columns.size());
+    for (std::size_t c = 0; c < a.c.profile.columns.size(); ++c)
+        // Bit for bit, but for the cumulative energy, whose block offsets add in another order.
+        QVERIFY2((a.c.profile.columns[c] - b.c.profile.columns[c]).abs().maxCoeff() <=
+                     1e-12 * a.c.profile.columns[c].abs().maxCoeff(),
+                 a.c.profile.layout.specs[c].name.c_str());
+    ComputeOptions three;
+    three.schedule.cycle_repeats = 3;
+    three.block_size = 100;
+    const Run c = runExample("excavator_truck_loading", three);
+    QVERIFY2(c.ok(), qPrintable(allTexts(c.messages)));
+    // The cycle boundary (18.0042 s) falls between grid samples, so the cycles are sampled at
+    // shifted phases: equal within the trapezoid error.
+    QNEAR_REL(c.c.summary.energy_demand_J, 3 * a.c.summary.energy_demand_J, 0.005);
+    const auto& m3 = c.col("payload_kg");
+    const double T = c.c.schedule.cycle_time_s;
+    const double dt = c.c.profile.dt;
+    for (int cycle = 0; cycle < 3; ++cycle) {
+        double lo = 1e9, hi = 0;
+        for (Eigen::Index k = 0; k < m3.size(); ++k) {
+            const double t = static_cast<double>(k) * dt;
+            if (t >= cycle * T && t < (cycle + 1) * T) {
+                lo = std::min(lo, m3[k]);
+                hi = std::max(hi, m3[k]);
+            }
+        }
+        QCOMPARE(lo, 0.0);
+        QNEAR_ABS(hi, 1713.6, 1e-9);
+    }
+}
+
+void TestExcavator::rigidBodyNotAvailable() {
+    const std::string text = planText(kPreset, R"("boom": 0, "arm": 90, "bucket": 180)",
+                                      task("wait", R"("duration": 0.1)"));
+    std::string rigid = text;
+    rigid.insert(rigid.find(R"("initial_pose")"), R"("dynamics": "rigid_body", )");
+    const Run r = runText(rigid);
+    QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
+    const auto w = withCode(r.messages, "mechanics.dynamics");
+    QCOMPARE(w.size(), std::size_t(1));
+    QVERIFY(w.front().severity == Severity::Warning);
+    QCOMPARE(withCode(runText(text).messages, "mechanics.dynamics").size(), std::size_t(0));
 }
 
 QTEST_APPLESS_MAIN(TestExcavator)

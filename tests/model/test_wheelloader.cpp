@@ -70,6 +70,7 @@ private slots:
     void planChecks();
     void scaling();
     void drawing();
+    void sequentialBlocks();
 };
 
 void TestWheelLoader::typeAndTasks() {
@@ -493,6 +494,28 @@ void TestWheelLoader::drawing() {
         }
         QVERIFY(lift && tilt && wheel);
     }
+}
+
+// The payload state does not depend on the block size; repeated cycles dig and dump alike.
+void TestWheelLoader::sequentialBlocks() {
+    const Run a = runExample("wheel_loader_v_cycle");
+    ComputeOptions o;
+    o.block_size = 64;
+    o.threads = 2;
+    const Run b = runExample("wheel_loader_v_cycle", o);
+    QVERIFY2(a.ok() && b.ok(), qPrintable(allTexts(b.messages)));
+    for (std::size_t c = 0; c < a.c.profile.columns.size(); ++c)
+        // Bit for bit, but for the cumulative energy, whose block offsets add in another order.
+        QVERIFY2((a.c.profile.columns[c] - b.c.profile.columns[c]).abs().maxCoeff() <=
+                     1e-12 * a.c.profile.columns[c].abs().maxCoeff(),
+                 a.c.profile.layout.specs[c].name.c_str());
+    ComputeOptions two;
+    two.schedule.cycle_repeats = 2;
+    const Run c = runExample("wheel_loader_v_cycle", two);
+    QVERIFY2(c.ok(), qPrintable(allTexts(c.messages)));
+    // The cycle boundary (29.0346 s) falls between samples: equal within the trapezoid error.
+    QNEAR_REL(c.c.summary.energy_demand_J, 2 * a.c.summary.energy_demand_J, 0.005);
+    QNEAR_REL(c.col("payload_kg").maxCoeff(), kMmax, 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestWheelLoader)
