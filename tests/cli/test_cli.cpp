@@ -519,9 +519,8 @@ void TestCli::exitCodes_data() {
     QTest::newRow("check")
         << QStringList{"check", mh} << 0
         << R"(info: task 1 (boom_lower): "ramp %" not given: derived 0.444444 from duration, distance and velocity_max)";
-    QTest::newRow("presets")
-        << QStringList{"presets"} << 0
-        << "excavator_20t\texcavator\tExcavator 20 t (CAT 320 class), crawler";
+    QTest::newRow("presets") << QStringList{"presets"} << 0
+                             << "excavator_20t\texcavator\tExcavator 20 t (CAT 320 class), crawler";
     QTest::newRow("no command") << QStringList() << 2 << "lpg-cli: no command given";
     QTest::newRow("unknown command")
         << QStringList{"frobnicate"} << 2 << "lpg-cli: unknown command 'frobnicate'";
