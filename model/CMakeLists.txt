@@ -13,6 +13,7 @@ add_library(lpg_model STATIC
     machines/actuators.cpp machines/actuators.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h
     machines/boomarmmechanics.cpp
+    machines/excavator.cpp machines/excavator.h
     machines/forestforwarder.cpp
     machines/forklift.cpp machines/forklift.h
     machines/machine.cpp machines/machine.h
@@ -22,6 +23,8 @@ add_library(lpg_model STATIC
     machines/materialhandler.cpp
     machines/parameters.cpp machines/parameters.h
     machines/tractor.cpp machines/tractor.h
+    machines/planarmechanics.cpp machines/planarmechanics.h
+    machines/wheelloader.cpp machines/wheelloader.h
     motion/motionprofile.cpp motion/motionprofile.h
     plan/listingimport.cpp plan/listingimport.h
     plan/plan.h

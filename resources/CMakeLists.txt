@@ -1,17 +1,21 @@
 # Machine presets and example plans, copied to <build>/share/lpg and installed to share/lpg.
 set(LPG_PRESETS
+    machines/excavator_20t.json
     machines/forest_forwarder_crane.json
     machines/forklift_2_5t.json
     machines/material_handler_35t.json
     machines/tractor_120kw.json
+    machines/wheel_loader_19t.json
 )
 set(LPG_EXAMPLES
+    examples/excavator_truck_loading.lpg.json
     examples/forest_forwarder_cycle.lpg.json
     examples/forest_forwarder_listing3.lpg.json
     examples/forklift_vdi60_cycle.lpg.json
     examples/material_handler_cycle.lpg.json
     examples/material_handler_listing2.lpg.json
     examples/tractor_ploughing_pass.lpg.json
+    examples/wheel_loader_v_cycle.lpg.json
 )
 set(LPG_LISTINGS
     listings/paper_listing2.txt

@@ -1,14 +1,18 @@
 #include "machines/machinetypes.h"
 
+#include <array>
+
 #include <span>
 
 namespace lpg {
 
 std::span<const MachineType* const> machineTypes() {
     // The one list of machine types. A new type adds its descriptor here and nowhere else.
-    static const MachineType* const types[] = {
+    static const std::array types = {
         &materialHandlerType(),
         &forestForwarderType(),
+        &excavatorType(),
+        &wheelLoaderType(),
         &tractorType(),
         &forkliftType(),
     };

@@ -10,5 +10,7 @@ const MachineType& materialHandlerType();
 const MachineType& forestForwarderType();
 const MachineType& tractorType();
 const MachineType& forkliftType();
+const MachineType& excavatorType();
+const MachineType& wheelLoaderType();
 
 } // namespace lpg
