@@ -5,6 +5,7 @@
 #include "benchplans.h"
 
 #include "core/parallel.h"
+#include "plan/planvalidator.h"
 #include "schedule/scheduler.h"
 
 #include <Eigen/Core>
@@ -86,6 +87,63 @@ void BM_ScheduleOnly8h(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_ScheduleOnly8h)->Unit(benchmark::kMillisecond);
+
+//! A plan of `n` tasks as JSON text: boom and arm moves that append, swings that run
+//! simultaneously with them, waits and repeated copies — every scheduling rule at scale.
+std::string bigPlanText(int n) {
+    std::string t =
+        R"({"format": "lpg-plan", "version": 1, "name": "scale", )"
+        R"("machine": {"preset": "material_handler_35t"}, "initial_pose": {"boom": 45, "arm": 90, "swing": 0}, )"
+        R"("task_list": [)";
+    for (int i = 0; i < n; ++i) {
+        if (i)
+            t += ',';
+        switch (i % 5) {
+        case 0:
+            t +=
+                R"({"task": "boom_lift", "params": {"time_ini": "append", "duration": 3, "value_ini": 45, "value_fin": 60, "velocity_max": 8, "load": 1000}})";
+            break;
+        case 1:
+            t +=
+                R"({"task": "rotate", "params": {"time_ini": "simultan", "duration": 4, "value_ini": 0, "value_fin": 30, "velocity_max": 12, "ramp %": 0.3}})";
+            break;
+        case 2:
+            t +=
+                R"({"task": "boom_lower", "params": {"time_ini": "append", "duration": 3, "value_ini": 60, "value_fin": 45, "velocity_max": 8, "load": 0}})";
+            break;
+        case 3:
+            t +=
+                R"({"task": "rotate", "task_repeats": 2, "params": {"time_ini": "append", "duration": 2, "value_ini": 30, "value_fin": 0, "velocity_max": 20}})";
+            break;
+        default:
+            t += R"({"task": "wait", "params": {"time_ini": "append", "duration": 1}})";
+        }
+    }
+    t += "]}";
+    return t;
+}
+
+//! Issue goal: a plan of 100 000 tasks schedules in under a second (no quadratic steps).
+void BM_ParseValidateSchedule(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const std::string text = bigPlanText(n);
+    Messages m;
+    const PresetCatalog presets = io::loadPresets(m);
+    std::size_t jumps = 0;
+    for (auto _ : state) {
+        io::LoadedPlan l = io::parsePlanText(text, "bench", presets);
+        const Messages v = validatePlan(l.plan);
+        Schedule s = schedulePlan(l.plan);
+        if (!l.ok() || v.hasErrors() || !s.ok())
+            state.SkipWithError("the generated plan has errors");
+        jumps = s.messages.count(Severity::Warning);
+        benchmark::DoNotOptimize(s.end_time_s);
+    }
+    state.counters["tasks"] = n;
+    state.counters["MB_json"] = static_cast<double>(text.size()) / 1e6;
+    state.counters["warnings"] = static_cast<double>(jumps);
+}
+BENCHMARK(BM_ParseValidateSchedule)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -62,3 +62,7 @@ endif()
 # The bad-input corpus: exit code, message, no output file, CPU time and memory of lpg-cli.
 lpg_add_test(test_badinput cli/test_badinput.cpp)
 add_dependencies(test_badinput lpg-cli)
+
+# Safe files: SIGKILL during a large CSV export leaves the previous file or the complete new one.
+lpg_add_test(test_safesave cli/test_safesave.cpp)
+add_dependencies(test_safesave lpg-cli)
