@@ -66,3 +66,8 @@ add_dependencies(test_badinput lpg-cli)
 # Safe files: SIGKILL during a large CSV export leaves the previous file or the complete new one.
 lpg_add_test(test_safesave cli/test_safesave.cpp)
 add_dependencies(test_safesave lpg-cli)
+
+# Packaging: desktop file and AppStream validate; the .deb builds, unpacks and runs.
+add_test(NAME test_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh
+         ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(test_package PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

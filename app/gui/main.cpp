@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("LPG"));
     QApplication::setApplicationDisplayName(QStringLiteral("LPG"));
     QApplication::setApplicationVersion(QStringLiteral(LPG_VERSION));
-    QApplication::setDesktopFileName(QStringLiteral("org.example.lpg"));
+    QApplication::setDesktopFileName(QStringLiteral("org.lpgnrmm.lpg"));
 
     // Qt's own texts, then LPG's (embedded at :/i18n/ once translations exist); the core's
     // messages go through the same translators.
