@@ -36,14 +36,44 @@ struct HydraulicCylinder {
     }
 };
 
-//! Appends the channels of a cylinder actuator `id` in model.md §8 order: [torque,] rod speed,
-//! force, pressure (limit p_max when p_max_Pa > 0), power, demand, recoverable.
+//! Which channels a cylinder actuator writes, and their plan-check limits.
+struct CylinderChannels {
+    bool torque = true;       //!< joint torque (a plunger on a chain has none)
+    bool length = true;       //!< cylinder length
+    double p_max_Pa = 0;      //!< pressure limit, 0 = none
+    double l_min = 0;         //!< stroke [m]; l_min = l_max = 0: no stroke check
+    double l_max = 0;         //!< [m]
+    std::string stroke_param; //!< parameter key of the stroke, e.g. "boom_cylinder.l_max"
+};
+
+//! Appends the channels of a cylinder actuator `id` in model.md §8 order: torque, length, rod
+//! speed, force, pressure, power, demand, recoverable (as `what` selects).
 void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
-                            const std::string& label, bool withTorque, double p_max_Pa);
+                            const std::string& label, const CylinderChannels& what);
+
+//! Shorthand: [torque,] rod speed, force, pressure, power, demand, recoverable — no length.
+inline void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
+                                   const std::string& label, bool withTorque, double p_max_Pa) {
+    CylinderChannels what;
+    what.torque = withTorque;
+    what.length = false;
+    what.p_max_Pa = p_max_Pa;
+    appendCylinderChannels(out, id, label, what);
+}
+
+//! The four channels of a travel drive (model.md §4.5): force, power, demand, recoverable.
+void appendDriveChannels(std::vector<ChannelSpec>& out);
+
+//! Rolling resistance of a named surface (model.md §4.5), or −1 for an unknown name.
+double surfaceRollingResistance(const std::string& surface);
+
+//! The plan-check error for samples where a cylinder's moment arm vanished.
+EvalEvent vanishedArmEvent(const char* actuator, double time_s, double arm_m, std::size_t count);
 
 //! A number / string of a task's extra params, if present with that type.
 std::optional<double> taskNumber(const Task& task, std::string_view key);
 std::optional<std::string> taskString(const Task& task, std::string_view key);
+std::optional<bool> taskBool(const Task& task, std::string_view key);
 
 //! Records one event for the samples of a block where `hit(i)` is true: the first such
 //! sample's time and value(i), the count of such samples. Does nothing without hits.

@@ -8,6 +8,7 @@
 #include "core/numberformat.h"
 #include "core/simd.h"
 #include "core/text.h"
+#include "machines/actuators.h"
 #include "plan/plan.h"
 
 #include <algorithm>
@@ -50,38 +51,6 @@ enum Channel : std::size_t {
     DriveDemand,
     DriveRecoverable,
     ChannelCount
-};
-
-double surfaceRollingResistance(const std::string& s) {
-    if (s == "asphalt")
-        return 0.015;
-    if (s == "gravel")
-        return 0.04;
-    if (s == "soil")
-        return 0.08;
-    if (s == "forest" || s == "sand")
-        return 0.15;
-    return -1;
-}
-
-//! Hydraulic cylinder areas and the three power channels (model.md §4.3).
-struct Cylinder {
-    double A_piston = 0;  //!< n·π·D²/4 [m²]
-    double A_annulus = 0; //!< n·π·(D² − d²)/4 [m²]
-
-    Cylinder(double n, double bore_mm, double rod_mm) {
-        const double D = bore_mm * 1e-3;
-        const double d = rod_mm * 1e-3;
-        A_piston = n * std::numbers::pi * D * D / 4;
-        A_annulus = n * std::numbers::pi * (D * D - d * d) / 4;
-    }
-    double pressure(double F) const { return F >= 0 ? F / A_piston : -F / A_annulus; }
-    //! demand: P when P ≥ 0, else the lowering case p_back·A_fill·|v|.
-    double demand(double P, double v, double p_back) const {
-        if (P >= 0)
-            return P;
-        return p_back * (v > 0 ? A_piston : A_annulus) * std::fabs(v);
-    }
 };
 
 struct DriveTask {
@@ -278,8 +247,8 @@ private:
     void vanished(const SampleBlock& b, const double* arm, const char* actuator) const;
 
     BoomArmParams p_;
-    Cylinder boom_;
-    Cylinder arm_;
+    HydraulicCylinder boom_;
+    HydraulicCylinder arm_;
     bool rigid_;
     double p_back_ = 0;
     double s_arm_ = 1;
@@ -300,17 +269,7 @@ void BoomArmEvaluator::vanished(const SampleBlock& b, const double* arm,
     std::size_t first = 0;
     while (first + 1 < b.size && std::fabs(arm[first]) >= kMinArm)
         ++first;
-    EvalEvent e;
-    e.code = "mechanics.moment_arm";
-    e.actuator = actuator;
-    e.time_s = b.time[first];
-    e.value = arm[first];
-    e.count = count;
-    e.text = substitute(translate("Mechanics",
-                                  "the %1 cylinder's moment arm vanishes (%2 m): the cylinder "
-                                  "line passes through its joint and the force would be infinite"),
-                        {actuator, formatRounded(arm[first], 3)});
-    b.events->push_back(std::move(e));
+    b.events->push_back(vanishedArmEvent(actuator, b.time[first], arm[first], count));
 }
 
 namespace {
@@ -443,66 +402,28 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
     }
 }
 
-ChannelSpec channel(std::string name, std::string label, std::string unit, double scale,
-                    ChannelRole role, std::string actuator) {
-    ChannelSpec c;
-    c.name = std::move(name);
-    c.label = std::move(label);
-    c.unit = std::move(unit);
-    c.scale = scale;
-    c.role = role;
-    c.actuator = std::move(actuator);
-    return c;
-}
-
-void cylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
-                      const std::string& label, double p_max_Pa) {
-    out.push_back(
-        channel(id + "_torque_kNm", label + " joint torque", "kNm", 1e-3, ChannelRole::Torque, id));
-    out.push_back(
-        channel(id + "_cyl_length_m", label + " cylinder length", "m", 1, ChannelRole::Length, id));
-    out.push_back(channel(id + "_cyl_speed_m_s", label + " cylinder speed", "m/s", 1,
-                          ChannelRole::RodSpeed, id));
-    out.push_back(channel(id + "_cyl_force_kN", label + " cylinder force", "kN", 1e-3,
-                          ChannelRole::Force, id));
-    ChannelSpec p = channel(id + "_cyl_pressure_bar", label + " cylinder pressure", "bar", 1e-5,
-                            ChannelRole::Pressure, id);
-    p.limit.upper = p_max_Pa;
-    p.limit.name = "p_max";
-    p.limit.param = "p_max_bar";
-    out.push_back(p);
-    out.push_back(channel(id + "_power_kW", label + " power", "kW", 1e-3, ChannelRole::Power, id));
-    out.push_back(
-        channel(id + "_demand_kW", label + " demand", "kW", 1e-3, ChannelRole::Demand, id));
-    out.push_back(channel(id + "_recoverable_kW", label + " recoverable", "kW", 1e-3,
-                          ChannelRole::Recoverable, id));
-}
-
 } // namespace
 
 std::vector<ChannelSpec> BoomArmCrane::channels() const {
     std::vector<ChannelSpec> c;
     c.reserve(ChannelCount);
-    cylinderChannels(c, "boom", "Boom", params.p_max_bar * 1e5);
-    cylinderChannels(c, "arm", "Arm", params.p_max_bar * 1e5);
+    CylinderChannels cyl;
+    cyl.p_max_Pa = params.p_max_bar * 1e5;
+    appendCylinderChannels(c, "boom", "Boom", cyl);
+    appendCylinderChannels(c, "arm", "Arm", cyl);
+    c.push_back(makeChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia,
+                            "swing"));
     c.push_back(
-        channel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia, "swing"));
+        makeChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing"));
+    c.push_back(makeChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
+                            ChannelRole::Friction, "swing"));
     c.push_back(
-        channel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing"));
-    c.push_back(channel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
-                        ChannelRole::Friction, "swing"));
-    c.push_back(channel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
+        makeChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
     c.push_back(
-        channel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
-    c.push_back(channel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                        ChannelRole::Recoverable, "swing"));
-    c.push_back(
-        channel("drive_force_kN", "Traction force", "kN", 1e-3, ChannelRole::Force, "drive"));
-    c.push_back(channel("drive_power_kW", "Drive power", "kW", 1e-3, ChannelRole::Power, "drive"));
-    c.push_back(
-        channel("drive_demand_kW", "Drive demand", "kW", 1e-3, ChannelRole::Demand, "drive"));
-    c.push_back(channel("drive_recoverable_kW", "Drive recoverable", "kW", 1e-3,
-                        ChannelRole::Recoverable, "drive"));
+        makeChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
+    c.push_back(makeChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
+                            ChannelRole::Recoverable, "swing"));
+    appendDriveChannels(c);
     return c;
 }
 

@@ -476,8 +476,8 @@ void Excavator::validateTask(const Task& task, int index, Messages& out) const {
     if (!kind)
         return;
     if (kind->name == "dig") {
-        const double* cls = taskNumber(task, "soil_class");
-        const double* kc = taskNumber(task, "k_c");
+        const std::optional<double> cls = taskNumber(task, "soil_class");
+        const std::optional<double> kc = taskNumber(task, "k_c");
         if (!cls && !kc)
             taskMessage(out, Severity::Error, task, index, "soil_class",
                         translate("Plan", "dig needs the soil: give \"soil_class\" (3, 4 or 5) or "
@@ -494,7 +494,7 @@ void Excavator::validateTask(const Task& task, int index, Messages& out) const {
                                                      "k_c = %1 kPa is used"),
                                    {formatNumber(*kc)}),
                         "task.combination");
-        if (const double* h = taskNumber(task, "cut_depth");
+        if (const std::optional<double> h = taskNumber(task, "cut_depth");
             h && std::isfinite(*h) && *h > params.L_bucket)
             taskMessage(out, Severity::Warning, task, index, "cut_depth",
                         substitute(translate("Plan", "\"cut_depth\" %1 m is more than the bucket "
@@ -595,14 +595,14 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
         if (kind->name == "dig") {
             s.kind = TaskSetting::Dig;
             double kc = p.k_c.class4_kPa;
-            if (const double* c = taskNumber(t, "soil_class"))
+            if (const std::optional<double> c = taskNumber(t, "soil_class"))
                 kc = *c == 3 ? p.k_c.class3_kPa : (*c == 5 ? p.k_c.class5_kPa : p.k_c.class4_kPa);
-            if (const double* c = taskNumber(t, "k_c"))
+            if (const std::optional<double> c = taskNumber(t, "k_c"))
                 kc = *c;
             s.k_c = kc * 1e3;
-            const double* h = taskNumber(t, "cut_depth");
+            const std::optional<double> h = taskNumber(t, "cut_depth");
             s.h = h ? *h : 0.17;
-            const double* y = taskNumber(t, "surface_y");
+            const std::optional<double> y = taskNumber(t, "surface_y");
             s.surface_y = y ? *y : -p.pin_height;
         } else if (kind->name == "bucket_dump") {
             s.kind = TaskSetting::Dump;
@@ -612,11 +612,11 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
             s.kind = TaskSetting::Drive;
             s.drive.f =
                 p.undercarriage == ExcavatorUndercarriage::Crawler ? p.f_crawler : p.f_wheeled;
-            if (const std::string* u = taskString(t, "undercarriage"))
+            if (const std::optional<std::string> u = taskString(t, "undercarriage"))
                 s.drive.f = *u == "wheeled" ? p.f_wheeled : p.f_crawler;
-            if (const double* f = taskNumber(t, "rolling_resistance"))
+            if (const std::optional<double> f = taskNumber(t, "rolling_resistance"))
                 s.drive.f = *f;
-            if (const double* g = taskNumber(t, "grade_percent")) {
+            if (const std::optional<double> g = taskNumber(t, "grade_percent")) {
                 const double a = std::atan(*g / 100);
                 s.drive.sin_a = std::sin(a);
                 s.drive.cos_a = std::cos(a);
@@ -775,29 +775,30 @@ std::vector<ChannelSpec> Excavator::channels() const {
                      "arm_cylinder");
     cylinderChannels(c, "bucket", "Bucket", pmax, params.bucket_cylinder.l_min,
                      params.bucket_cylinder.l_max, "bucket_cylinder");
-    c.push_back(
-        channel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia, "swing"));
+    c.push_back(makeChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia,
+                            "swing"));
     ChannelSpec torque =
-        channel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing");
+        makeChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing");
     torque.limit.upper = params.swing_motor.torque_max_kNm * 1e3;
     torque.limit.absolute = true;
     torque.limit.name = "the swing torque limit";
     torque.limit.param = "swing_motor.torque_max_kNm";
     c.push_back(torque);
-    c.push_back(channel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
-                        ChannelRole::Friction, "swing"));
-    c.push_back(channel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
+    c.push_back(makeChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
+                            ChannelRole::Friction, "swing"));
     c.push_back(
-        channel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
-    c.push_back(channel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                        ChannelRole::Recoverable, "swing"));
+        makeChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
+    c.push_back(
+        makeChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
+    c.push_back(makeChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
+                            ChannelRole::Recoverable, "swing"));
     driveChannels(c);
     c.push_back(
-        channel("cutting_force_kN", "Soil cutting force", "kN", 1e-3, ChannelRole::Other, ""));
+        makeChannel("cutting_force_kN", "Soil cutting force", "kN", 1e-3, ChannelRole::Other, ""));
     c.push_back(
-        channel("cutting_power_kW", "Soil cutting power", "kW", 1e-3, ChannelRole::Other, ""));
-    c.push_back(channel("tip_x_m", "Cutting edge x", "m", 1, ChannelRole::Other, ""));
-    c.push_back(channel("tip_y_m", "Cutting edge y", "m", 1, ChannelRole::Other, ""));
+        makeChannel("cutting_power_kW", "Soil cutting power", "kW", 1e-3, ChannelRole::Other, ""));
+    c.push_back(makeChannel("tip_x_m", "Cutting edge x", "m", 1, ChannelRole::Other, ""));
+    c.push_back(makeChannel("tip_y_m", "Cutting edge y", "m", 1, ChannelRole::Other, ""));
     return c;
 }
 

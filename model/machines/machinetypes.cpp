@@ -9,12 +9,8 @@ namespace lpg {
 std::span<const MachineType* const> machineTypes() {
     // The one list of machine types. A new type adds its descriptor here and nowhere else.
     static const std::array types = {
-        &materialHandlerType(),
-        &forestForwarderType(),
-        &excavatorType(),
-        &wheelLoaderType(),
-        &tractorType(),
-        &forkliftType(),
+        &materialHandlerType(), &forestForwarderType(), &excavatorType(),
+        &wheelLoaderType(),     &tractorType(),         &forkliftType(),
     };
     return types;
 }

@@ -5,6 +5,7 @@
 // of model.md §4.3, the drive force of S5, and the channel descriptions. Machine-type neutral.
 
 #include "core/messages.h"
+#include "machines/actuators.h"
 #include "profile/channel.h"
 
 #include <cmath>
@@ -129,21 +130,7 @@ inline double forceMoment(Vec2 T, Vec2 J, Vec2 F) {
 }
 
 //! n cylinders of bore D and rod d acting in parallel (model.md §4.3).
-struct CylinderAreas {
-    double A_piston = 0;  //!< n·π·D²/4 [m²]
-    double A_annulus = 0; //!< n·π·(D² − d²)/4 [m²]
-
-    CylinderAreas() = default;
-    CylinderAreas(double n, double bore_mm, double rod_mm)
-        : A_piston(n * std::numbers::pi * bore_mm * bore_mm * 1e-6 / 4)
-        , A_annulus(n * std::numbers::pi * (bore_mm * bore_mm - rod_mm * rod_mm) * 1e-6 / 4) {}
-    //! p = F/A_piston when pushing, |F|/A_annulus when pulling [Pa].
-    double pressure(double F) const { return F >= 0 ? F / A_piston : -F / A_annulus; }
-    //! Demand: P when P ≥ 0, else the lowering case p_back·A_fill·|v| [W].
-    double demand(double P, double v, double p_back) const {
-        return P >= 0 ? P : p_back * (v > 0 ? A_piston : A_annulus) * std::fabs(v);
-    }
-};
+using CylinderAreas = HydraulicCylinder;
 
 //! S3: a cylinder between a pin at distance a on the proximal body and one at distance b on
 //! the distal link, included angle γ = γ₀ + s·q.
@@ -215,9 +202,6 @@ struct VanishedArm {
 //! machine whose torques are quasi-static only.
 void reportQuasiStaticOnly(const SampleBlock& b, std::string_view machineName);
 
-//! Rolling resistance of a named surface (model.md §4.5), or −1 for an unknown name.
-double surfaceRollingResistance(const std::string& surface);
-
 //! Settings of one drive task (S5).
 struct DriveSettings {
     double f = 0;     //!< rolling resistance [-]
@@ -233,17 +217,20 @@ inline double driveForce(const DriveSettings& d, double m, double delta, double 
            m * kG * d.sin_a + F_proc;
 }
 
-//! A channel description.
-ChannelSpec channel(const std::string& name, const std::string& label, const std::string& unit,
-                    double scale, ChannelRole role, const std::string& actuator);
-
 //! The eight channels of a cylinder actuator `id` in model.md §8 order (torque, length, speed,
 //! force, pressure, power, demand, recoverable). The pressure channel carries the p_max limit
 //! and the length channel the stroke [l_min, l_max]; `prefix` is the parameter group of the
 //! stroke keys ("boom_cylinder").
-void cylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
-                      const std::string& label, double p_max_Pa, double l_min, double l_max,
-                      const std::string& prefix);
+inline void cylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
+                             const std::string& label, double p_max_Pa, double l_min, double l_max,
+                             const std::string& prefix) {
+    CylinderChannels what;
+    what.p_max_Pa = p_max_Pa;
+    what.l_min = l_min;
+    what.l_max = l_max;
+    what.stroke_param = prefix + ".l_max";
+    appendCylinderChannels(out, id, label, what);
+}
 
 //! Writes a cylinder sample into eight consecutive channels starting at `first`.
 inline void writeCylinder(double* const* out, std::size_t first, std::size_t i,
@@ -259,7 +246,9 @@ inline void writeCylinder(double* const* out, std::size_t first, std::size_t i,
 }
 
 //! The four drive channels (force, power, demand, recoverable).
-void driveChannels(std::vector<ChannelSpec>& out);
+inline void driveChannels(std::vector<ChannelSpec>& out) {
+    appendDriveChannels(out);
+}
 
 //! Writes the drive channels from the traction force and speed: P = F·ẋ, demand = P/η for
 //! P ≥ 0, recoverable = −P·η for P < 0 (model.md §4.5).
@@ -283,10 +272,6 @@ void checkPinCylinder(const Machine& m, Messages& out, const std::string& prefix
 void checkConstantArmCylinder(const Machine& m, Messages& out, const std::string& prefix,
                               const ConstantArmCylinderParams& c);
 
-//! The number / string / bool value of a task's extra parameter, or nullptr.
-const double* taskNumber(const Task& t, std::string_view key);
-const std::string* taskString(const Task& t, std::string_view key);
-const bool* taskBool(const Task& t, std::string_view key);
 //! Adds a message "task N (name): TEXT" about `field`.
 void taskMessage(Messages& out, Severity s, const Task& t, int index, const std::string& field,
                  const std::string& text, const char* code);

@@ -371,7 +371,7 @@ void WheelLoader::validateTask(const Task& task, int index, Messages& out) const
     if (!kind)
         return;
     if (kind->name == "dig") {
-        const double* sp = taskNumber(task, "s_p");
+        const std::optional<double> sp = taskNumber(task, "s_p");
         if (!sp)
             taskMessage(out, Severity::Error, task, index, "s_p",
                         translate("Plan", "dig needs the penetration \"s_p\" [m] (the pile face "
@@ -391,7 +391,7 @@ void WheelLoader::validateTask(const Task& task, int index, Messages& out) const
                         "task.combination");
     }
     if (kind->name == "bucket_curl") {
-        const bool* inPile = taskBool(task, "in_pile");
+        const std::optional<bool> inPile = taskBool(task, "in_pile");
         const bool breakout = inPile && *inPile;
         for (const char* key : {"k_c", "h_bo"})
             if (!breakout && task.findExtra(key))
@@ -491,14 +491,14 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
         if (kind->name == "drive" || kind->name == "dig") {
             s.kind = kind->name == "dig" ? TaskSetting::Dig : TaskSetting::Drive;
             s.drive.f = p.f;
-            if (const std::string* surf = taskString(t, "surface")) {
+            if (const std::optional<std::string> surf = taskString(t, "surface")) {
                 const double f = surfaceRollingResistance(*surf);
                 if (f >= 0)
                     s.drive.f = f;
             }
-            if (const double* f = taskNumber(t, "rolling_resistance"))
+            if (const std::optional<double> f = taskNumber(t, "rolling_resistance"))
                 s.drive.f = *f;
-            if (const double* g = taskNumber(t, "grade_percent")) {
+            if (const std::optional<double> g = taskNumber(t, "grade_percent")) {
                 const double a = std::atan(*g / 100);
                 s.drive.sin_a = std::sin(a);
                 s.drive.cos_a = std::cos(a);
@@ -507,26 +507,26 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
         if (kind->name == "dig") {
             s.x0 = t.value_ini.value_or(0);
             s.x1 = t.value_fin.value_or(0);
-            const double* sp = taskNumber(t, "s_p");
+            const std::optional<double> sp = taskNumber(t, "s_p");
             s.s_p = sp ? *sp : 1.0;
             s.x_pile = s.x1 - s.s_p;
-            const std::string* mat = taskString(t, "material");
+            const std::optional<std::string> mat = taskString(t, "material");
             s.K_p = (mat && *mat == "blasted_rock" ? p.K_p_rock_kN_m2 : p.K_p_gravel_kN_m2) * 1e3;
-            if (const double* kp = taskNumber(t, "K_p"))
+            if (const std::optional<double> kp = taskNumber(t, "K_p"))
                 s.K_p = *kp * 1e3;
-            const double* fp = taskNumber(t, "f_pen");
+            const std::optional<double> fp = taskNumber(t, "f_pen");
             s.f_pen = fp ? *fp : p.f_pen;
         } else if (kind->name == "bucket_curl" || kind->name == "bucket_dump") {
-            const bool* inPile = taskBool(t, "in_pile");
+            const std::optional<bool> inPile = taskBool(t, "in_pile");
             if (kind->name == "bucket_dump")
                 s.kind = TaskSetting::Dump;
             else if (inPile && *inPile)
                 s.kind = TaskSetting::Breakout;
             s.q0 = t.value_ini.value_or(0) * kDeg;
             s.q1 = t.value_fin.value_or(0) * kDeg;
-            const double* kc = taskNumber(t, "k_c");
+            const std::optional<double> kc = taskNumber(t, "k_c");
             s.k_c = (kc ? *kc : p.k_c_pile_kPa) * 1e3;
-            const double* h = taskNumber(t, "h_bo");
+            const std::optional<double> h = taskNumber(t, "h_bo");
             s.h_bo = h ? *h : p.h_bo;
         }
     }
@@ -669,12 +669,14 @@ std::vector<ChannelSpec> WheelLoader::channels() const {
     cylinderChannels(c, "tilt", "Tilt", pmax, params.tilt_cylinder.l_min,
                      params.tilt_cylinder.l_max, "tilt_cylinder");
     driveChannels(c);
+    c.push_back(makeChannel("penetration_force_kN", "Penetration force", "kN", 1e-3,
+                            ChannelRole::Other, ""));
     c.push_back(
-        channel("penetration_force_kN", "Penetration force", "kN", 1e-3, ChannelRole::Other, ""));
-    c.push_back(channel("cutting_force_kN", "Breakout force", "kN", 1e-3, ChannelRole::Other, ""));
-    c.push_back(channel("cutting_power_kW", "Breakout power", "kW", 1e-3, ChannelRole::Other, ""));
-    c.push_back(channel("tip_x_m", "Cutting edge x", "m", 1, ChannelRole::Other, ""));
-    c.push_back(channel("tip_y_m", "Cutting edge y", "m", 1, ChannelRole::Other, ""));
+        makeChannel("cutting_force_kN", "Breakout force", "kN", 1e-3, ChannelRole::Other, ""));
+    c.push_back(
+        makeChannel("cutting_power_kW", "Breakout power", "kW", 1e-3, ChannelRole::Other, ""));
+    c.push_back(makeChannel("tip_x_m", "Cutting edge x", "m", 1, ChannelRole::Other, ""));
+    c.push_back(makeChannel("tip_y_m", "Cutting edge y", "m", 1, ChannelRole::Other, ""));
     return c;
 }
 
