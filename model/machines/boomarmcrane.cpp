@@ -260,34 +260,6 @@ std::span<const ContextKey> BoomArmCrane::contextKeys() const {
     return keys;
 }
 
-double BoomArmCrane::defaultPose(int dof) const {
-    switch (dof) {
-    case Boom:
-        return params.default_pose.boom;
-    case Arm:
-        return params.default_pose.arm;
-    case Swing:
-        return params.default_pose.swing;
-    case Travel:
-        return params.default_pose.travel;
-    }
-    return 0;
-}
-
-double BoomArmCrane::accelLimit(int dof) const {
-    switch (dof) {
-    case Boom:
-        return params.a_max.boom;
-    case Arm:
-        return params.a_max.arm;
-    case Swing:
-        return params.a_max.swing;
-    case Travel:
-        return params.a_max.travel;
-    }
-    return 0;
-}
-
 void BoomArmCrane::validateExtra(Messages& out) const {
     auto rodCheck = [&](const char* key, double rod, double bore) {
         if (std::isfinite(rod) && std::isfinite(bore) && rod >= bore)

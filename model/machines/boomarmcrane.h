@@ -77,8 +77,6 @@ public:
     std::span<const DofInfo> dofs() const override;
     std::span<const TaskKind> taskKinds() const override;
     std::span<const ContextKey> contextKeys() const override;
-    double defaultPose(int dof) const override;
-    double accelLimit(int dof) const override;
     double operatingMass() const override { return params.operating_mass; }
 
     std::vector<ChannelSpec> channels() const override;

@@ -428,38 +428,6 @@ std::span<const TaskKind> Excavator::taskKinds() const {
     return kinds;
 }
 
-double Excavator::defaultPose(int dof) const {
-    switch (dof) {
-    case Boom:
-        return params.default_pose.boom;
-    case Arm:
-        return params.default_pose.arm;
-    case Bucket:
-        return params.default_pose.bucket;
-    case Swing:
-        return params.default_pose.swing;
-    case Travel:
-        return params.default_pose.travel;
-    }
-    return 0;
-}
-
-double Excavator::accelLimit(int dof) const {
-    switch (dof) {
-    case Boom:
-        return params.a_max.boom;
-    case Arm:
-        return params.a_max.arm;
-    case Bucket:
-        return params.a_max.bucket;
-    case Swing:
-        return params.a_max.swing;
-    case Travel:
-        return params.a_max.travel;
-    }
-    return 0;
-}
-
 // --- validation ----------------------------------------------------------------------------
 
 void Excavator::validateExtra(Messages& out) const {

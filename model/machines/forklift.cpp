@@ -244,30 +244,6 @@ std::span<const TaskKind> Forklift::taskKinds() const {
     return kinds;
 }
 
-double Forklift::defaultPose(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.default_pose.travel;
-    case Lift:
-        return params.default_pose.lift;
-    case Tilt:
-        return params.default_pose.tilt;
-    }
-    return 0;
-}
-
-double Forklift::accelLimit(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.a_max.travel;
-    case Lift:
-        return params.a_max.lift;
-    case Tilt:
-        return params.a_max.tilt;
-    }
-    return 0;
-}
-
 void Forklift::validateExtra(Messages& out) const {
     auto rodCheck = [&](const char* key, double rod, double bore) {
         if (std::isfinite(rod) && std::isfinite(bore) && rod >= bore)

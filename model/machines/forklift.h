@@ -76,8 +76,6 @@ public:
     const MachineType& type() const override { return *type_; }
     std::span<const DofInfo> dofs() const override;
     std::span<const TaskKind> taskKinds() const override;
-    double defaultPose(int dof) const override;
-    double accelLimit(int dof) const override;
     double operatingMass() const override { return params.operating_mass; }
 
     void validateTask(const Task& task, int index, Messages& out) const override;

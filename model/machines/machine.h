@@ -158,10 +158,11 @@ public:
     const TaskKind* findTaskKind(std::string_view name) const;
     int findDof(std::string_view id) const;
 
-    //! Pose used when neither the plan nor a task sets a DOF [plan units].
-    virtual double defaultPose(int dof) const = 0;
-    //! Acceleration limit of a DOF [plan units/s²], 0 = none.
-    virtual double accelLimit(int dof) const = 0;
+    //! Pose used when neither the plan nor a task sets a DOF [plan units]: the parameter
+    //! "default_pose.<dof id>", 0 if the machine has none.
+    virtual double defaultPose(int dof) const { return dofParameter("default_pose.", dof); }
+    //! Acceleration limit of a DOF [plan units/s²], 0 = none: the parameter "a_max.<dof id>".
+    virtual double accelLimit(int dof) const { return dofParameter("a_max.", dof); }
     //! Operating mass [kg] — the reference for scaling.
     virtual double operatingMass() const = 0;
 
@@ -175,6 +176,8 @@ public:
     virtual void setBoxes(std::size_t param, std::vector<Box> value) = 0;
     //! Index of a parameter by JSON path, or -1.
     int findParameter(std::string_view key) const;
+    //! The number parameter `prefix` + the DOF's id ("a_max.boom"), 0 if there is none.
+    double dofParameter(std::string_view prefix, int dof) const;
 
     //! Machine-specific checks of one task beyond the generic ones (parameter combinations,
     //! a load above the rated capacity …). `index` is 0-based; messages name task and field.

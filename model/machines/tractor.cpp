@@ -396,30 +396,6 @@ std::span<const TaskKind> Tractor::taskKinds() const {
     return kinds;
 }
 
-double Tractor::defaultPose(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.default_pose.travel;
-    case Hitch:
-        return params.default_pose.hitch;
-    case Pto:
-        return params.default_pose.pto;
-    }
-    return 0;
-}
-
-double Tractor::accelLimit(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.a_max.travel;
-    case Hitch:
-        return params.a_max.hitch;
-    case Pto:
-        return params.a_max.pto;
-    }
-    return 0;
-}
-
 void Tractor::validateExtra(Messages& out) const {
     const double rod = params.hitch.rod_mm;
     const double bore = params.hitch.bore_mm;

@@ -335,30 +335,6 @@ std::span<const TaskKind> WheelLoader::taskKinds() const {
     return kinds;
 }
 
-double WheelLoader::defaultPose(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.default_pose.travel;
-    case Lift:
-        return params.default_pose.lift;
-    case Bucket:
-        return params.default_pose.bucket;
-    }
-    return 0;
-}
-
-double WheelLoader::accelLimit(int dof) const {
-    switch (dof) {
-    case Travel:
-        return params.a_max.travel;
-    case Lift:
-        return params.a_max.lift;
-    case Bucket:
-        return params.a_max.bucket;
-    }
-    return 0;
-}
-
 // --- validation ----------------------------------------------------------------------------
 
 void WheelLoader::validateExtra(Messages& out) const {

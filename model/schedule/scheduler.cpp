@@ -373,6 +373,11 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
     s.dt = options.sample_interval_s.value_or(plan.sample_interval_s);
     s.cycles = options.cycle_repeats.value_or(plan.cycle_repeats);
 
+    // Acceleration limits per DOF, looked up once (a plan may have 100 000 tasks).
+    std::vector<double> aMax(dofs.size());
+    for (std::size_t d = 0; d < dofs.size(); ++d)
+        aMax[d] = machine.accelLimit(static_cast<int>(d));
+
     // 1. Motion profile and start of every task in cycle 0.
     s.tasks.resize(plan.tasks.size());
     double latestEnd = 0;
@@ -397,7 +402,7 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
             req.velocity_max = t.velocity_max.value_or(0);
             req.ramp = t.ramp;
             req.default_ramp = plan.default_ramp;
-            req.a_max = machine.accelLimit(st.dof);
+            req.a_max = aMax[static_cast<std::size_t>(st.dof)];
             st.motion = planMotion(req);
         }
         st.duration_s = st.motion.profile.duration_s;
