@@ -98,7 +98,8 @@ double Machine::dofParameter(std::string_view prefix, int dof) const {
     const auto d = dofs();
     if (dof < 0 || static_cast<std::size_t>(dof) >= d.size())
         return 0;
-    const int i = findParameter(std::string(prefix) + std::string(d[static_cast<std::size_t>(dof)].id));
+    const int i =
+        findParameter(std::string(prefix) + std::string(d[static_cast<std::size_t>(dof)].id));
     return i < 0 ? 0.0 : number(static_cast<std::size_t>(i));
 }
 
