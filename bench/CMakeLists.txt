@@ -8,3 +8,7 @@ lpg_set_warnings(bench_schedule)
 add_executable(bench_mechanics bench_mechanics.cpp)
 target_link_libraries(bench_mechanics PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_mechanics)
+
+add_executable(bench_decimate bench_decimate.cpp)
+target_link_libraries(bench_decimate PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_decimate)

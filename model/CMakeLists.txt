@@ -26,6 +26,7 @@ add_library(lpg_model STATIC
     plan/planvalidator.cpp plan/planvalidator.h
     profile/channel.h
     profile/compute.cpp profile/compute.h
+    profile/decimate.cpp profile/decimate.h
     profile/profile.cpp profile/profile.h
     profile/summary.cpp profile/summary.h
     schedule/scheduler.cpp schedule/scheduler.h
