@@ -432,6 +432,7 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
         s.energy_recoverable_J = integral(d->totalRecTracked);
     s.mean_power_W = s.duration_s > 0 ? s.energy_demand_J / s.duration_s : 0;
     s.energy_per_hour_J = s.mean_power_W * 3600;
+    s.energy_per_cycle_J = s.cycles > 0 ? s.energy_demand_J / s.cycles : 0;
 
     // Cylinder length range per cycle (plan check).
     for (const auto& cylinder : s.cylinder_ranges) {
@@ -516,8 +517,10 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
         }
         const std::size_t A = d->actuators.size();
         ts.energy_J.assign(A, 0.0);
-        for (std::size_t a = 0; a < A; ++a)
+        for (std::size_t a = 0; a < A; ++a) {
             ts.energy_J[a] = d->ledger[i * A + a];
+            ts.energy_total_J += ts.energy_J[a];
+        }
         s.tasks.push_back(std::move(ts));
     }
     s.actuators = std::move(acts);

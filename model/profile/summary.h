@@ -52,7 +52,8 @@ struct TaskSummary {
     std::optional<double> ramp;         //!< effective ramp fraction
     std::string adjustment; //!< rule applied ("Eq. 2: duration extended", …), empty if none
     std::vector<double>
-        energy_J; //!< demand per actuator during the task, all copies and cycles [J]
+        energy_J;              //!< demand per actuator during the task, all copies and cycles [J]
+    double energy_total_J = 0; //!< sum of energy_J over the actuators [J]
 };
 
 //! Cylinder length range in one cycle.
@@ -70,6 +71,7 @@ struct Summary {
     double energy_recoverable_J = 0; //!< [J]
     double mean_power_W = 0;         //!< energy / duration [W]
     double energy_per_hour_J = 0;    //!< energy per operating hour [J/h]
+    double energy_per_cycle_J = 0;   //!< energy demand / cycles [J]
     Peak peak_total_demand;          //!< [W]
     std::vector<ActuatorSummary> actuators;
     std::vector<TaskSummary> tasks;
