@@ -24,7 +24,9 @@ PlanDocument::PlanDocument(std::shared_ptr<const PresetCatalog> presets, QObject
 PlanDocument::~PlanDocument() {
     // The worker owns a snapshot of the plan, so it cannot dangle; waiting keeps it from
     // outliving the application's thread pool teardown.
-    watcher_.waitForFinished();
+    // (A finished future whose result was taken is reset: waiting on it would not return.)
+    if (watcher_.isRunning())
+        watcher_.waitForFinished();
 }
 
 QString PlanDocument::displayName() const {
@@ -120,8 +122,17 @@ void PlanDocument::startComputation() {
         return; // computationFinished() starts the next one
     const std::uint64_t generation = generation_;
     const ComputeOptions options = computeOptions();
+    auto recycled = std::make_shared<Profile>();
+    if (spare_ && spare_.use_count() == 1) {
+        // Only this document holds it, and it created it non-const: its memory is free to
+        // take. (The panels let go of a computation when the next one arrives.)
+        *recycled = std::move(const_cast<Computation&>(*spare_).profile);
+    }
+    spare_.reset();
     // The worker gets its own snapshot; the machine is shared but immutable (copy-on-write).
-    watcher_.setFuture(QtConcurrent::run([plan = plan_, options, generation]() {
+    watcher_.setFuture(QtConcurrent::run([plan = plan_, options, generation, recycled]() {
+        ComputeOptions o = options;
+        o.recycle = recycled.get();
         auto c = std::make_shared<Computation>();
         // Machine files are checked when they are read; a machine edited here is checked now
         // (ranges and the cross-parameter rules) and is not computed while it has errors.
@@ -131,7 +142,7 @@ void PlanDocument::startComputation() {
         if (machineMessages.hasErrors()) {
             c->messages = std::move(machineMessages);
         } else {
-            *c = compute(plan, options); // moves: the schedule's internal pointers stay valid
+            *c = compute(plan, o); // moves: the schedule's internal pointers stay valid
             if (!machineMessages.empty()) {
                 machineMessages.append(c->messages);
                 c->messages = std::move(machineMessages);
@@ -143,13 +154,19 @@ void PlanDocument::startComputation() {
 }
 
 void PlanDocument::computationFinished() {
-    const Result result = watcher_.future().result();
+    // Taken, not copied: the future's result store would otherwise keep the computation
+    // alive (and its memory from being recycled) until the next future replaces it.
+    Result result = watcher_.future().takeResult();
     if (result.generation == generation_) {
-        computation_ = result.computation;
+        spare_ = std::move(computation_);
+        computation_ = std::move(result.computation);
         computedGeneration_ = result.generation;
         emit computationChanged();
-    } else if (!recomputeTimer_.isActive()) {
-        startComputation(); // the result is stale: drop it and compute the current plan
+    } else {
+        spare_ =
+            std::move(result.computation); // stale: dropped, but its memory serves the next one
+        if (!recomputeTimer_.isActive())
+            startComputation(); // compute the current plan
     }
 }
 

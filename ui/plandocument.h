@@ -107,6 +107,10 @@ private:
     std::uint64_t generation_ = 1; //!< incremented by every change of the plan
     std::uint64_t computedGeneration_ = 0;
     std::shared_ptr<const Computation> computation_;
+    //! The computation before computation_ (or a dropped stale one): once nobody else holds
+    //! it, the next computation reuses its column memory (ComputeOptions::recycle) — fresh
+    //! pages for a 1-hour profile (130 MB) cost far more than the computation itself.
+    std::shared_ptr<const Computation> spare_;
     QFutureWatcher<Result> watcher_;
     QTimer recomputeTimer_; //!< coalesces the changes of one event-loop turn
 };
