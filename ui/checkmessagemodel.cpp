@@ -3,9 +3,9 @@
 #include "plandocument.h"
 #include "units.h"
 
-#include <QApplication>
 #include <QIcon>
-#include <QStyle>
+#include <QPainter>
+#include <QPixmap>
 
 namespace lpg::ui {
 
@@ -24,18 +24,63 @@ QString severityDisplayName(Severity s) {
 }
 
 QIcon severityDisplayIcon(Severity s) {
-    QStyle* style = QApplication::style();
-    switch (s) {
-    case Severity::Error:
-        return style->standardIcon(QStyle::SP_MessageBoxCritical);
-    case Severity::Warning:
-        return style->standardIcon(QStyle::SP_MessageBoxWarning);
-    case Severity::Adjustment:
-        return style->standardIcon(QStyle::SP_MessageBoxInformation);
-    case Severity::Info:
-        break;
+    // Drawn here rather than taken from the style, so every severity has an icon and they
+    // look the same on light and dark palettes.
+    static QIcon icons[4];
+    QIcon& icon = icons[static_cast<int>(s)];
+    if (!icon.isNull())
+        return icon;
+    for (int size : {16, 32}) {
+        QPixmap pm(size, size);
+        pm.fill(Qt::transparent);
+        QPainter p(&pm);
+        p.setRenderHint(QPainter::Antialiasing);
+        const double u = size / 16.0;
+        const QRectF disc(1 * u, 1 * u, 14 * u, 14 * u);
+        QPen white(Qt::white, 2 * u, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+        switch (s) {
+        case Severity::Error:
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0xd3, 0x2f, 0x2f));
+            p.drawEllipse(disc);
+            p.setPen(white);
+            p.drawLine(QPointF(5 * u, 5 * u), QPointF(11 * u, 11 * u));
+            p.drawLine(QPointF(11 * u, 5 * u), QPointF(5 * u, 11 * u));
+            break;
+        case Severity::Warning: {
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0xf0, 0xa2, 0x02));
+            const QPointF tri[] = {{8 * u, 1 * u}, {15.5 * u, 14.5 * u}, {0.5 * u, 14.5 * u}};
+            p.drawPolygon(tri, 3);
+            QPen dark(QColor(0x3a, 0x2a, 0x00), 2 * u, Qt::SolidLine, Qt::RoundCap);
+            p.setPen(dark);
+            p.drawLine(QPointF(8 * u, 5.5 * u), QPointF(8 * u, 9.5 * u));
+            p.drawPoint(QPointF(8 * u, 12.3 * u));
+            break;
+        }
+        case Severity::Adjustment:
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0x1e, 0x78, 0xd7));
+            p.drawEllipse(disc);
+            p.setPen(white);
+            p.setBrush(Qt::NoBrush);
+            p.drawArc(QRectF(4.5 * u, 4.5 * u, 7 * u, 7 * u), 90 * 16, 270 * 16);
+            p.drawLine(QPointF(8 * u, 4.5 * u), QPointF(10 * u, 3 * u));
+            p.drawLine(QPointF(8 * u, 4.5 * u), QPointF(10 * u, 6 * u));
+            break;
+        case Severity::Info:
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0x78, 0x80, 0x8a));
+            p.drawEllipse(disc);
+            p.setPen(white);
+            p.drawLine(QPointF(8 * u, 7 * u), QPointF(8 * u, 11.5 * u));
+            p.drawPoint(QPointF(8 * u, 4.5 * u));
+            break;
+        }
+        p.end();
+        icon.addPixmap(pm);
     }
-    return {};
+    return icon;
 }
 
 CheckMessageModel::CheckMessageModel(PlanDocument* document, QObject* parent)
@@ -100,6 +145,8 @@ QVariant CheckMessageModel::data(const QModelIndex& index, int role) const {
         return m.task;
     case SeverityRole:
         return static_cast<int>(m.severity);
+    case TimeRole:
+        return m.time_s ? QVariant(*m.time_s) : QVariant();
     default:
         return {};
     }

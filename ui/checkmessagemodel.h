@@ -21,7 +21,8 @@ public:
     static constexpr int column(Column c) { return static_cast<int>(c); }
     enum Role {
         TaskRole = Qt::UserRole + 1, //!< 0-based task index, −1 for the plan
-        SeverityRole                 //!< lpg::Severity as int
+        SeverityRole,                //!< lpg::Severity as int
+        TimeRole                     //!< the time the message is about [s], invalid if none
     };
 
     explicit CheckMessageModel(PlanDocument* document, QObject* parent = nullptr);
@@ -51,7 +52,7 @@ private:
 
 //! Translated severity name ("error", "warning", "adjusted", "info").
 QString severityDisplayName(Severity s);
-//! Icon for a severity (none for Info).
+//! Icon for a severity: a red cross, an amber triangle, a blue arrow, a grey i.
 QIcon severityDisplayIcon(Severity s);
 
 } // namespace lpg::ui

@@ -25,6 +25,7 @@ CheckPanel::CheckPanel(PlanDocument* document, QWidget* parent)
     view_->setUniformRowHeights(true);
     view_->setAlternatingRowColors(true);
     view_->setWordWrap(false);
+    view_->setMinimumHeight(3 * view_->fontMetrics().height()); // the dock may be short
     view_->header()->setStretchLastSection(true);
     view_->header()->setSectionResizeMode(
         CheckMessageModel::column(CheckMessageModel::Column::Severity),
@@ -47,10 +48,21 @@ CheckPanel::CheckPanel(PlanDocument* document, QWidget* parent)
 
     connect(showInfo_, &QCheckBox::toggled, model_, &CheckMessageModel::setShowInfo);
     connect(model_, &QAbstractItemModel::modelReset, this, &CheckPanel::updateSummary);
+    connect(view_, &QTreeView::clicked, this, [this](const QModelIndex& index) {
+        const int task = index.data(CheckMessageModel::TaskRole).toInt();
+        if (task >= 0)
+            emit taskSelected(task);
+        const QVariant time = index.data(CheckMessageModel::TimeRole);
+        if (time.isValid())
+            emit timeSelected(time.toDouble());
+    });
     connect(view_, &QTreeView::activated, this, [this](const QModelIndex& index) {
         const int task = index.data(CheckMessageModel::TaskRole).toInt();
         if (task >= 0)
             emit taskActivated(task);
+        const QVariant time = index.data(CheckMessageModel::TimeRole);
+        if (time.isValid())
+            emit timeSelected(time.toDouble());
     });
     updateSummary();
 }

@@ -1,5 +1,6 @@
 #include "plantablemodel.h"
 
+#include "checkmessagemodel.h"
 #include "inserttaskscommand.h"
 #include "plandocument.h"
 #include "taskclipboard.h"
@@ -23,34 +24,33 @@ namespace {
 
 using Column = PlanTableModel::Column;
 
-//! Background tint of a cell a message is about (light, so text stays readable).
+//! Background tint of a cell a message is about: the severity's hue blended into the
+//! palette's base colour, so the text stays readable on light and dark palettes.
 QColor severityTint(Severity s) {
+    QColor hue;
     switch (s) {
     case Severity::Error:
-        return QColor(0xf6, 0xc8, 0xc8);
-    case Severity::Warning:
-        return QColor(0xfb, 0xe3, 0xb5);
-    case Severity::Adjustment:
-        return QColor(0xd6, 0xe6, 0xfa);
-    case Severity::Info:
+        hue = QColor(0xe0, 0x40, 0x40);
         break;
+    case Severity::Warning:
+        hue = QColor(0xf0, 0xa0, 0x20);
+        break;
+    case Severity::Adjustment:
+        hue = QColor(0x40, 0x80, 0xe0);
+        break;
+    case Severity::Info:
+        return {};
     }
-    return {};
+    const QColor base = QApplication::palette().color(QPalette::Base);
+    const double f = base.lightness() < 128 ? 0.35 : 0.25;
+    return QColor::fromRgbF(static_cast<float>(base.redF() + f * (hue.redF() - base.redF())),
+                            static_cast<float>(base.greenF() + f * (hue.greenF() - base.greenF())),
+                            static_cast<float>(base.blueF() + f * (hue.blueF() - base.blueF())));
 }
 
+//! The check panel's icons (drawn for every severity, the same on light and dark palettes).
 QIcon severityIcon(Severity s) {
-    QStyle* style = QApplication::style();
-    switch (s) {
-    case Severity::Error:
-        return style->standardIcon(QStyle::SP_MessageBoxCritical);
-    case Severity::Warning:
-        return style->standardIcon(QStyle::SP_MessageBoxWarning);
-    case Severity::Adjustment:
-        return style->standardIcon(QStyle::SP_MessageBoxInformation);
-    case Severity::Info:
-        break;
-    }
-    return {};
+    return s == Severity::Info ? QIcon() : severityDisplayIcon(s);
 }
 
 QString severityText(Severity s) {
