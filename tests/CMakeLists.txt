@@ -25,6 +25,7 @@ set(LPG_MODEL_TESTS
     energy
     scaling
     reports
+    decimate
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
@@ -41,10 +42,13 @@ target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSIO
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
+        chartpanel
         machineeditor
         mainwindow
         plandocument
         plantablemodel
+        poseview
+        summarypanel
         taskclipboard
         taskselector
     )
@@ -53,4 +57,6 @@ if(LPG_BUILD_GUI)
         target_include_directories(test_ui_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
         lpg_qt_defines(test_ui_${t})
     endforeach()
+    # The chart test clicks legend markers and parses the SVG export.
+    target_link_libraries(test_ui_chartpanel PRIVATE Qt6::Charts Qt6::Svg)
 endif()

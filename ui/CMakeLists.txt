@@ -2,11 +2,16 @@
 # commands, the item models and widgets. app/gui/main.cpp only constructs the main window, so
 # the tests in tests/ui drive the same widgets.
 add_library(lpg_ui STATIC
+    actuatorcolours.cpp actuatorcolours.h
+    actuatorsummarymodel.cpp actuatorsummarymodel.h
     boxtablemodel.cpp boxtablemodel.h
+    charts/chartpanel.cpp charts/chartpanel.h
+    charts/chartview.cpp charts/chartview.h
     checkmessagemodel.cpp checkmessagemodel.h
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
     inserttaskscommand.cpp inserttaskscommand.h
+    ledgermodel.cpp ledgermodel.h
     machineeditor.cpp machineeditor.h
     machinevariant.cpp machinevariant.h
     machineparameterdelegate.cpp machineparameterdelegate.h
@@ -17,6 +22,7 @@ add_library(lpg_ui STATIC
     planeditor.cpp planeditor.h
     plantabledelegate.cpp plantabledelegate.h
     plantablemodel.cpp plantablemodel.h
+    poseview.cpp poseview.h
     quantityspinbox.cpp quantityspinbox.h
     preferences.cpp preferences.h
     removetaskscommand.cpp removetaskscommand.h
@@ -24,6 +30,7 @@ add_library(lpg_ui STATIC
     setmachinecommand.cpp setmachinecommand.h
     settaskcommand.cpp settaskcommand.h
     startedit.cpp startedit.h
+    summarypanel.cpp summarypanel.h
     taskclipboard.cpp taskclipboard.h
     taskdefaults.cpp taskdefaults.h
     taskselector.cpp taskselector.h
@@ -35,6 +42,8 @@ add_library(lpg::ui ALIAS lpg_ui)
 target_include_directories(lpg_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(lpg_ui PUBLIC cxx_std_20)
 target_link_libraries(lpg_ui PUBLIC lpg::io Qt6::Widgets Qt6::Concurrent)
+# Qt Charts only for ui/charts/ (the one seam to Qt Graphs); Qt Svg for the SVG chart export.
+target_link_libraries(lpg_ui PRIVATE Qt6::Charts Qt6::Svg)
 target_compile_definitions(lpg_ui PRIVATE LPG_VERSION="${PROJECT_VERSION}")
 lpg_set_warnings(lpg_ui)
 lpg_qt_defines(lpg_ui)

@@ -5,6 +5,7 @@
 
 #include <QByteArray>
 #include <QSettings>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 #include <QVariant>
@@ -34,11 +35,14 @@ private:
 
 //! Every setting LPG keeps.
 namespace preferences {
-extern const Preference<QByteArray> mainWindowGeometry; //!< QMainWindow::saveGeometry()
-extern const Preference<QByteArray> mainWindowState;    //!< QMainWindow::saveState() (docks)
-extern const Preference<QStringList> recentFiles;       //!< most recent first
-extern const Preference<QString> lastDirectory;         //!< of the last file dialog
-extern const Preference<bool> germanCsv;                //!< CSV export with ';' and decimal comma
+extern const Preference<QByteArray> mainWindowGeometry;   //!< QMainWindow::saveGeometry()
+extern const Preference<QByteArray> mainWindowState;      //!< QMainWindow::saveState() (docks)
+extern const Preference<QByteArray> centralSplitterState; //!< plan / charts splitter
+extern const Preference<QStringList> recentFiles;         //!< most recent first
+extern const Preference<QString> lastDirectory;           //!< of the last file dialog
+extern const Preference<bool> germanCsv;                  //!< CSV export with ';' and decimal comma
+extern const Preference<QSize> chartExportSize;           //!< pixels of the last chart image export
+extern const Preference<int> playbackSpeed;               //!< pose-view playback: 1×, 2× or 5×
 } // namespace preferences
 
 //! The most entries of File → Open Recent.
