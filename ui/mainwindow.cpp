@@ -1,12 +1,15 @@
 #include "mainwindow.h"
 
+#include "charts/chartpanel.h"
 #include "checkpanel.h"
 #include "machineeditor.h"
 #include "plandocument.h"
 #include "planeditor.h"
 #include "plantablemodel.h"
+#include "poseview.h"
 #include "preferences.h"
 #include "reportexport.h"
+#include "summarypanel.h"
 #include "taskselector.h"
 #include "units.h"
 
@@ -26,6 +29,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
 #include <QUndoView>
@@ -73,7 +77,17 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
     , document_(new PlanDocument(std::move(presets), this))
     , planEditor_(new PlanEditor(document_, this)) {
     setObjectName(QStringLiteral("MainWindow"));
-    setCentralWidget(planEditor_);
+    // The plan on top, the charts under it; the splitter keeps the plan visible.
+    chartPanel_ = new ChartPanel(document_, this);
+    centralSplitter_ = new QSplitter(Qt::Vertical, this);
+    centralSplitter_->setObjectName(QStringLiteral("CentralSplitter"));
+    centralSplitter_->addWidget(planEditor_);
+    centralSplitter_->addWidget(chartPanel_);
+    centralSplitter_->setChildrenCollapsible(false);
+    centralSplitter_->setStretchFactor(0, 2);
+    centralSplitter_->setStretchFactor(1, 3);
+    planEditor_->setMinimumHeight(120);
+    setCentralWidget(centralSplitter_);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
     // The side docks run the full height; the plan check sits under the plan only.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
@@ -99,6 +113,7 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
         planEditor_->selectRows({task});
         planEditor_->view()->setFocus();
     });
+    connectViews();
 
     resize(1400, 850);
     restoreSettings();
@@ -121,11 +136,25 @@ void MainWindow::createDocks() {
     machineDock_->setWidget(machineEditor_);
     addDockWidget(Qt::RightDockWidgetArea, machineDock_);
 
+    poseView_ = new PoseView(document_, this);
+    poseDock_ = new QDockWidget(tr("Pose"), this);
+    poseDock_->setObjectName(QStringLiteral("PoseDock"));
+    poseDock_->setWidget(poseView_);
+    splitDockWidget(machineDock_, poseDock_, Qt::Vertical); // before tabbing the machine dock
+
     checkPanel_ = new CheckPanel(document_, this);
     checkDock_ = new QDockWidget(tr("Plan Check"), this);
     checkDock_->setObjectName(QStringLiteral("CheckDock"));
     checkDock_->setWidget(checkPanel_);
     addDockWidget(Qt::BottomDockWidgetArea, checkDock_);
+
+    summaryPanel_ = new SummaryPanel(document_, this);
+    summaryDock_ = new QDockWidget(tr("Summary"), this);
+    summaryDock_->setObjectName(QStringLiteral("SummaryDock"));
+    summaryDock_->setWidget(summaryPanel_);
+    addDockWidget(Qt::BottomDockWidgetArea, summaryDock_);
+    tabifyDockWidget(checkDock_, summaryDock_);
+    checkDock_->raise();
 
     auto* history = new QUndoView(document_->undoStack(), this);
     history->setEmptyLabel(tr("<opened plan>"));
@@ -154,6 +183,7 @@ void MainWindow::createMenus() {
     file->addAction(tr("&Import Paper Listing…"), this, &MainWindow::importListing);
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addAction(chartPanel_->exportImageAction());
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -181,13 +211,64 @@ void MainWindow::createMenus() {
     selectAll->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     planEditor_->QWidget::addAction(selectAll);
 
+    edit->addSeparator();
+    edit->addAction(chartPanel_->copyCsvAction());
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock : {taskDock_, machineDock_, checkDock_, historyDock_})
+    for (QDockWidget* dock :
+         {taskDock_, machineDock_, poseDock_, checkDock_, summaryDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
+    QMenu* charts = menuBar()->addMenu(tr("&Charts"));
+    charts->addAction(chartPanel_->resetZoomAction());
+    charts->addAction(chartPanel_->horizontalZoomAction());
+    charts->addAction(chartPanel_->accelerationsAction());
+    charts->addAction(chartPanel_->clearSecondCursorAction());
+    charts->addSeparator();
+    charts->addAction(poseView_->playAction());
+    charts->addSeparator();
+    charts->addAction(chartPanel_->copyCsvAction());
+    charts->addAction(chartPanel_->exportImageAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About LPG"), this, &MainWindow::about);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::connectViews() {
+    // Plan selection → shaded task windows; a click on a chart → the tasks active then.
+    connect(planEditor_->view()->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            [this] {
+                QList<int> rows;
+                for (int r : planEditor_->selectedRows())
+                    rows << r;
+                chartPanel_->setHighlightedTasks(rows);
+            });
+    connect(chartPanel_, &ChartPanel::tasksClicked, this, [this](const QList<int>& tasks) {
+        planEditor_->selectRows(std::vector<int>(tasks.begin(), tasks.end()));
+    });
+    connect(checkPanel_, &CheckPanel::taskSelected, this,
+            [this](int task) { planEditor_->selectRows({task}); });
+    connect(checkPanel_, &CheckPanel::timeSelected, chartPanel_, &ChartPanel::showTime);
+    connect(summaryPanel_, &SummaryPanel::taskActivated, this,
+            [this](int task) { planEditor_->selectRows({task}); });
+    // The pose view shows the cursor, or the time under the mouse while it is over a chart;
+    // its playback and slider move the cursor.
+    connect(chartPanel_, &ChartPanel::cursorTimeChanged, this, &MainWindow::updatePoseTime);
+    connect(chartPanel_, &ChartPanel::hoverTimeChanged, this, &MainWindow::updatePoseTime);
+    connect(chartPanel_, &ChartPanel::hoverLeft, this, &MainWindow::updatePoseTime);
+    connect(poseView_, &PoseView::timeChanged, chartPanel_, &ChartPanel::setCursorTime);
+    connect(chartPanel_, &ChartPanel::timeRangeChanged, poseView_, &PoseView::setPlayRange);
+    connect(chartPanel_, &ChartPanel::updated, this, [this] {
+        poseView_->setPlayRange(chartPanel_->viewStart(), chartPanel_->viewEnd());
+        updatePoseTime();
+    });
+    connect(chartPanel_, &ChartPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+}
+
+void MainWindow::updatePoseTime() {
+    const auto hover = chartPanel_->hoverTime();
+    poseView_->setTime(hover && !poseView_->isPlaying() ? *hover : chartPanel_->cursorTime());
 }
 
 void MainWindow::restoreSettings() {
@@ -196,6 +277,9 @@ void MainWindow::restoreSettings() {
         restoreGeometry(geometry);
     const QByteArray state = preferences::mainWindowState.get();
     layoutRestored_ = !state.isEmpty() && restoreState(state);
+    const QByteArray splitter = preferences::centralSplitterState.get();
+    if (!splitter.isEmpty())
+        centralSplitter_->restoreState(splitter);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {
@@ -205,27 +289,36 @@ void MainWindow::showEvent(QShowEvent* event) {
     shown_ = true;
     if (layoutRestored_)
         return;
-    // First run: side docks in proportion to the window, so the plan keeps most of the room
-    // on a small screen too.
+    // First run: side docks in proportion to the window, so the plan and the charts keep most
+    // of the room on a small screen too.
     const int w = width();
+    const int h = height();
     if (w < 1200) {
-        // Too narrow for three columns: the machine shares the left side with the selector.
+        // Too narrow for three columns: the machine shares the left side with the selector,
+        // the pose view sits under them (split first: a tabbed dock cannot be split).
+        addDockWidget(Qt::LeftDockWidgetArea, poseDock_);
+        splitDockWidget(taskDock_, poseDock_, Qt::Vertical);
         addDockWidget(Qt::LeftDockWidgetArea, machineDock_);
         tabifyDockWidget(taskDock_, machineDock_);
         tabifyDockWidget(taskDock_, historyDock_);
         taskDock_->raise();
         resizeDocks({taskDock_}, {std::clamp(w * 28 / 100, 240, 320)}, Qt::Horizontal);
+        resizeDocks({taskDock_, poseDock_}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);
     } else {
         resizeDocks({taskDock_, machineDock_},
                     {std::clamp(w * 16 / 100, 200, 260), std::clamp(w * 25 / 100, 300, 380)},
                     Qt::Horizontal);
+        resizeDocks({machineDock_, poseDock_}, {h * 56 / 100, h * 44 / 100}, Qt::Vertical);
     }
-    resizeDocks({checkDock_}, {std::clamp(height() * 16 / 100, 90, 160)}, Qt::Vertical);
+    resizeDocks({checkDock_}, {std::clamp(h * 11 / 100, 70, 120)}, Qt::Vertical);
+    const int central = centralSplitter_->height();
+    centralSplitter_->setSizes({central * 34 / 100, central * 66 / 100});
 }
 
 void MainWindow::saveSettings() {
     preferences::mainWindowGeometry.set(saveGeometry());
     preferences::mainWindowState.set(saveState());
+    preferences::centralSplitterState.set(centralSplitter_->saveState());
 }
 
 void MainWindow::updateTitle() {

@@ -1,7 +1,8 @@
 #pragma once
 
-// LPG's main window: the plan editor in the centre; the working-task selector, the machine
-// editor, the plan check and the undo history in docks; the File, Edit, View and Help menus.
+// LPG's main window: the plan editor and under it the charts in the centre; the working-task
+// selector, the machine editor, the pose view, the plan check, the summary and the undo history
+// in docks; the File, Edit, View and Help menus.
 //
 // Two layers: loadFile/saveFile/importListingFile/exportCsv do the work and report problems
 // as text (tests call them); open/save/saveAs/importListing/exportCsvReport are the menu
@@ -17,6 +18,7 @@ class QAction;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QSplitter;
 
 namespace lpg {
 class Messages;
@@ -24,10 +26,13 @@ class Messages;
 
 namespace lpg::ui {
 
+class ChartPanel;
 class CheckPanel;
 class MachineEditor;
 class PlanDocument;
 class PlanEditor;
+class PoseView;
+class SummaryPanel;
 class TaskSelector;
 
 class MainWindow : public QMainWindow {
@@ -42,9 +47,14 @@ public:
     TaskSelector* taskSelector() const { return taskSelector_; }
     MachineEditor* machineEditor() const { return machineEditor_; }
     CheckPanel* checkPanel() const { return checkPanel_; }
+    ChartPanel* chartPanel() const { return chartPanel_; }
+    PoseView* poseView() const { return poseView_; }
+    SummaryPanel* summaryPanel() const { return summaryPanel_; }
     QDockWidget* taskSelectorDock() const { return taskDock_; }
     QDockWidget* machineDock() const { return machineDock_; }
     QDockWidget* checkDock() const { return checkDock_; }
+    QDockWidget* poseDock() const { return poseDock_; }
+    QDockWidget* summaryDock() const { return summaryDock_; }
 
     // --- work without dialogs (false + a message naming the file and the problem) ---------
     //! Reads a plan; on failure the current document stays as it is. An example (a file in
@@ -78,6 +88,9 @@ protected:
 private:
     void createDocks();
     void createMenus();
+    void connectViews();
+    //! The pose view follows the mouse over the charts, else the cursor.
+    void updatePoseTime();
     void restoreSettings();
     void saveSettings();
     void updateTitle();
@@ -94,6 +107,12 @@ private:
     TaskSelector* taskSelector_ = nullptr;
     MachineEditor* machineEditor_ = nullptr;
     CheckPanel* checkPanel_ = nullptr;
+    ChartPanel* chartPanel_ = nullptr;
+    PoseView* poseView_ = nullptr;
+    SummaryPanel* summaryPanel_ = nullptr;
+    QSplitter* centralSplitter_ = nullptr;
+    QDockWidget* poseDock_ = nullptr;
+    QDockWidget* summaryDock_ = nullptr;
     QDockWidget* taskDock_ = nullptr;
     QDockWidget* machineDock_ = nullptr;
     QDockWidget* checkDock_ = nullptr;

@@ -1,19 +1,24 @@
 // The main window: files (open → save round trip, failing loads, import, CSV export against
 // lpg-cli), the title's modified mark, and screenshots that prove text really rendered.
 
+#include "charts/chartpanel.h"
 #include "checkmessagemodel.h"
 #include "checkpanel.h"
 #include "coretranslation.h"
+#include "ledgermodel.h"
 #include "machineeditor.h"
 #include "machineparametermodel.h"
 #include "mainwindow.h"
 #include "plandocument.h"
 #include "planeditor.h"
 #include "plantablemodel.h"
+#include "poseview.h"
 #include "quantityspinbox.h"
 #include "removetaskscommand.h"
 #include "reportexport.h"
+#include "settaskcommand.h"
 #include "startedit.h"
+#include "summarypanel.h"
 #include "uitestsupport.h"
 
 #include "core/messages.h"
@@ -26,15 +31,21 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QFontInfo>
+#include <QGraphicsView>
+#include <QHeaderView>
 #include <QMessageBox>
 #include <QPainter>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSet>
+#include <QStyleFactory>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -94,6 +105,33 @@ int inkPixels(const QImage& image) {
     return n;
 }
 
+//! A dark palette as a dark desktop theme would hand it to the application.
+QPalette darkPalette() {
+    QPalette p;
+    const QColor window(0x2b, 0x2d, 0x30), base(0x1f, 0x20, 0x22), text(0xe8, 0xe8, 0xe8);
+    p.setColor(QPalette::Window, window);
+    p.setColor(QPalette::WindowText, text);
+    p.setColor(QPalette::Base, base);
+    p.setColor(QPalette::AlternateBase, QColor(0x27, 0x29, 0x2c));
+    p.setColor(QPalette::Text, text);
+    p.setColor(QPalette::Button, QColor(0x36, 0x38, 0x3b));
+    p.setColor(QPalette::ButtonText, text);
+    p.setColor(QPalette::BrightText, Qt::white);
+    p.setColor(QPalette::Highlight, QColor(0x2f, 0x6f, 0xb3));
+    p.setColor(QPalette::HighlightedText, Qt::white);
+    p.setColor(QPalette::ToolTipBase, window);
+    p.setColor(QPalette::ToolTipText, text);
+    p.setColor(QPalette::PlaceholderText, QColor(0x8a, 0x8d, 0x91));
+    p.setColor(QPalette::Light, QColor(0x4a, 0x4d, 0x51));
+    p.setColor(QPalette::Midlight, QColor(0x3e, 0x41, 0x45));
+    p.setColor(QPalette::Mid, QColor(0x55, 0x58, 0x5c));
+    p.setColor(QPalette::Dark, QColor(0x18, 0x19, 0x1a));
+    p.setColor(QPalette::Shadow, Qt::black);
+    for (QPalette::ColorRole r : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        p.setColor(QPalette::Disabled, r, QColor(0x7a, 0x7d, 0x81));
+    return p;
+}
+
 QString screenshotDir() {
     const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
     QDir().mkpath(dir);
@@ -122,6 +160,9 @@ private slots:
     void coreMessagesAreTranslatable();
     void fontsRender();
     void screenshots();
+    void chartScreenshots();
+    void viewsAreLinked();
+    void editToRedrawInTheWindow();
 
 private:
     std::unique_ptr<MainWindow> newWindow();
@@ -502,6 +543,179 @@ void TestMainWindow::screenshots() {
                          qPrintable(header));
         }
     }
+}
+
+void TestMainWindow::chartScreenshots() {
+    struct Shot {
+        QSize size;
+        bool dark;
+        const char* file;
+    };
+    const Shot shots[] = {
+        {{1400, 850}, false, "charts.png"},
+        {{1024, 640}, false, "charts-small.png"},
+        {{1400, 850}, true, "dark.png"},
+    };
+    const QPalette light = QApplication::palette();
+    for (const Shot& s : shots) {
+        if (s.dark)
+            QApplication::setPalette(darkPalette());
+        auto w = newWindow();
+        w->resize(s.size);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QVERIFY(w->document()->waitForComputation());
+        ChartPanel* charts = w->chartPanel();
+        // The rotation selected (its window shaded), the cursor and a second cursor, and the
+        // mouse over the power chart (the readout).
+        w->planEditor()->selectRows({3});
+        charts->setCursorTime(9.0);
+        charts->setSecondCursorTime(14.05);
+        QTest::qWait(30);
+        QVERIFY(charts->chartCount() >= 4);
+        // The power chart; on a small window the stack scrolls, the top chart is in view.
+        const int power = s.size.height() < 700 ? 0 : charts->chartCount() - 1;
+        auto* view = qobject_cast<QGraphicsView*>(charts->chartWidget(power));
+        QVERIFY(view);
+        const QRectF plot = charts->plotArea(power);
+        const QPoint at(static_cast<int>(plot.left() + plot.width() * 17.2 / charts->planEnd()),
+                        static_cast<int>(plot.center().y()));
+        QTest::mouseMove(view->viewport(), at);
+        QTest::qWait(30);
+        QVERIFY2(charts->hoverTime().has_value(), s.file);
+        const QImage image = w->grab().toImage();
+        QVERIFY2(colourCount(image) > 40, s.file);
+        QVERIFY(image.save(screenshotDir() + QLatin1Char('/') + QString::fromLatin1(s.file)));
+        // Usable at this size: the plan table shows rows, every chart has a real plot.
+        QTableView* table = w->planEditor()->view();
+        QVERIFY2(table->viewport()->height() >= 3 * table->verticalHeader()->defaultSectionSize(),
+                 s.file);
+        for (int c = 0; c < charts->chartCount(); ++c)
+            QVERIFY2(
+                charts->plotArea(c).height() >= 40 && charts->plotArea(c).width() >= 400,
+                qPrintable(QStringLiteral("%1: chart %2").arg(QString::fromLatin1(s.file)).arg(c)));
+        QVERIFY(w->poseView()->isVisible());
+        QVERIFY(w->poseView()->canvas()->width() >= 200);
+        if (s.dark) {
+            // Readable: a dark plot background with light text and lines on it.
+            const QImage chart = view->viewport()->grab().toImage();
+            const QPoint inside =
+                (plot.topLeft() + QPointF(3, 3)).toPoint() * chart.devicePixelRatio();
+            QVERIFY(QColor(chart.pixel(inside)).lightness() < 70);
+            int lightPixels = 0;
+            for (int y = 0; y < chart.height(); ++y)
+                for (int x = 0; x < chart.width(); ++x)
+                    lightPixels += QColor(chart.pixel(x, y)).lightness() > 170;
+            QVERIFY(lightPixels > 300);
+            QApplication::setPalette(light);
+        }
+    }
+    // The pose view alone, larger, during the first rotation with the payload in the grapple.
+    auto w = newWindow();
+    PoseView pose(w->document());
+    pose.resize(760, 470);
+    pose.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&pose));
+    pose.setTime(11.5);
+    QTest::qWait(20);
+    const QImage image = pose.grab().toImage();
+    QVERIFY(colourCount(image) > 20);
+    QVERIFY(image.save(screenshotDir() + QStringLiteral("/pose-view.png")));
+}
+
+void TestMainWindow::viewsAreLinked() {
+    auto w = newWindow();
+    w->resize(1400, 850);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    ChartPanel* charts = w->chartPanel();
+    // Selecting plan rows shades their windows in the charts.
+    w->planEditor()->selectRows({2, 5});
+    QCOMPARE(charts->highlightedTasks(), (QList<int>{2, 5}));
+    // A click on a chart selects the task active then and moves the pose view there.
+    auto* view = qobject_cast<QGraphicsView*>(charts->chartWidget(0));
+    const QRectF plot = charts->plotArea(0);
+    const double t = 11.0; // the first rotation (task 4)
+    const QPoint at(static_cast<int>(plot.left() + plot.width() * t / charts->planEnd()),
+                    static_cast<int>(plot.center().y()));
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
+    QCOMPARE(w->planEditor()->selectedRows(), std::vector<int>{3});
+    QVERIFY(std::abs(w->poseView()->time() - t) < 0.1);
+    // The pose view follows the mouse over the charts, and returns to the cursor after.
+    const QPoint later = at + QPoint(static_cast<int>(plot.width() * 6 / charts->planEnd()), 0);
+    QTest::mouseMove(view->viewport(), later);
+    QVERIFY(w->poseView()->time() > t + 4);
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(view, &leave);
+    QVERIFY(std::abs(w->poseView()->time() - charts->cursorTime()) < 1e-9);
+    // A plan-check message with a time moves the cursor there and selects its task.
+    QTreeView* messages = w->checkPanel()->view();
+    const QModelIndex second = messages->model()->index(1, 0);
+    QTest::mouseClick(messages->viewport(), Qt::LeftButton, {},
+                      messages->visualRect(second).center());
+    QCOMPARE(w->planEditor()->selectedRows(), std::vector<int>{6});
+    QVERIFY(std::abs(charts->cursorTime() - 19.0505) < 0.01);
+    // Playback moves the chart cursor.
+    const double before = charts->cursorTime();
+    w->poseView()->playAction()->trigger();
+    QTest::qWait(250);
+    w->poseView()->playAction()->trigger();
+    QVERIFY(charts->cursorTime() != before);
+    // The summary lists the tasks; a click selects one.
+    QVERIFY(w->summaryPanel()->ledgerModel()->rowCount() == 9);
+    // Every chart shortcut exists.
+    QCOMPARE(charts->resetZoomAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_0));
+    QVERIFY(!charts->exportImageAction()->shortcut().isEmpty());
+    QVERIFY(!charts->copyCsvAction()->shortcut().isEmpty());
+    QVERIFY(!w->poseView()->playAction()->shortcut().isEmpty());
+}
+
+// The whole window reacting to an edit of a 1-hour plan: the plan table, the check and
+// summary panels, the pose view and the charts (printed; the target is 50 ms).
+void TestMainWindow::editToRedrawInTheWindow() {
+    auto w = newWindow();
+    w->resize(1400, 850);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    PlanDocument* doc = w->document();
+    Plan plan = doc->plan();
+    plan.cycle_repeats = 116;
+    doc->reset(plan, {});
+    QVERIFY(doc->waitForComputation());
+    ChartPanel* charts = w->chartPanel();
+    std::vector<double> times;
+    for (int i = 0; i < 15; ++i) {
+        Task t = doc->task(2);
+        t.velocity_max = *t.velocity_max + (i % 2 ? -0.5 : 0.5);
+        QElapsedTimer clock;
+        double updated = -1, painted = -1;
+        int count = 0;
+        QEventLoop loop;
+        auto c1 = connect(charts, &ChartPanel::updated, w.get(), [&] {
+            updated = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+            count = 0;
+        });
+        auto c2 = connect(charts, &ChartPanel::painted, w.get(), [&] {
+            if (updated >= 0 && ++count == charts->chartCount()) {
+                painted = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+                loop.quit();
+            }
+        });
+        QTimer::singleShot(20000, &loop, &QEventLoop::quit);
+        clock.start();
+        doc->undoStack()->push(new SetTaskCommand(doc, 2, t, TaskField::VelocityMax));
+        loop.exec();
+        disconnect(c1);
+        disconnect(c2);
+        QVERIFY(painted > 0);
+        if (i > 0)
+            times.push_back(painted);
+    }
+    std::sort(times.begin(), times.end());
+    qInfo("main window, 1-hour plan (%zu samples): edit to charts painted, median %.1f ms "
+          "(min %.1f, max %.1f)",
+          doc->computation()->profile.size, times[times.size() / 2], times.front(), times.back());
+    QVERIFY(times[times.size() / 2] < 1000);
 }
 
 QTEST_MAIN(TestMainWindow)
