@@ -6,11 +6,9 @@
 #include "units.h"
 
 #include <QGridLayout>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QTabWidget>
 #include <QTableView>
@@ -36,6 +34,8 @@ QTableView* makeTable(QWidget* parent, QAbstractItemModel* model, int sortRole) 
     view->verticalHeader()->setDefaultSectionSize(view->fontMetrics().height() + 6);
     view->horizontalHeader()->setDefaultAlignment(Qt::AlignCenter);
     view->horizontalHeader()->setHighlightSections(false);
+    view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    view->horizontalHeader()->setStretchLastSection(true);
     if (auto* proxy = qobject_cast<QSortFilterProxyModel*>(model))
         proxy->setSortRole(sortRole);
     return view;
@@ -71,12 +71,14 @@ SummaryPanel::SummaryPanel(PlanDocument* document, QWidget* parent)
         auto* value = new QLabel(overview_);
         value->setTextInteractionFlags(Qt::TextSelectableByMouse);
         value->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
-        grid->addWidget(name, i % kFigureRows, 2 * (i / kFigureRows));
-        grid->addWidget(value, i % kFigureRows, 2 * (i / kFigureRows) + 1);
+        // Columns: name, value, gap, name, value, stretch.
+        const int column = i < kFigureRows ? 0 : 3;
+        grid->addWidget(name, i % kFigureRows, column);
+        grid->addWidget(value, i % kFigureRows, column + 1);
         figureLabels_.emplace_back(name, value);
     }
-    grid->setColumnStretch(1, 1);
-    grid->setColumnStretch(3, 1);
+    grid->setColumnMinimumWidth(2, 3 * fontMetrics().horizontalAdvance(QLatin1Char('m')));
+    grid->setColumnStretch(5, 1); // the two columns of figures stay together on the left
     grid->setRowStretch(kFigureRows, 1);
     overview_->setLayout(grid);
 
@@ -87,12 +89,8 @@ SummaryPanel::SummaryPanel(PlanDocument* document, QWidget* parent)
     figures_->setFrameShape(QFrame::NoFrame);
     figures_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     figures_->setMinimumHeight(3 * fontMetrics().height());
-    auto* overviewTab = new QWidget(this);
-    auto* overviewLayout = new QHBoxLayout(overviewTab);
-    overviewLayout->setContentsMargins(0, 0, 0, 0);
-    overviewLayout->addWidget(figures_, 0);
-    overviewLayout->addWidget(actuatorView_, 1);
-    tabs_->addTab(overviewTab, tr("Plan && Actuators"));
+    tabs_->addTab(figures_, tr("Plan"));
+    tabs_->addTab(actuatorView_, tr("Actuators"));
     tabs_->addTab(ledgerView_, tr("Energy Ledger (task × actuator)"));
     tabs_->setDocumentMode(true);
 
@@ -143,12 +141,6 @@ void SummaryPanel::refresh() {
         figureLabels_[i].first->setText(used ? names[static_cast<qsizetype>(i)] : QString());
         figureLabels_[i].second->setText(used ? values[static_cast<qsizetype>(i)] : QString());
     }
-    figures_->setMinimumWidth(overview_->sizeHint().width() +
-                              figures_->verticalScrollBar()->sizeHint().width());
-    ledgerView_->resizeColumnsToContents();
-    actuatorView_->resizeColumnsToContents();
-    actuatorView_->horizontalHeader()->setStretchLastSection(true);
-    ledgerView_->horizontalHeader()->setStretchLastSection(true);
 }
 
 QStringList SummaryPanel::figures() const {

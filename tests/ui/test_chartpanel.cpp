@@ -9,15 +9,19 @@
 #include "uitestsupport.h"
 
 #include "io/csvwriter.h"
+#include "io/library.h"
 #include "profile/decimate.h"
 
+#include <QApplication>
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
@@ -91,6 +95,9 @@ private slots:
     void taskWindowsAndClicks();
     void exportImages();
     void visibleRangeCsv();
+    void everyExample_data();
+    void everyExample();
+    void followsThePalette();
     void editToRedraw_data();
     void editToRedraw();
 };
@@ -165,6 +172,19 @@ void TestChartPanel::durationChangesTheExtent() {
     w.doc.undoStack()->undo();
     QVERIFY(w.doc.waitForComputation());
     QCOMPARE(p.seriesTimeExtent(0, boom).second, end);
+    // A plan with errors has no profile: the charts stay, empty, with the zoom kept.
+    p.setTimeRange(5, 10);
+    t = w.doc.task(0);
+    t.ramp = 0.9;
+    w.doc.undoStack()->push(new SetTaskCommand(&w.doc, 0, t, TaskField::Ramp));
+    QVERIFY(w.doc.waitForComputation());
+    QCOMPARE(p.chartCount(), 4);
+    QCOMPARE(p.seriesPointCount(0, boom), 0);
+    QVERIFY(p.cursorText().contains(QStringLiteral("errors")));
+    w.doc.undoStack()->undo();
+    QVERIFY(w.doc.waitForComputation());
+    QVERIFY(p.seriesPointCount(0, boom) > 0);
+    QCOMPARE(p.axisTimeRange(0), std::make_pair(5.0, 10.0));
 }
 
 void TestChartPanel::legendTogglesSeries() {
@@ -465,6 +485,87 @@ void TestChartPanel::visibleRangeCsv() {
     const QStringList de = csvLines(p.visibleRangeCsv(true));
     QVERIFY(de[0].startsWith(QStringLiteral("time_s;active_tasks;")));
     QVERIFY(de[2].startsWith(QStringLiteral("5,01;")));
+}
+
+void TestChartPanel::everyExample_data() {
+    QTest::addColumn<QString>("example");
+    for (const std::string& path : io::examplePlanPaths())
+        QTest::newRow(QFileInfo(QString::fromStdString(path)).fileName().toLatin1().constData())
+            << QFileInfo(QString::fromStdString(path)).fileName().section(QLatin1Char('.'), 0, 0);
+}
+
+// Whatever machine the plan runs on (none is named here), the charts come from its channel
+// layout: at most two units per chart (the second on the right axis, saying so), a colour per
+// actuator shared by its series, and every chart exports.
+void TestChartPanel::everyExample() {
+    QFETCH(QString, example);
+    Window w(example.toLatin1().constData());
+    ChartPanel& p = w.panel;
+    QVERIFY(p.chartCount() >= 3);
+    QVERIFY(chartOf(p, ChartPanel::ChartKind::Position) >= 0);
+    QVERIFY(chartOf(p, ChartPanel::ChartKind::Power) >= 0);
+    const Profile& prof = w.doc.computation()->profile;
+    for (int c = 0; c < p.chartCount(); ++c) {
+        QVERIFY(p.seriesCount(c) > 0);
+        QVERIFY(!p.chartTitle(c).isEmpty());
+        QSet<QString> units;
+        bool anyVisible = false;
+        for (int i = 0; i < p.seriesCount(c); ++i) {
+            const QString channel = p.seriesChannel(c, i);
+            if (channel.isEmpty())
+                continue;
+            const ChannelSpec& spec =
+                prof.layout.specs[static_cast<std::size_t>(prof.find(channel.toStdString()))];
+            units.insert(QString::fromStdString(spec.unit));
+            anyVisible = anyVisible || p.isSeriesVisible(c, i);
+        }
+        QVERIFY2(units.size() <= 2, qPrintable(p.chartTitle(c)));
+        if (units.size() == 2) {
+            int right = 0;
+            for (int i = 0; i < p.seriesCount(c); ++i)
+                right += p.seriesName(c, i).contains(QStringLiteral("right axis"));
+            QVERIFY(right > 0);
+        }
+        // A chart of a plan that moves something shows something.
+        if (p.chartKind(c) != ChartPanel::ChartKind::Load)
+            QVERIFY2(anyVisible, qPrintable(p.chartTitle(c)));
+    }
+    // Distinct colours for the machine's actuators (up to the palette's size).
+    const ActuatorColours& colours = p.colours();
+    QSet<QRgb> seen;
+    for (const std::string& key : colours.keys())
+        seen.insert(colours.colour(key, p.palette()).rgb());
+    QCOMPARE(static_cast<std::size_t>(seen.size()),
+             std::min(colours.keys().size(), ActuatorColours::seriesColours().size()));
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(p.exportImage(dir.filePath(QStringLiteral("x.png")), QSize(900, 700), error),
+             qPrintable(error));
+}
+
+// A palette change (the desktop switching to dark) recolours the charts at once.
+void TestChartPanel::followsThePalette() {
+    Window w("material_handler_cycle");
+    ChartPanel& p = w.panel;
+    auto background = [&] {
+        QWidget* viewport = qobject_cast<QChartView*>(p.chartWidget(0))->viewport();
+        const QImage image = viewport->grab().toImage();
+        const QPointF at = p.plotArea(0).topLeft() + QPointF(2, 2);
+        return QColor(image.pixel((at * image.devicePixelRatio()).toPoint()));
+    };
+    QVERIFY(background().lightness() > 200);
+    const QPalette light = QApplication::palette();
+    QPalette dark = light;
+    dark.setColor(QPalette::Window, QColor(0x2b, 0x2d, 0x30));
+    dark.setColor(QPalette::Base, QColor(0x1f, 0x20, 0x22));
+    dark.setColor(QPalette::WindowText, QColor(0xe8, 0xe8, 0xe8));
+    dark.setColor(QPalette::Text, QColor(0xe8, 0xe8, 0xe8));
+    QApplication::setPalette(dark);
+    QCoreApplication::processEvents();
+    QVERIFY(background().lightness() < 60);
+    QApplication::setPalette(light);
+    QCoreApplication::processEvents();
+    QVERIFY(background().lightness() > 200);
 }
 
 void TestChartPanel::editToRedraw_data() {

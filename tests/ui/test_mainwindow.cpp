@@ -550,20 +550,33 @@ void TestMainWindow::chartScreenshots() {
         QSize size;
         bool dark;
         const char* file;
+        const char* example = "material_handler_cycle";
+        bool summary = false; //!< the summary dock in front of the plan check
     };
     const Shot shots[] = {
         {{1400, 850}, false, "charts.png"},
         {{1024, 640}, false, "charts-small.png"},
         {{1400, 850}, true, "dark.png"},
+        {{1400, 850}, false, "summary.png", "material_handler_cycle", true},
+        {{1400, 850}, false, "charts-forwarder.png", "forest_forwarder_cycle"},
     };
     const QPalette light = QApplication::palette();
     for (const Shot& s : shots) {
         if (s.dark)
             QApplication::setPalette(darkPalette());
         auto w = newWindow();
+        QString error;
+        QVERIFY2(w->loadFile(MainWindow::examplePath(QString::fromLatin1(s.example)), error),
+                 qPrintable(error));
         w->resize(s.size);
         w->show();
         QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        if (s.summary) {
+            w->summaryDock()->raise();
+            // Tall enough to show the figures and the ledger.
+            w->resizeDocks({w->summaryDock()}, {250}, Qt::Vertical);
+            QTest::qWait(20);
+        }
         QVERIFY(w->document()->waitForComputation());
         ChartPanel* charts = w->chartPanel();
         // The rotation selected (its window shaded), the cursor and a second cursor, and the
@@ -574,7 +587,7 @@ void TestMainWindow::chartScreenshots() {
         QTest::qWait(30);
         QVERIFY(charts->chartCount() >= 4);
         // The power chart; on a small window the stack scrolls, the top chart is in view.
-        const int power = s.size.height() < 700 ? 0 : charts->chartCount() - 1;
+        const int power = s.size.height() < 700 || s.summary ? 0 : charts->chartCount() - 1;
         auto* view = qobject_cast<QGraphicsView*>(charts->chartWidget(power));
         QVERIFY(view);
         const QRectF plot = charts->plotArea(power);
@@ -590,6 +603,14 @@ void TestMainWindow::chartScreenshots() {
         QTableView* table = w->planEditor()->view();
         QVERIFY2(table->viewport()->height() >= 3 * table->verticalHeader()->defaultSectionSize(),
                  s.file);
+        if (s.summary) {
+            w->summaryPanel()->tabs()->setCurrentIndex(1);
+            QTest::qWait(20);
+            QVERIFY(w->grab().toImage().save(screenshotDir() + QStringLiteral("/actuators.png")));
+            w->summaryPanel()->tabs()->setCurrentIndex(2);
+            QTest::qWait(20);
+            QVERIFY(w->grab().toImage().save(screenshotDir() + QStringLiteral("/ledger.png")));
+        }
         for (int c = 0; c < charts->chartCount(); ++c)
             QVERIFY2(
                 charts->plotArea(c).height() >= 40 && charts->plotArea(c).width() >= 400,
@@ -609,6 +630,20 @@ void TestMainWindow::chartScreenshots() {
             QVERIFY(lightPixels > 300);
             QApplication::setPalette(light);
         }
+    }
+    // The chart export as the File menu writes it, PNG and SVG.
+    {
+        auto w = newWindow();
+        w->resize(1400, 850);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QString error;
+        QVERIFY2(w->chartPanel()->exportImage(screenshotDir() + QStringLiteral("/export.png"),
+                                              QSize(1600, 1000), error),
+                 qPrintable(error));
+        QVERIFY2(w->chartPanel()->exportImage(screenshotDir() + QStringLiteral("/export.svg"),
+                                              QSize(1600, 1000), error),
+                 qPrintable(error));
     }
     // The pose view alone, larger, during the first rotation with the payload in the grapple.
     auto w = newWindow();

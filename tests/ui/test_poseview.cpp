@@ -5,8 +5,10 @@
 #include "poseview.h"
 #include "uitestsupport.h"
 
+#include "io/library.h"
 #include "machines/machine.h"
 
+#include <QFileInfo>
 #include <QImage>
 #include <QSignalSpy>
 #include <QtTest>
@@ -53,11 +55,13 @@ void TestPoseView::initTestCase() {
 void TestPoseView::tipIsTheModelsTip_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<QSize>("size");
-    QTest::newRow("material handler, wide")
-        << QStringLiteral("material_handler_cycle") << QSize(640, 420);
-    QTest::newRow("material handler, tall")
-        << QStringLiteral("material_handler_cycle") << QSize(320, 520);
-    QTest::newRow("forwarder") << QStringLiteral("forest_forwarder_cycle") << QSize(600, 400);
+    // Every bundled example (machine types added later come with theirs), wide and tall.
+    for (const std::string& path : io::examplePlanPaths()) {
+        const QString id =
+            QFileInfo(QString::fromStdString(path)).fileName().section(QLatin1Char('.'), 0, 0);
+        QTest::newRow(qPrintable(id + QStringLiteral(", wide"))) << id << QSize(640, 420);
+        QTest::newRow(qPrintable(id + QStringLiteral(", tall"))) << id << QSize(320, 520);
+    }
 }
 
 void TestPoseView::tipIsTheModelsTip() {

@@ -75,7 +75,7 @@ void TestSummaryPanel::ledgerEqualsTheSummary() {
     QVERIFY(reset.count() >= 1);
     // Clicking a row names its task.
     QSignalSpy activated(&panel, &SummaryPanel::taskActivated);
-    panel.tabs()->setCurrentIndex(1);
+    panel.tabs()->setCurrentIndex(2);
     panel.resize(800, 300);
     panel.show();
     QVERIFY(QTest::qWaitForWindowExposed(&panel));

@@ -262,6 +262,11 @@ ChartPanel::ChartPanel(PlanDocument* document, QWidget* parent)
 
     stackLayout_->setContentsMargins(0, 0, 0, 0);
     stackLayout_->setSpacing(0);
+    placeholder_ = new QLabel(stack_);
+    placeholder_->setAlignment(Qt::AlignCenter);
+    placeholder_->setWordWrap(true);
+    placeholder_->setEnabled(false); // the placeholder colour
+    stackLayout_->addWidget(placeholder_, 1);
     scroll_->setWidget(stack_);
     scroll_->setWidgetResizable(true);
     scroll_->setFrameShape(QFrame::NoFrame);
@@ -302,10 +307,19 @@ void ChartPanel::computationChanged() {
     computation_ = document_->computation();
     const bool hasProfile =
         computation_ && computation_->profile.size > 0 && !computation_->profile.columns.empty();
-    if (!hasProfile)
+    if (!hasProfile) {
+        // Nothing to draw (the plan has errors): the charts stay, empty, with their zoom for
+        // when the plan computes again, and say why.
         computation_.reset();
-    if (computation_)
-        colours_ = ActuatorColours(computation_->profile.layout);
+        taskWindows_.clear();
+        refreshData();
+        updateCursorLabel();
+        updatePlaceholder();
+        lastUpdateMs_ = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+        emit updated();
+        return;
+    }
+    colours_ = ActuatorColours(computation_->profile.layout);
     buildTaskWindows();
 
     const double end = planEnd();
@@ -322,8 +336,16 @@ void ChartPanel::computationChanged() {
     rebuild();
     refreshData();
     updateCursorLabel();
+    updatePlaceholder();
     lastUpdateMs_ = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     emit updated();
+}
+
+void ChartPanel::updatePlaceholder() {
+    placeholder_->setVisible(slots_.empty());
+    placeholder_->setText(document_->isComputing() && !computation_
+                              ? tr("Computing…")
+                              : tr("No charts: the plan has errors (see the plan check)."));
 }
 
 void ChartPanel::buildTaskWindows() {
@@ -824,7 +846,7 @@ void ChartPanel::layoutCharts() {
 }
 
 void ChartPanel::viewResized(int chart) {
-    if (rendering_ || chart < 0 || chart >= chartCount())
+    if (chart < 0 || chart >= chartCount())
         return;
     Slot& s = *slots_[static_cast<std::size_t>(chart)];
     layoutChart(s, s.view->viewport()->size(), s.last);
@@ -969,8 +991,7 @@ void ChartPanel::applyRanges(Slot& s, const Ranges& r) {
         s.dense = r.dense;
         applyPens(s);
     }
-    if (!rendering_)
-        s.view->setRenderHint(QPainter::Antialiasing, !r.dense);
+    s.view->setRenderHint(QPainter::Antialiasing, !r.dense);
     s.x->setRange(r.x.first, r.x.second);
     s.x->setTickInterval(r.xStep);
     s.x->setLabelFormat(tickFormat(r.xStep));
@@ -1441,33 +1462,51 @@ void ChartPanel::contextMenu(int chart, QPointF pos, QPoint globalPos) {
 
 // --- export -----------------------------------------------------------------------------------
 
+QSize ChartPanel::minimumExportSize() const {
+    const int extra = 2 * QFontMetrics(labelFont()).height() + 6;
+    return {400, std::max(1, chartCount()) * kMinChartHeight + extra};
+}
+
 void ChartPanel::render(QPainter* painter, const QRectF& target) {
     if (slots_.empty())
         return;
-    rendering_ = true;
-    painter->fillRect(target, palette().color(QPalette::Base));
-    const double h = target.height() / static_cast<double>(slots_.size());
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
-        Slot& s = *slots_[i];
-        const QSizeF size(target.width(), h);
-        s.chart->resize(size);
-        layoutChart(s, size, s.last);
-        refreshChart(s);
-        const QRectF slice(target.left(), target.top() + h * static_cast<double>(i), size.width(),
-                           size.height());
-        s.chart->scene()->render(painter, slice, QRectF(QPointF(0, 0), size),
-                                 Qt::IgnoreAspectRatio);
-        painter->save();
-        painter->translate(slice.topLeft());
-        paintOverlay(static_cast<int>(i), painter, false);
-        painter->restore();
-    }
-    for (auto& s : slots_) {
-        s->chart->resize(s->view->viewport()->size());
-        layoutChart(*s, s->view->viewport()->size(), s->last);
-        refreshChart(*s);
-    }
-    rendering_ = false;
+    // A second panel of the same document and settings, laid out at the target size off
+    // screen, renders the image: the charts on screen keep their size, and Qt Charts lays
+    // out axes and series together (a chart resized in place would not, before the next
+    // event loop turn).
+    ChartPanel copy(document_);
+    copy.exportCopy_ = true;
+    copy.setAttribute(Qt::WA_DontShowOnScreen);
+    copy.setPalette(palette());
+    copy.setFont(font());
+    copy.toolBar_->hide();
+    copy.cursorLabel_->hide();
+    copy.scroll_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    copy.load_ = load_;
+    copy.showAccel_ = showAccel_;
+    copy.userVisibility_ = userVisibility_;
+    copy.highlighted_ = highlighted_;
+    copy.rebuild();
+    for (std::size_t i = 0; i < slots_.size() && i < copy.slots_.size(); ++i)
+        for (int a = 0; a < 2; ++a)
+            copy.slots_[i]->manual[a] = slots_[i]->manual[a];
+    copy.view0_ = view0_;
+    copy.view1_ = view1_;
+    copy.zoomed_ = zoomed_;
+    const QSize size = target.size().toSize().expandedTo(minimumExportSize());
+    copy.resize(size);
+    copy.show();
+    copy.layout()->activate();
+    copy.stackLayout_->activate();
+    for (auto& s : copy.slots_)
+        copy.layoutChart(*s, s->view->viewport()->size(), s->last);
+    copy.refreshData();
+    painter->save();
+    painter->translate(target.topLeft());
+    painter->scale(target.width() / size.width(), target.height() / size.height());
+    painter->fillRect(QRect(QPoint(0, 0), size), palette().color(QPalette::Base));
+    copy.stack_->render(painter, QPoint(0, 0), QRegion(), QWidget::DrawChildren);
+    painter->restore();
 }
 
 bool ChartPanel::exportImage(const QString& path, QSize size, QString& error) {

@@ -109,6 +109,8 @@ public:
     // --- export -----------------------------------------------------------------------------
     //! Draws every shown chart, stacked, into `target` (re-laid out for its size).
     void render(QPainter* painter, const QRectF& target);
+    //! The smallest image that holds every chart without scrolling [px].
+    QSize minimumExportSize() const;
     //! Writes the stacked charts to a PNG or SVG file (by suffix) of `size` pixels.
     bool exportImage(const QString& path, QSize size, QString& error);
     //! The visible window as CSV (time, active tasks and every visible series at full
@@ -213,6 +215,8 @@ private:
     //! Shown: the user's choice and that of the series it follows (a demand, the dashed group).
     bool effectiveVisible(const Slot& s, std::size_t i) const;
     void updateCursorLabel();
+    //! "No charts: …" while there is nothing to chart.
+    void updatePlaceholder();
     void repaintOverlays();
     //! Task windows per task, sorted by start (rebuilt with the computation).
     void buildTaskWindows();
@@ -251,7 +255,7 @@ private:
     QList<int> highlighted_;
     LoadQuantity load_ = LoadQuantity::Force;
     bool showAccel_ = false;
-    bool rendering_ = false; //!< exporting: the charts are temporarily laid out for the image
+    bool exportCopy_ = false; //!< a panel laid out off screen for an image: no cursors, no shading
     double lastUpdateMs_ = 0;
 
     QToolBar* toolBar_;
@@ -260,6 +264,7 @@ private:
     QWidget* stack_;
     QVBoxLayout* stackLayout_;
     QLabel* cursorLabel_;
+    QLabel* placeholder_ = nullptr;
     QAction* resetZoom_;
     QAction* horizontalZoom_;
     QAction* accelerations_;

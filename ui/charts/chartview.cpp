@@ -33,7 +33,7 @@ ChartView::ChartView(ChartPanel* panel, int index, QChart* chart, QWidget* paren
 
 void ChartView::drawForeground(QPainter* painter, const QRectF& rect) {
     QChartView::drawForeground(painter, rect);
-    panel_->paintOverlay(index_, painter, true);
+    panel_->paintOverlay(index_, painter, !panel_->exportCopy_);
 }
 
 void ChartView::paintEvent(QPaintEvent* event) {
