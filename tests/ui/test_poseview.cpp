@@ -76,8 +76,14 @@ void TestPoseView::tipIsTheModelsTip() {
     const Profile& p = doc.computation()->profile;
     const double end = static_cast<double>(p.size - 1) * p.dt;
     QList<QPointF> tips;
-    for (double f : {0.0, 0.13, 0.3, 0.47, 0.62, 0.8, 1.0}) {
-        const double t = f * end;
+    // Fractions of the plan, and the middle of every task (a short hitch lift in a long pass
+    // falls between the fractions).
+    std::vector<double> times;
+    for (double f : {0.0, 0.13, 0.3, 0.47, 0.62, 0.8, 1.0})
+        times.push_back(f * end);
+    for (const TaskInstance& i : doc.computation()->schedule.instances)
+        times.push_back(std::min(end, 0.5 * (i.start_s + i.end_s)));
+    for (const double t : times) {
         view.setTime(t);
         const QImage image = view.canvas()->grab().toImage(); // paints
         const std::size_t k = static_cast<std::size_t>(std::llround(t / p.dt));
@@ -107,7 +113,19 @@ void TestPoseView::tipIsTheModelsTip() {
     }
     QVERIFY(tips.size() >= 3); // the machine moves during the cycle
     QVERIFY(!view.stateText().isEmpty());
-    QVERIFY(view.stateText().join(QLatin1Char(' ')).contains(QStringLiteral("°")));
+    // One line per joint and the payload, each value with its unit (° for a rotation).
+    const QStringList state = view.stateText();
+    QCOMPARE(state.size(), static_cast<qsizetype>(doc.machine()->dofs().size()) + 1);
+    for (std::size_t i = 0; i < doc.machine()->dofs().size(); ++i) {
+        const DofInfo& d = doc.machine()->dofs()[i];
+        const QString unit = d.kind == DofKind::Angle    ? QStringLiteral("°")
+                             : d.kind == DofKind::Length ? QStringLiteral(" m")
+                                                         : QStringLiteral(" rpm");
+        QVERIFY2(state[static_cast<qsizetype>(i)].contains(unit),
+                 qPrintable(state[static_cast<qsizetype>(i)]));
+    }
+    QVERIFY(state.back().endsWith(QStringLiteral(" kg")) ||
+            state.back().endsWith(QStringLiteral(" t")));
 }
 
 void TestPoseView::scaleStaysWhileThePoseChanges() {
