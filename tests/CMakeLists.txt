@@ -46,6 +46,7 @@ target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSIO
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
+        autosave
         chartpanel
         machineeditor
         mainwindow

@@ -3,6 +3,7 @@
 # the tests in tests/ui drive the same widgets.
 add_library(lpg_ui STATIC
     actuatorcolours.cpp actuatorcolours.h
+    autosave.cpp autosave.h
     actuatorsummarymodel.cpp actuatorsummarymodel.h
     boxtablemodel.cpp boxtablemodel.h
     charts/chartpanel.cpp charts/chartpanel.h

@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "autosave.h"
 #include "charts/chartpanel.h"
 #include "checkpanel.h"
 #include "machineeditor.h"
@@ -631,7 +632,46 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     saveSettings();
+    if (autosave_)
+        autosave_->markCleanExit();
     event->accept();
+}
+
+bool MainWindow::startAutosave(const QString& directory, int intervalMs) {
+    delete autosave_;
+    autosave_ = new Autosave(document_, directory, this);
+    bool restored = false;
+    if (autosave_->recoveryAvailable()) {
+        const QString file = autosave_->recoveredFilePath();
+        const QString name =
+            file.isEmpty() ? autosave_->recoveredName() : QDir::toNativeSeparators(file);
+        const auto answer = QMessageBox::question(
+            this, tr("Restore Unsaved Plan"),
+            tr("LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were "
+               "autosaved at %2.\n\nRestore them?")
+                .arg(name.isEmpty() ? tr("(untitled)") : name, autosave_->recoveredTime()),
+            QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
+        if (answer == QMessageBox::Yes) {
+            io::LoadedPlan loaded =
+                io::loadPlanFile(autosave_->autosavePath().toStdString(), document_->presets());
+            if (loaded.ok()) {
+                // The restored plan belongs to its file (Save writes there) but is not saved.
+                document_->reset(std::move(loaded.plan), file, autosave_->recoveredName());
+                document_->undoStack()->resetClean();
+                updateTitle();
+                statusBar()->showMessage(tr("Restored the autosaved plan %1").arg(name), 6000);
+                restored = true;
+            } else {
+                QMessageBox::warning(
+                    this, tr("Restore Unsaved Plan"),
+                    tr("The autosave could not be read:\n\n%1").arg(messagesText(loaded.messages)));
+            }
+        }
+        if (!restored)
+            autosave_->discard();
+    }
+    autosave_->start(intervalMs);
+    return restored;
 }
 
 } // namespace lpg::ui

@@ -26,6 +26,7 @@ class Messages;
 
 namespace lpg::ui {
 
+class Autosave;
 class ChartPanel;
 class CheckPanel;
 class MachineEditor;
@@ -68,6 +69,14 @@ public:
 
     //! Path of the example plan an id names ("material_handler_cycle"), or "".
     static QString examplePath(const QString& id);
+
+    // --- autosave and recovery --------------------------------------------------------------
+    //! Starts autosaving unsaved changes every `intervalMs` to `directory` (default: the
+    //! user's state directory). If the last session did not exit cleanly and left an autosave,
+    //! first asks whether to restore it. Returns true if the autosave was restored.
+    bool startAutosave(const QString& directory = {}, int intervalMs = 30000);
+    //! Null until startAutosave().
+    Autosave* autosave() const { return autosave_; }
 
 public slots:
     // --- menu actions (ask, and show errors in dialogs) ------------------------------------
@@ -120,6 +129,7 @@ private:
     QMenu* recentMenu_ = nullptr;
     QMenu* examplesMenu_ = nullptr;
     QLabel* statusSummary_ = nullptr;
+    Autosave* autosave_ = nullptr;
     bool layoutRestored_ = false; //!< the user's dock layout came from the settings
     bool shown_ = false;
 };

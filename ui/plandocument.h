@@ -56,6 +56,8 @@ public:
     std::shared_ptr<const Computation> computation() const { return computation_; }
     //! True when computation() belongs to the current plan.
     bool isComputationCurrent() const { return computedGeneration_ == generation_; }
+    //! Counts the changes of the plan (every edit, undo, redo and reset increments it).
+    std::uint64_t generation() const { return generation_; }
     bool isComputing() const { return watcher_.isRunning() || recomputeTimer_.isActive(); }
     //! Blocks (processing events) until the computation of the current plan has arrived.
     //! Returns false on timeout. Meant for tests and for exports.

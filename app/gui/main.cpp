@@ -75,5 +75,7 @@ int main(int argc, char** argv) {
     }
     if (!loaded)
         QMessageBox::warning(&window, QApplication::translate("main", "Open Plan"), error);
+    // Unsaved changes are autosaved every 30 s; after a crash the next start offers them.
+    window.startAutosave();
     return app.exec();
 }

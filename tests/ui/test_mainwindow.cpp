@@ -271,22 +271,6 @@ void TestMainWindow::titleShowsModified() {
     QVERIFY(w->isWindowModified()); // the saved state had the task removed
 }
 
-namespace {
-//! Answers the next message box with `button` once it is shown; records its text.
-void answerNextMessageBox(QMessageBox::StandardButton button, QString* text) {
-    QTimer::singleShot(0, [button, text] {
-        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-        if (!box) {
-            answerNextMessageBox(button, text); // not shown yet
-            return;
-        }
-        if (text)
-            *text = box->text();
-        box->button(button)->click();
-    });
-}
-} // namespace
-
 void TestMainWindow::unsavedChangesAsk() {
     auto w = newWindow();
     w->show();
@@ -296,15 +280,15 @@ void TestMainWindow::unsavedChangesAsk() {
     const QString forwarder = MainWindow::examplePath(QStringLiteral("forest_forwarder_cycle"));
     // Cancel: nothing happens.
     QString question;
-    answerNextMessageBox(QMessageBox::Cancel, &question);
+    test::answerNextMessageBox(QMessageBox::Cancel, &question);
     QVERIFY(!w->openFile(forwarder));
     QVERIFY(question.contains(QStringLiteral("unsaved changes")));
     QCOMPARE(doc->taskCount(), 8);
-    answerNextMessageBox(QMessageBox::Cancel, nullptr);
+    test::answerNextMessageBox(QMessageBox::Cancel, nullptr);
     QVERIFY(!w->close());
     QVERIFY(w->isVisible());
     // Discard: the other plan opens.
-    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    test::answerNextMessageBox(QMessageBox::Discard, nullptr);
     QVERIFY(w->openFile(forwarder));
     QCOMPARE(doc->machine()->type().id, std::string_view("forest_forwarder"));
     QVERIFY(!w->isWindowModified());
@@ -315,7 +299,7 @@ void TestMainWindow::unsavedChangesAsk() {
     f.write("not json");
     f.close();
     QString error;
-    answerNextMessageBox(QMessageBox::Ok, &error);
+    test::answerNextMessageBox(QMessageBox::Ok, &error);
     QVERIFY(!w->openFile(broken));
     QVERIFY(error.contains(QStringLiteral("broken-dialog.lpg.json")));
     QCOMPARE(doc->machine()->type().id, std::string_view("forest_forwarder"));

@@ -8,8 +8,12 @@
 #include "core/messages.h"
 #include "io/library.h"
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QCoreApplication>
+#include <QMessageBox>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QtTest>
 
 #include <memory>
@@ -44,6 +48,20 @@ inline bool loadExample(PlanDocument& doc, const char* id) {
         return false;
     doc.reset(std::move(l.plan), {});
     return doc.waitForComputation();
+}
+
+//! Answers the next message box with `button` once it is shown; records its text.
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text) {
+    QTimer::singleShot(0, [button, text] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) {
+            answerNextMessageBox(button, text); // not shown yet
+            return;
+        }
+        if (text)
+            *text = box->text();
+        box->button(button)->click();
+    });
 }
 
 } // namespace lpg::ui::test
