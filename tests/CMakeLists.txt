@@ -6,7 +6,8 @@ function(lpg_add_test name source)
     target_compile_definitions(${name} PRIVATE
         LPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-        LPG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+        LPG_BINARY_DIR="${CMAKE_BINARY_DIR}"
+        LPG_VERSION="${PROJECT_VERSION}")
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     lpg_set_warnings(${name})
     add_test(NAME ${name} COMMAND ${name})
@@ -30,6 +31,7 @@ set(LPG_MODEL_TESTS
     excavator
     wheelloader
     decimate
+    parameterdocs
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
@@ -48,6 +50,7 @@ if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
         autosave
         chartpanel
+        german
         machineeditor
         mainwindow
         plandocument

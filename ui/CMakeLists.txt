@@ -12,6 +12,8 @@ add_library(lpg_ui STATIC
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
     inserttaskscommand.cpp inserttaskscommand.h
+    helpwindows.cpp helpwindows.h
+    language.cpp language.h
     ledgermodel.cpp ledgermodel.h
     machineeditor.cpp machineeditor.h
     machinevariant.cpp machinevariant.h

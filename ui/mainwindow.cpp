@@ -3,6 +3,7 @@
 #include "autosave.h"
 #include "charts/chartpanel.h"
 #include "checkpanel.h"
+#include "helpwindows.h"
 #include "machineeditor.h"
 #include "plandocument.h"
 #include "planeditor.h"
@@ -18,6 +19,7 @@
 #include "io/library.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -231,8 +233,47 @@ void MainWindow::createMenus() {
     charts->addAction(chartPanel_->exportImageAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* docs =
+        help->addAction(tr("&Model Documentation"), this, &MainWindow::showModelDocumentation);
+    docs->setShortcut(QKeySequence::HelpContents);
+    docs->setObjectName(QStringLiteral("ModelDocumentationAction"));
+    // The language of the next start (a running window keeps its texts).
+    QMenu* language = help->addMenu(tr("&Language"));
+    language->setObjectName(QStringLiteral("LanguageMenu"));
+    auto* languages = new QActionGroup(this);
+    const QString current = preferences::language.get();
+    const std::pair<QString, QString> choices[] = {
+        {QString(), tr("System Default")},
+        {QStringLiteral("en"), QStringLiteral("English")},
+        {QStringLiteral("de"), QStringLiteral("Deutsch")},
+    };
+    for (const auto& [code, name] : choices) {
+        QAction* a = language->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(code == current);
+        a->setData(code);
+        languages->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code = code] {
+            preferences::language.set(code);
+            statusBar()->showMessage(tr("The language changes when LPG is started next."), 6000);
+        });
+    }
+    help->addSeparator();
     help->addAction(tr("&About LPG"), this, &MainWindow::about);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::showModelDocumentation() {
+    if (!documentation_)
+        documentation_ = new DocumentationWindow(this);
+    QString error;
+    if (!documentation_->load(modelDocumentationPath(), error)) {
+        QMessageBox::warning(this, tr("Model Documentation"), error);
+        return;
+    }
+    documentation_->show();
+    documentation_->raise();
+    documentation_->activateWindow();
 }
 
 void MainWindow::connectViews() {
@@ -618,12 +659,7 @@ void MainWindow::updateExamplesMenu() {
 }
 
 void MainWindow::about() {
-    QMessageBox::about(
-        this, tr("About LPG"),
-        tr("<h3>LPG %1</h3><p>Load Profile Generator for non-road mobile machinery.</p><p>Choose "
-           "a machine and its working tasks, edit the plan, and LPG computes the joint motions "
-           "and the actuator loads of the whole cycle.</p>")
-            .arg(QStringLiteral(LPG_VERSION)));
+    QMessageBox::about(this, tr("About LPG"), aboutText());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

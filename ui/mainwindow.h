@@ -29,6 +29,7 @@ namespace lpg::ui {
 class Autosave;
 class ChartPanel;
 class CheckPanel;
+class DocumentationWindow;
 class MachineEditor;
 class PlanDocument;
 class PlanEditor;
@@ -77,6 +78,8 @@ public:
     bool startAutosave(const QString& directory = {}, int intervalMs = 30000);
     //! Null until startAutosave().
     Autosave* autosave() const { return autosave_; }
+    //! Null until Help → Model Documentation was shown.
+    DocumentationWindow* documentationWindow() const { return documentation_; }
 
 public slots:
     // --- menu actions (ask, and show errors in dialogs) ------------------------------------
@@ -89,6 +92,8 @@ public slots:
     void importListing();
     void exportCsvReport();
     void about();
+    //! Help → Model Documentation: docs/model.md from the installed copy.
+    void showModelDocumentation();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -130,6 +135,7 @@ private:
     QMenu* examplesMenu_ = nullptr;
     QLabel* statusSummary_ = nullptr;
     Autosave* autosave_ = nullptr;
+    DocumentationWindow* documentation_ = nullptr;
     bool layoutRestored_ = false; //!< the user's dock layout came from the settings
     bool shown_ = false;
 };

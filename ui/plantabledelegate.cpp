@@ -37,8 +37,8 @@ QWidget* PlanTableDelegate::createEditor(QWidget* parent, const QStyleOptionView
         auto* box = new QComboBox(parent);
         if (const Machine* m = model->document()->machine())
             for (const TaskKind& k : m->taskKinds()) {
-                box->addItem(toQString(k.label), toQString(k.name));
-                box->setItemData(box->count() - 1, toQString(k.help), Qt::ToolTipRole);
+                box->addItem(taskKindLabel(k), toQString(k.name));
+                box->setItemData(box->count() - 1, taskKindHelp(k), Qt::ToolTipRole);
             }
         return box;
     }

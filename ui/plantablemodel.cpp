@@ -280,7 +280,7 @@ QVariant PlanTableModel::displayData(int row, Column c) const {
     };
     switch (c) {
     case Column::Task:
-        return kind ? toQString(kind->label) : QString::fromStdString(t.name);
+        return kind ? taskKindLabel(*kind) : QString::fromStdString(t.name);
     case Column::Start:
         switch (t.start) {
         case StartMode::Append:
@@ -614,7 +614,7 @@ bool PlanTableModel::dropMimeData(const QMimeData* data, Qt::DropAction action, 
             std::string_view(name.constData(), static_cast<std::size_t>(name.size())));
         std::vector<Task> tasks{defaultTask(*document_, *kind, row)};
         document_->undoStack()->push(new InsertTasksCommand(
-            document_, row, std::move(tasks), tr("Add %1").arg(toQString(kind->label))));
+            document_, row, std::move(tasks), tr("Add %1").arg(taskKindLabel(*kind))));
         return true;
     }
     ParsedTasks parsed = tasksFromMimeData(data, document_->machine());

@@ -13,6 +13,7 @@ const Preference<QString> lastDirectory("Files/lastDirectory");
 const Preference<bool> germanCsv("Export/germanCsv", false);
 const Preference<QSize> chartExportSize("Export/chartSize", QSize(1600, 1000));
 const Preference<int> playbackSpeed("Pose/playbackSpeed", 1);
+const Preference<QString> language("General/language");
 } // namespace preferences
 
 void addRecentFile(const QString& path) {

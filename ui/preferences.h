@@ -43,6 +43,7 @@ extern const Preference<QString> lastDirectory;           //!< of the last file 
 extern const Preference<bool> germanCsv;                  //!< CSV export with ';' and decimal comma
 extern const Preference<QSize> chartExportSize;           //!< pixels of the last chart image export
 extern const Preference<int> playbackSpeed;               //!< pose-view playback: 1×, 2× or 5×
+extern const Preference<QString> language; //!< "" = the system's, else "en", "de" (next start)
 } // namespace preferences
 
 //! The most entries of File → Open Recent.

@@ -52,7 +52,8 @@ std::string resolveTaskName(const QString& field, const Machine* machine) {
     if (machine->findTaskKind(s))
         return s; // keeps an alias as written
     for (const TaskKind& k : machine->taskKinds())
-        if (field.compare(toQString(k.label), Qt::CaseInsensitive) == 0)
+        if (field.compare(toQString(k.label), Qt::CaseInsensitive) == 0 ||
+            field.compare(taskKindLabel(k), Qt::CaseInsensitive) == 0)
             return std::string(k.name);
     return {};
 }

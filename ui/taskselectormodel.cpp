@@ -85,8 +85,7 @@ void TaskSelectorModel::build() {
                               : tr("%1: its preset %2 was not found in the data directory.")
                                     .arg(text, toQString(type->default_preset)));
                 for (const TaskKind& kind : prototype->taskKinds()) {
-                    auto* f = new QStandardItem(capitalized(
-                        QCoreApplication::translate("TaskKind", std::string(kind.label).c_str())));
+                    auto* f = new QStandardItem(capitalized(taskKindLabel(kind)));
                     f->setData(static_cast<int>(Node::Function), NodeRole);
                     f->setData(toQString(type->id), MachineTypeRole);
                     f->setData(toQString(variant), VariantRole);
@@ -94,7 +93,7 @@ void TaskSelectorModel::build() {
                     f->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
                     f->setToolTip(tr("%1 (%2)\nDouble-click, press Enter or drag it into the plan "
                                      "to add it after the selected task.")
-                                      .arg(toQString(kind.help), toQString(kind.name)));
+                                      .arg(taskKindHelp(kind), toQString(kind.name)));
                     machineItem->appendRow(f);
                 }
                 categoryItem->appendRow(machineItem);

@@ -1,5 +1,6 @@
 #include "units.h"
 
+#include <QCoreApplication>
 #include <QLocale>
 
 #include <cmath>
@@ -43,6 +44,14 @@ QString formatQuantity(double value, const QString& unit, int significant) {
 
 QString dofUnitText(DofKind kind, int derivative) {
     return unitText(dofUnit(kind, derivative));
+}
+
+QString taskKindLabel(const TaskKind& kind) {
+    return QCoreApplication::translate("TaskKind", std::string(kind.label).c_str());
+}
+
+QString taskKindHelp(const TaskKind& kind) {
+    return QCoreApplication::translate("TaskKindHelp", std::string(kind.help).c_str());
 }
 
 } // namespace lpg::ui

@@ -26,6 +26,12 @@ QString unitSuffix(const QString& unit);
 //! "45°", "12 m", "3 s"; just the number for an empty unit.
 QString formatQuantity(double value, const QString& unit, int significant = 6);
 
+//! The translated display name of a task kind ("Boom lift" → "Ausleger heben") and its
+//! one-sentence description (the core defines them as data; translations/model_strings.cpp
+//! lists them for lupdate).
+QString taskKindLabel(const TaskKind& kind);
+QString taskKindHelp(const TaskKind& kind);
+
 //! Unit of a DOF value (derivative 0), rate (1) or acceleration (2), in display spelling.
 QString dofUnitText(DofKind kind, int derivative = 0);
 

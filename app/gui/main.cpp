@@ -1,18 +1,16 @@
 // lpg — LPG's desktop application. Everything but the command line lives in lpg::ui.
 
-#include "coretranslation.h"
+#include "language.h"
 #include "mainwindow.h"
 
 #include "core/messages.h"
 #include "io/library.h"
 
 #include <QApplication>
+#include <QCommandLineOption>
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QMessageBox>
-#include <QTranslator>
 
 #include <memory>
 
@@ -24,23 +22,29 @@ int main(int argc, char** argv) {
     QApplication::setApplicationVersion(QStringLiteral(LPG_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("org.lpgnrmm.lpg"));
 
-    // Qt's own texts, then LPG's (embedded at :/i18n/ once translations exist); the core's
-    // messages go through the same translators.
-    QTranslator qtTranslator;
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        QApplication::installTranslator(&qtTranslator);
-    QTranslator lpgTranslator;
-    if (lpgTranslator.load(QLocale(), QStringLiteral("lpg"), QStringLiteral("_"),
-                           QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&lpgTranslator);
-    lpg::ui::installCoreTranslation();
+    // The language: --lang, else the setting (Help → Language), else the system's. It is read
+    // before the parser so that --help is translated too.
+    QString requestedLanguage;
+    const QStringList arguments = QApplication::arguments();
+    for (qsizetype i = 1; i < arguments.size(); ++i) {
+        if (arguments[i] == QLatin1String("--lang") && i + 1 < arguments.size())
+            requestedLanguage = arguments[i + 1];
+        else if (arguments[i].startsWith(QLatin1String("--lang=")))
+            requestedLanguage = arguments[i].mid(7);
+    }
+    const QString language = lpg::ui::chooseLanguage(requestedLanguage);
+    const bool translated = lpg::ui::installTranslations(language);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(
         "main", "LPG — Load Profile Generator for non-road mobile machinery."));
     parser.addHelpOption();
     parser.addVersionOption();
+    parser.addOption(QCommandLineOption(
+        QStringLiteral("lang"),
+        QApplication::translate("main", "User-interface language: en or de (default: the "
+                                        "setting in Help → Language, else the system's)."),
+        QStringLiteral("LANG")));
     parser.addPositionalArgument(
         QStringLiteral("PLAN"),
         QApplication::translate("main", "Plan to open: a *.lpg.json file or the id of a bundled "
@@ -52,6 +56,11 @@ int main(int argc, char** argv) {
     auto presets = std::make_shared<const lpg::PresetCatalog>(lpg::io::loadPresets(presetMessages));
     lpg::ui::MainWindow window(presets);
     window.show();
+    if (!translated)
+        QMessageBox::warning(&window, QStringLiteral("LPG"),
+                             QApplication::translate("main", "The %1 translation was not found "
+                                                             "in %2; LPG runs in English.")
+                                 .arg(language, lpg::ui::translationsDirectory()));
     if (presetMessages.hasErrors()) {
         QStringList lines;
         for (const lpg::Message& m : presetMessages.items())

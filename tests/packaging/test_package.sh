@@ -28,6 +28,11 @@ for f in bin/lpg-cli share/lpg/machines/material_handler_35t.json share/lpg/exam
 done
 if [ -e "$build/bin/lpg" ]; then
   [ -x "$root/bin/lpg" ] || { echo "missing in the package: bin/lpg"; exit 1; }
+  # The German translation, LPG's and Qt's own.
+  for f in share/lpg/translations/lpg_de.qm share/lpg/translations/qtbase_de.qm; do
+    [ -s "$root/$f" ] || { echo "missing in the package: $f"; exit 1; }
+  done
+  QT_QPA_PLATFORM=offscreen "$root/bin/lpg" --version | grep -q "LPG"
 fi
 # The unpacked program finds its data next to itself (no LPG_DATA_DIR).
 unset LPG_DATA_DIR

@@ -5,6 +5,7 @@
 #include "checkmessagemodel.h"
 #include "checkpanel.h"
 #include "coretranslation.h"
+#include "helpwindows.h"
 #include "ledgermodel.h"
 #include "machineeditor.h"
 #include "machineparametermodel.h"
@@ -48,6 +49,9 @@
 #include <QStyleFactory>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTextBlock>
+#include <QTextBrowser>
+#include <QTextDocument>
 #include <QTimer>
 #include <QTranslator>
 #include <QTreeView>
@@ -163,6 +167,7 @@ private slots:
     void chartScreenshots();
     void viewsAreLinked();
     void editToRedrawInTheWindow();
+    void help();
 
 private:
     std::unique_ptr<MainWindow> newWindow();
@@ -735,6 +740,35 @@ void TestMainWindow::editToRedrawInTheWindow() {
           "(min %.1f, max %.1f)",
           doc->computation()->profile.size, times[times.size() / 2], times.front(), times.back());
     QVERIFY(times[times.size() / 2] < 1000);
+}
+
+// Help: the About text names the version, the licence and the paper; Help → Model
+// Documentation renders the installed model.md (headings as headings, the figure found).
+void TestMainWindow::help() {
+    const QString about = aboutText();
+    QVERIFY(about.contains(QStringLiteral(LPG_VERSION)));
+    QVERIFY(about.contains(QStringLiteral("MIT")));
+    QVERIFY(about.contains(QStringLiteral("Kapustyan")));
+    QVERIFY(about.contains(QStringLiteral("Development of a Load Profile Generator")));
+    auto w = newWindow();
+    QAction* docs = w->findChild<QAction*>(QStringLiteral("ModelDocumentationAction"));
+    QVERIFY(docs);
+    QCOMPARE(docs->shortcut(), QKeySequence(QKeySequence::HelpContents));
+    QVERIFY(QFileInfo::exists(modelDocumentationPath()));
+    docs->trigger();
+    DocumentationWindow* window = w->documentationWindow();
+    QVERIFY(window);
+    QVERIFY(window->isVisible());
+    const QTextDocument* doc = window->browser()->document();
+    QVERIFY(doc->toPlainText().contains(QStringLiteral("LPG model reference")));
+    // Markdown rendered, not shown as text: no "## " left, the first block is a heading.
+    QVERIFY(!doc->toPlainText().contains(QStringLiteral("## ")));
+    QCOMPARE(doc->begin().blockFormat().headingLevel(), 1);
+    // A missing file is reported, not shown empty.
+    QString error;
+    QVERIFY(!window->load(tmp_.filePath(QStringLiteral("missing.md")), error));
+    QVERIFY(error.contains(QStringLiteral("missing.md")));
+    window->close();
 }
 
 QTEST_MAIN(TestMainWindow)
