@@ -2,15 +2,14 @@
 
 #include "fuzzcommon.h"
 
-#include "json/jsonvalue.h"
 #include "plan/listingimport.h"
+#include "json/jsonvalue.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace lpg;
     static const MachineRef machine = [] {
         Messages m;
@@ -19,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return resolveMachine(ref, fuzz::presets(), m);
     }();
     Messages m;
-    const Plan plan = importListing(std::string_view(reinterpret_cast<const char*>(data), size), machine, "fuzz", m);
+    const Plan plan = importListing(std::string_view(reinterpret_cast<const char*>(data), size),
+                                    machine, "fuzz", m);
     if (m.hasErrors())
         return 0;
     fuzz::checkPlan(plan);

@@ -9,8 +9,7 @@
 #include <cstdint>
 #include <string>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     const lpg::io::LoadedPlan l = lpg::io::parsePlanText(text, "fuzz", lpg::fuzz::presets());
     if (!l.ok() || !l.plan.machine.machine)

@@ -11,8 +11,7 @@
 
 namespace lpg::fuzz {
 
-inline const PresetCatalog& presets()
-{
+inline const PresetCatalog& presets() {
     static const PresetCatalog catalog = [] {
         Messages m;
         PresetCatalog c = io::loadPresets(m);
@@ -27,8 +26,7 @@ inline const PresetCatalog& presets()
 
 //! Validates, and computes when the plan is valid and small enough to stay fast (the fuzzer
 //! explores inputs, not run time): every invariant the product relies on is checked.
-inline void checkPlan(const Plan& plan)
-{
+inline void checkPlan(const Plan& plan) {
     const Messages m = validatePlan(plan);
     if (m.hasErrors())
         return;
@@ -47,10 +45,12 @@ inline void checkPlan(const Plan& plan)
     // No NaN or infinity may reach a CSV or a chart.
     for (std::size_t ch = 0; ch < c.profile.columns.size(); ++ch)
         if (!c.profile.columns[ch].allFinite()) {
-            std::fprintf(stderr, "non-finite value in channel %s\n", c.profile.layout.specs[ch].name.c_str());
+            std::fprintf(stderr, "non-finite value in channel %s\n",
+                         c.profile.layout.specs[ch].name.c_str());
             std::abort();
         }
-    if (!std::isfinite(c.summary.energy_demand_J) || !std::isfinite(c.summary.peak_total_demand.value))
+    if (!std::isfinite(c.summary.energy_demand_J) ||
+        !std::isfinite(c.summary.peak_total_demand.value))
         std::abort();
 }
 

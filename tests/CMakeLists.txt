@@ -81,3 +81,11 @@ add_dependencies(test_safesave lpg-cli)
 add_test(NAME test_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh
          ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(test_package PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Formatting: the sources are clang-format clean (skipped where clang-format is missing).
+find_program(LPG_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(LPG_CLANG_FORMAT)
+    add_test(NAME test_format
+        COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${LPG_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.cmake)
+endif()

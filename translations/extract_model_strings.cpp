@@ -89,10 +89,11 @@ int main(int argc, char** argv) {
            "// update_model_strings); do not edit. The core's display texts, for lupdate only:\n"
            "// this file is not compiled.\n\n"
            "#include <QtGlobal>\n\n"
+           "// clang-format off\n"
            "[[maybe_unused]] static const char* const kModelStrings[] = {\n";
     for (const auto& [context, text] : strings)
         out << "    QT_TRANSLATE_NOOP(" << quoted(context) << ", " << quoted(text) << "),\n";
-    out << "};\n";
+    out << "};\n// clang-format on\n";
 
     if (argc > 1) {
         std::ofstream f(argv[1], std::ios::binary);

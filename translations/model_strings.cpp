@@ -4,6 +4,7 @@
 
 #include <QtGlobal>
 
+// clang-format off
 [[maybe_unused]] static const char* const kModelStrings[] = {
     QT_TRANSLATE_NOOP("Channel", "Arm"),
     QT_TRANSLATE_NOOP("Channel", "Arm acceleration"),
@@ -491,3 +492,4 @@
     QT_TRANSLATE_NOOP("TaskKindHelp", "Travel with the implement's D497 draft through the soil."),
     QT_TRANSLATE_NOOP("TaskKindHelp", "Travel without implement draft (road or headland)."),
 };
+// clang-format on
