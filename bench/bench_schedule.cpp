@@ -4,6 +4,7 @@
 
 #include "benchplans.h"
 
+#include "core/memory.h"
 #include "core/parallel.h"
 #include "plan/planvalidator.h"
 #include "schedule/scheduler.h"
@@ -20,7 +21,7 @@ struct KinematicColumns {
     void allocate(std::size_t dofs, std::size_t n) {
         columns.assign(3 * dofs + 2, Eigen::ArrayXd());
         for (auto& c : columns)
-            c.resize(static_cast<Eigen::Index>(n));
+            resizeColumn(c, static_cast<Eigen::Index>(n)); // as the profile's columns
     }
     std::size_t bytes() const {
         std::size_t b = 0;

@@ -1,6 +1,7 @@
 # lpg::model — the computation core: plain C++20 + Eigen, no Qt.
 add_library(lpg_model STATIC
     core/fastmath.cpp core/fastmath.h
+    core/memory.cpp core/memory.h
     core/messages.cpp core/messages.h
     core/numberformat.cpp core/numberformat.h
     core/parallel.h

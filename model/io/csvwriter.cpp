@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 
 namespace lpg::io {
 
@@ -119,6 +120,7 @@ CsvWriter::CsvWriter(ChunkWriter out, CsvFormat format, const ActiveTasks* activ
     , format_(format)
     , active_(active) {
     buffer_.reserve(1u << 22);
+    buffer_.resize(1u << 22); // used_ counts the text in it
 }
 
 void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
@@ -132,12 +134,15 @@ void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
         scales_.push_back(c.scale);
         names_.push_back(c.name);
     }
-    buffer_ += csvHeader(layout, format_.separator);
-    buffer_ += "\r\n";
+    const std::string header = csvHeader(layout, format_.separator) + "\r\n";
+    if (buffer_.size() < used_ + header.size())
+        buffer_.resize(used_ + header.size());
+    std::memcpy(buffer_.data() + used_, header.data(), header.size());
+    used_ += header.size();
 }
 
 bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const double*>& cols,
-                       std::string& out, std::string& error) const {
+                       std::string& out, std::size_t& used, std::string& error) const {
     const char sep = format_.separator;
     const char dec = format_.decimal;
     const std::size_t nc = cols.size();
@@ -159,8 +164,10 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
         longestSet = std::max(longestSet, s.size());
     // At most 24 characters per number plus the separator.
     const std::size_t rowMax = nc * 26 + longestSet + 4;
-    const std::size_t start = out.size();
-    out.resize(start + n * rowMax);
+    // The buffer only grows (a resize would zero-fill the worst case of every row each time).
+    const std::size_t start = used;
+    if (out.size() < start + n * rowMax)
+        out.resize(start + n * rowMax);
     char* p = out.data() + start;
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = k0 + i;
@@ -173,7 +180,7 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
                     translate("Csv",
                               "channel %1 is not finite (%2) at t = %3 s; no file was written"),
                     {names_[c], formatNumber(cols[c][i]), formatRounded(cols[0][i])});
-                out.resize(start);
+                used = start;
                 return false;
             }
             if (c > 0)
@@ -191,56 +198,75 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
         *p++ = '\r';
         *p++ = '\n';
     }
-    out.resize(static_cast<std::size_t>(p - out.data()));
+    used = static_cast<std::size_t>(p - out.data());
     return true;
 }
 
 void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols) {
     if (failed_)
         return;
-    if (!format(k0, n, cols, buffer_, error_)) {
+    if (!format(k0, n, cols, buffer_, used_, error_)) {
         failed_ = true;
         return;
     }
-    if (buffer_.size() > (1u << 22))
+    if (used_ > (1u << 22))
         flush();
+}
+
+namespace {
+//! One block formatted by a worker, handed to the writer in order.
+struct PreparedChunk {
+    std::string text;
+    std::size_t used = 0; //!< bytes of text that are the block's rows
+    std::string error;
+    bool ok = true;
+};
+} // namespace
+
+std::string CsvWriter::takeBuffer() const {
+    // Text buffers go round: a fresh multi-megabyte buffer per block would cost its page faults
+    // every time (more than the formatting on a VM).
+    const std::lock_guard lock(poolMutex_);
+    if (pool_.empty())
+        return {};
+    std::string s = std::move(pool_.back());
+    pool_.pop_back();
+    return s; // its size is kept: format() writes from the start and counts what it wrote
+}
+
+void CsvWriter::giveBack(std::string&& buffer) {
+    const std::lock_guard lock(poolMutex_);
+    if (pool_.size() < kPoolSize)
+        pool_.push_back(std::move(buffer));
 }
 
 std::shared_ptr<void> CsvWriter::prepare(std::size_t k0, std::size_t n,
                                          const std::vector<const double*>& cols) const {
-    struct Chunk {
-        std::string text;
-        std::string error;
-        bool ok = true;
-    };
-    auto chunk = std::make_shared<Chunk>();
-    chunk->ok = format(k0, n, cols, chunk->text, chunk->error);
+    auto chunk = std::make_shared<PreparedChunk>();
+    chunk->text = takeBuffer();
+    chunk->ok = format(k0, n, cols, chunk->text, chunk->used, chunk->error);
     return chunk;
 }
 
 void CsvWriter::consumePrepared(std::size_t, std::size_t, const std::vector<const double*>&,
                                 std::shared_ptr<void> prepared) {
-    struct Chunk {
-        std::string text;
-        std::string error;
-        bool ok = true;
-    };
     if (failed_ || !prepared)
         return;
-    auto* chunk = static_cast<Chunk*>(prepared.get());
+    auto* chunk = static_cast<PreparedChunk*>(prepared.get());
     if (!chunk->ok) {
         failed_ = true;
         error_ = chunk->error;
         return;
     }
     flush();
-    write(chunk->text);
+    write(chunk->text.data(), chunk->used);
+    giveBack(std::move(chunk->text));
 }
 
-void CsvWriter::write(const std::string& text) {
-    if (failed_ || text.empty())
+void CsvWriter::write(const char* data, std::size_t size) {
+    if (failed_ || size == 0)
         return;
-    if (!out_(text.data(), text.size())) {
+    if (!out_(data, size)) {
         failed_ = true;
         if (error_.empty())
             error_ = translate("Csv", "write failed");
@@ -248,14 +274,14 @@ void CsvWriter::write(const std::string& text) {
 }
 
 void CsvWriter::flush() {
-    if (failed_ || buffer_.empty())
+    if (failed_ || used_ == 0)
         return;
-    if (!out_(buffer_.data(), buffer_.size())) {
+    if (!out_(buffer_.data(), used_)) {
         failed_ = true;
         if (error_.empty())
             error_ = translate("Csv", "write failed");
     }
-    buffer_.clear();
+    used_ = 0;
 }
 
 bool CsvWriter::finish() {

@@ -7,7 +7,9 @@
 #include "io/files.h"
 #include "profile/compute.h"
 
+#include <mutex>
 #include <string>
+#include <vector>
 
 namespace lpg::io {
 
@@ -40,11 +42,15 @@ public:
     const std::string& error() const { return error_; }
 
 private:
-    //! Formats rows k0 … k0+n−1 into `out`; returns false (with `error`) on a non-finite value.
+    //! Formats rows k0 … k0+n−1 into `out` from byte `used` on (advancing it); returns false (with
+    //! `error`) on a non-finite value.
     bool format(std::size_t k0, std::size_t n, const std::vector<const double*>& columns,
-                std::string& out, std::string& error) const;
-    void write(const std::string& text);
+                std::string& out, std::size_t& used, std::string& error) const;
+    void write(const char* data, std::size_t size);
     void flush();
+    std::string takeBuffer() const;
+    void giveBack(std::string&& buffer);
+    static constexpr std::size_t kPoolSize = 8;
     ChunkWriter out_;
     CsvFormat format_;
     const ActiveTasks* active_ = nullptr;
@@ -52,8 +58,11 @@ private:
     std::vector<double> scales_;
     std::vector<std::string> names_;
     std::string buffer_;
+    std::size_t used_ = 0; //!< bytes of buffer_ waiting to be written
     std::string error_;
     bool failed_ = false;
+    mutable std::mutex poolMutex_;
+    mutable std::vector<std::string> pool_; //!< formatted-text buffers for reuse
 };
 
 //! Header line of the time-series CSV for a layout (without the trailing newline).

@@ -1,5 +1,6 @@
 #include "compute.h"
 
+#include "core/memory.h"
 #include "core/numberformat.h"
 #include "core/parallel.h"
 #include "core/text.h"
@@ -232,7 +233,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 std::move(options.recycle->columns); // reuse the memory of a previous result
         p.columns.resize(channels);
         for (auto& c : p.columns)
-            c.resize(static_cast<Eigen::Index>(N));
+            resizeColumn(c, static_cast<Eigen::Index>(N));
         std::vector<std::unique_ptr<BlockStats>> stats(blocks);
         std::vector<std::vector<EvalEvent>> blockEvents(blocks);
         pool.run(blocks, [&](std::size_t b) {
