@@ -22,6 +22,11 @@ if(LPG_SANITIZE)
     add_compile_options(-fsanitize=${LPG_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
     add_link_options(-fsanitize=${LPG_SANITIZE} -fno-sanitize-recover=all)
 endif()
+if(LPG_FUZZ)
+    # Coverage feedback from the whole core, not only from the fuzz targets' own files: without
+    # it libFuzzer mutates blind (the targets link -fsanitize=fuzzer themselves).
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 
