@@ -22,6 +22,19 @@ namespace {
 void edit(PlanDocument& doc, int row, const Task& t, TaskField field) {
     doc.undoStack()->push(new SetTaskCommand(&doc, row, t, field));
 }
+
+//! A session that edits the forwarder example and dies without a clean exit (QVERIFY failures
+//! here show up as the missing recovery in the test that called it).
+void crashedSession(const QString& dir) {
+    PlanDocument doc(test::presets());
+    QVERIFY(test::loadExample(doc, "forest_forwarder_cycle"));
+    Autosave a(&doc, dir);
+    a.start(60'000);
+    Task t = doc.task(1);
+    t.load_kg = 650;
+    edit(doc, 1, t, TaskField::Load);
+    QVERIFY(a.saveNow());
+}
 } // namespace
 
 class TestAutosave : public QObject {
@@ -76,17 +89,7 @@ void TestAutosave::writesOnlyUnsavedChanges() {
 
 void TestAutosave::crashLeavesARecoverableAutosave() {
     const QString dir = state_.filePath(QStringLiteral("crash"));
-    {
-        PlanDocument doc(test::presets());
-        QVERIFY(test::loadExample(doc, "forest_forwarder_cycle"));
-        Autosave a(&doc, dir);
-        a.start(60'000);
-        Task t = doc.task(1);
-        t.load_kg = 650;
-        edit(doc, 1, t, TaskField::Load);
-        QVERIFY(a.saveNow());
-        // The process dies here: no markCleanExit().
-    }
+    crashedSession(dir);
     PlanDocument next(test::presets());
     Autosave b(&next, dir);
     QVERIFY(b.recoveryAvailable());
@@ -142,20 +145,6 @@ void TestAutosave::saveDiscardsTheAutosave() {
     QVERIFY(!QFile::exists(a.autosavePath()));
     a.markCleanExit();
 }
-
-namespace {
-//! A session that edits the forwarder example and dies without a clean exit.
-void crashedSession(const QString& dir) {
-    PlanDocument doc(test::presets());
-    QVERIFY(test::loadExample(doc, "forest_forwarder_cycle"));
-    Autosave a(&doc, dir);
-    a.start(60'000);
-    Task t = doc.task(1);
-    t.load_kg = 650;
-    edit(doc, 1, t, TaskField::Load);
-    QVERIFY(a.saveNow());
-}
-} // namespace
 
 // The next start finds the autosave without the clean-exit marker and offers it; restored,
 // the plan is the edited one, unsaved (the title says so), and a clean exit removes it.
