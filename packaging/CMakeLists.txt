@@ -17,7 +17,13 @@ install(FILES
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg)
 # The build tree mirrors the installed documentation, so Help → Model documentation finds it
 # in both (<exe>/../share/doc/lpg).
-foreach(doc model.md machines.md machines-agri-industry.md geometry.svg)
+# The pose-view pictures of the machines the documents show.
+set(LPG_DOC_PICTURES
+    screenshots/pose-excavator.png screenshots/pose-wheel_loader.png
+    screenshots/pose-tractor.png screenshots/pose-forklift.png)
+list(TRANSFORM LPG_DOC_PICTURES PREPEND ${PROJECT_SOURCE_DIR}/docs/ OUTPUT_VARIABLE LPG_DOC_PICTURE_FILES)
+install(FILES ${LPG_DOC_PICTURE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg/screenshots)
+foreach(doc model.md machines.md machines-agri-industry.md geometry.svg ${LPG_DOC_PICTURES})
     configure_file(${PROJECT_SOURCE_DIR}/docs/${doc} ${CMAKE_BINARY_DIR}/share/doc/lpg/${doc} COPYONLY)
 endforeach()
 

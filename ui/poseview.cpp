@@ -331,11 +331,17 @@ QStringList PoseView::stateText() const {
             const ChannelSpec& s = p.layout.specs[c];
             if (s.role != ChannelRole::Position || s.dof != d.id)
                 continue;
+            // Rounded to what a reader of the pose can see (0.01°, 1 mm, 0.1 rpm): the tail
+            // of a ramp is not "1.9e-06°".
+            const double step = d.kind == DofKind::Length  ? 1e-3
+                                : d.kind == DofKind::Angle ? 1e-2
+                                                           : 1e-1;
+            const double value = p.columns[c][static_cast<Eigen::Index>(k)] * s.scale;
             lines << tr("%1 %2 = %3")
                          .arg(QCoreApplication::translate("Channel", s.label.c_str()),
                               toQString(d.symbol),
-                              formatQuantity(p.columns[c][static_cast<Eigen::Index>(k)] * s.scale,
-                                             unitText(s.unit), 4));
+                              formatQuantity(std::round(value / step) * step + 0.0,
+                                             unitText(s.unit), 6));
         }
     const ChannelSpec& ps = p.layout.specs[p.layout.payload];
     lines << tr("Payload %1")

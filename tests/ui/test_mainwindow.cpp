@@ -55,6 +55,7 @@
 #include <QTimer>
 #include <QTranslator>
 #include <QTreeView>
+#include <QUrl>
 #include <QtTest>
 
 using namespace lpg;
@@ -645,6 +646,33 @@ void TestMainWindow::chartScreenshots() {
     const QImage image = pose.grab().toImage();
     QVERIFY(colourCount(image) > 20);
     QVERIFY(image.save(screenshotDir() + QStringLiteral("/pose-view.png")));
+    // Every other machine in its pose view, at the moment of its example where the payload is
+    // largest (the tool loaded, the implement working).
+    for (const char* id :
+         {"forest_forwarder_cycle", "excavator_truck_loading", "wheel_loader_v_cycle",
+          "tractor_ploughing_pass", "forklift_vdi60_cycle"}) {
+        QString error;
+        QVERIFY2(w->loadFile(MainWindow::examplePath(QString::fromLatin1(id)), error),
+                 qPrintable(error));
+        QVERIFY(w->document()->waitForComputation());
+        const Profile& p = w->document()->computation()->profile;
+        const Eigen::ArrayXd& payload = p.columns[p.layout.payload];
+        Eigen::Index k = 0;
+        payload.maxCoeff(&k);
+        // Halfway into the loaded stretch, not at its first sample.
+        Eigen::Index end = k;
+        while (end + 1 < payload.size() && payload[end + 1] == payload[k])
+            ++end;
+        pose.setTime(static_cast<double>((k + end) / 2) * p.dt);
+        QTest::qWait(20);
+        const QImage machine = pose.grab().toImage();
+        QVERIFY(colourCount(machine) > 20);
+        const std::string_view type = w->document()->machine()->type().id;
+        QVERIFY(machine.save(
+            screenshotDir() +
+            QStringLiteral("/pose-%1.png")
+                .arg(QString::fromLatin1(type.data(), static_cast<qsizetype>(type.size())))));
+    }
 }
 
 void TestMainWindow::viewsAreLinked() {
@@ -764,6 +792,12 @@ void TestMainWindow::help() {
     // Markdown rendered, not shown as text: no "## " left, the first block is a heading.
     QVERIFY(!doc->toPlainText().contains(QStringLiteral("## ")));
     QCOMPARE(doc->begin().blockFormat().headingLevel(), 1);
+    // The pictures it shows are installed next to it.
+    const QVariant picture = window->browser()->loadResource(
+        QTextDocument::ImageResource, QUrl(QStringLiteral("screenshots/pose-excavator.png")));
+    QVERIFY(picture.isValid());
+    QVERIFY(!picture.value<QImage>().isNull() || !picture.value<QPixmap>().isNull() ||
+            !picture.toByteArray().isEmpty());
     // A missing file is reported, not shown empty.
     QString error;
     QVERIFY(!window->load(tmp_.filePath(QStringLiteral("missing.md")), error));
