@@ -84,6 +84,7 @@ template <bool rigid>
     const double lAB = k.lAB, xc = k.xc, yc = k.yc, lBD = k.lBD, lDC = k.lDC, mu = k.mu, DL = k.DL;
     const double boxI = k.boxI, boxM = k.boxM, boxMass = k.boxMass, pb = k.pb;
     const double bAp = k.bAp, bAa = k.bAa, aAp = k.aAp, aAa = k.aAa;
+    const double bInvAp = 1 / bAp, bInvAa = 1 / bAa, aInvAp = 1 / aAp, aInvAa = 1 / aAa;
     // Branch-free per-sample mechanics (vectorizes; selects instead of branches). The channels
     // are distinct arrays, so iterations are independent (ivdep).
     LPG_IVDEP
@@ -125,9 +126,14 @@ template <bool rigid>
             const double dx = Bx - xc;
             const double dy = By - yc;
             const double l = std::sqrt(dx * dx + dy * dy);
-            const double r = l > 0 ? (Bx * dy - By * dx) / l : 0.0; // B on C: no moment arm
+            // r = cross/l and F = τ/r = τ·l/cross from one division, d = 1/(l·cross); B on C
+            // (l = 0) or a vanishing cross product: no moment arm, no force.
+            const double cross = Bx * dy - By * dx;
+            const double lc = l * cross;
+            const double d = lc != 0 ? 1.0 / lc : 0.0;
+            const double r = cross * cross * d;
             const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauA / r : 0.0;
+            const double F = ok ? tauA * l * l * d : 0.0;
             const double v = r * w1[i];
             const double P = tauA * w1[i];
             rBoom[i] = r;
@@ -135,7 +141,7 @@ template <bool rigid>
             out[BoomLength][i] = l;
             out[BoomSpeed][i] = v;
             out[BoomForce][i] = F;
-            out[BoomPressure][i] = F >= 0 ? F / bAp : -F / bAa;
+            out[BoomPressure][i] = F >= 0 ? F * bInvAp : -F * bInvAa;
             out[BoomPower][i] = P;
             out[BoomDemand][i] = P >= 0 ? P : pb * (v > 0 ? bAp : bAa) * std::fabs(v);
             out[BoomRecoverable][i] = P < 0 ? -P : 0.0;
@@ -150,9 +156,12 @@ template <bool rigid>
             const double ex = Cx - Bx;
             const double ey = Cy - By;
             const double l = std::sqrt(ex * ex + ey * ey);
-            const double r = l > 0 ? (Cx * ey - Cy * ex) / l : 0.0;
+            const double cross = Cx * ey - Cy * ex;
+            const double lc = l * cross;
+            const double d = lc != 0 ? 1.0 / lc : 0.0;
+            const double r = cross * cross * d;
             const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauD / r : 0.0;
+            const double F = ok ? tauD * l * l * d : 0.0;
             const double v = r * w2[i];
             const double P = tauD * w2[i];
             rArm[i] = r;
@@ -160,7 +169,7 @@ template <bool rigid>
             out[ArmLength][i] = l;
             out[ArmSpeed][i] = v;
             out[ArmForce][i] = F;
-            out[ArmPressure][i] = F >= 0 ? F / aAp : -F / aAa;
+            out[ArmPressure][i] = F >= 0 ? F * aInvAp : -F * aInvAa;
             out[ArmPower][i] = P;
             out[ArmDemand][i] = P >= 0 ? P : pb * (v > 0 ? aAp : aAa) * std::fabs(v);
             out[ArmRecoverable][i] = P < 0 ? -P : 0.0;

@@ -76,9 +76,14 @@ void TestSafeSave::killDuringExport() {
         const int delay =
             static_cast<int>(QRandomGenerator::global()->bounded(static_cast<quint32>(duration)));
         QTest::qWait(delay);
-        const bool running = p->state() == QProcess::Running;
-        ::kill(static_cast<pid_t>(p->processId()), SIGKILL);
-        QVERIFY(p->waitForFinished(30000));
+        // Only a running child: the pid of a finished one is 0, and kill(0) would hit this
+        // process's whole group (the test runner with it).
+        const qint64 pid = p->processId();
+        const bool running = p->state() == QProcess::Running && pid > 0;
+        if (running)
+            ::kill(static_cast<pid_t>(pid), SIGKILL);
+        if (p->state() != QProcess::NotRunning) // (waitForFinished is false for a finished one)
+            QVERIFY(p->waitForFinished(30000));
         QFile after(out);
         QVERIFY2(after.open(QIODevice::ReadOnly), "the final name must still hold a file");
         const QByteArray content = after.readAll();
