@@ -55,6 +55,7 @@ if(LPG_BUILD_GUI)
         mainwindow
         plandocument
         plantablemodel
+        plansettings
         poseview
         summarypanel
         taskclipboard

@@ -2521,6 +2521,13 @@
     </message>
 </context>
 <context>
+    <name>SetSettingsCommand</name>
+    <message>
+        <source>Change the plan settings</source>
+        <translation>Planeinstellungen ändern</translation>
+    </message>
+</context>
+<context>
     <name>SetTaskCommand</name>
     <message>
         <source>Change the kind of task %1</source>
@@ -3779,6 +3786,10 @@ Möchten Sie sie wiederherstellen?</translation>
         <source>Model Documentation</source>
         <translation>Modelldokumentation</translation>
     </message>
+    <message>
+        <source>Plan &amp;Settings…</source>
+        <translation>&amp;Planeinstellungen…</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::PlanDocument</name>
@@ -3904,6 +3915,73 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
             <numerusform>%n Aufgabe eingefügt</numerusform>
             <numerusform>%n Aufgaben eingefügt</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::PlanSettingsDialog</name>
+    <message>
+        <source>Plan Settings</source>
+        <translation>Planeinstellungen</translation>
+    </message>
+    <message>
+        <source>Title of the plan, shown in the window and the reports (&quot;name&quot;)</source>
+        <translation>Titel des Plans, im Fenster und in den Berichten angezeigt (&quot;name&quot;)</translation>
+    </message>
+    <message>
+        <source>Sample interval Δt of the output grid, 0.0001 … 1 s (&quot;sample_interval_s&quot;)</source>
+        <translation>Abtastintervall Δt des Ausgaberasters, 0,0001 … 1 s (&quot;sample_interval_s&quot;)</translation>
+    </message>
+    <message>
+        <source>Ramp fraction used when a task&apos;s own ramp cannot reach its target, (0, 0.5] (&quot;default_ramp&quot;)</source>
+        <translation>Rampenanteil, der gilt, wenn die Rampe einer Aufgabe ihr Ziel nicht erreichen kann, (0, 0,5] (&quot;default_ramp&quot;)</translation>
+    </message>
+    <message>
+        <source>How many times the whole task list runs, 1 … 1 000 000 (&quot;cycle_repeats&quot;): an 8-hour shift of a 31-s cycle is 929</source>
+        <translation>Wie oft die ganze Aufgabenliste abläuft, 1 … 1 000 000 (&quot;cycle_repeats&quot;): eine 8-Stunden-Schicht mit einem 31-s-Arbeitsspiel sind 929</translation>
+    </message>
+    <message>
+        <source>Quasi-static (joint torques from gravity)</source>
+        <translation>Quasistatisch (Gelenkmomente aus der Schwerkraft)</translation>
+    </message>
+    <message>
+        <source>Rigid body (two-link dynamics)</source>
+        <translation>Starrkörper (Zweigelenk-Dynamik)</translation>
+    </message>
+    <message>
+        <source>How the joint torques are computed (&quot;dynamics&quot;, model.md §4.2)</source>
+        <translation>Wie die Gelenkmomente berechnet werden (&quot;dynamics&quot;, model.md §4.2)</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Name:</translation>
+    </message>
+    <message>
+        <source>Sample &amp;interval Δt:</source>
+        <translation>Abtast&amp;intervall Δt:</translation>
+    </message>
+    <message>
+        <source>Default &amp;ramp:</source>
+        <translation>Standard-&amp;Rampe:</translation>
+    </message>
+    <message>
+        <source>&amp;Cycle repeats:</source>
+        <translation>&amp;Wiederholungen des Arbeitsspiels:</translation>
+    </message>
+    <message>
+        <source>&amp;Dynamics:</source>
+        <translation>&amp;Dynamik:</translation>
+    </message>
+    <message>
+        <source>Initial pose (t = 0)</source>
+        <translation>Ausgangsstellung (t = 0)</translation>
+    </message>
+    <message>
+        <source>Value of %1 (%2) at t = 0 (&quot;initial_pose&quot;); the machine&apos;s default is %3</source>
+        <translation>Wert von %1 (%2) bei t = 0 (&quot;initial_pose&quot;); die Vorgabe der Maschine ist %3</translation>
+    </message>
+    <message>
+        <source>= %1 of operation (cycle %2)</source>
+        <translation>= %1 Betrieb (Arbeitsspiel %2)</translation>
     </message>
 </context>
 <context>

@@ -25,12 +25,14 @@ add_library(lpg_ui STATIC
     planeditor.cpp planeditor.h
     plantabledelegate.cpp plantabledelegate.h
     plantablemodel.cpp plantablemodel.h
+    plansettingsdialog.cpp plansettingsdialog.h
     poseview.cpp poseview.h
     quantityspinbox.cpp quantityspinbox.h
     preferences.cpp preferences.h
     removetaskscommand.cpp removetaskscommand.h
     reportexport.cpp reportexport.h
     setmachinecommand.cpp setmachinecommand.h
+    setsettingscommand.cpp setsettingscommand.h
     settaskcommand.cpp settaskcommand.h
     startedit.cpp startedit.h
     summarypanel.cpp summarypanel.h

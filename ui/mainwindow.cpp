@@ -7,10 +7,12 @@
 #include "machineeditor.h"
 #include "plandocument.h"
 #include "planeditor.h"
+#include "plansettingsdialog.h"
 #include "plantablemodel.h"
 #include "poseview.h"
 #include "preferences.h"
 #include "reportexport.h"
+#include "setsettingscommand.h"
 #include "summarypanel.h"
 #include "taskselector.h"
 #include "units.h"
@@ -213,6 +215,10 @@ void MainWindow::createMenus() {
     selectAll->setShortcut(QKeySequence::SelectAll);
     selectAll->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     planEditor_->QWidget::addAction(selectAll);
+    edit->addSeparator();
+    QAction* settings = edit->addAction(tr("Plan &Settings…"), this, &MainWindow::editPlanSettings);
+    settings->setObjectName(QStringLiteral("PlanSettingsAction"));
+    settings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
 
     edit->addSeparator();
     edit->addAction(chartPanel_->copyCsvAction());
@@ -261,6 +267,12 @@ void MainWindow::createMenus() {
     help->addSeparator();
     help->addAction(tr("&About LPG"), this, &MainWindow::about);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::editPlanSettings() {
+    PlanSettingsDialog dialog(document_, this);
+    if (dialog.exec() == QDialog::Accepted)
+        document_->undoStack()->push(new SetSettingsCommand(document_, dialog.settings()));
 }
 
 void MainWindow::showModelDocumentation() {

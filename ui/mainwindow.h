@@ -92,6 +92,8 @@ public slots:
     void importListing();
     void exportCsvReport();
     void about();
+    //! Edit → Plan Settings…: name, Δt, default ramp, cycle repeats, dynamics, initial pose.
+    void editPlanSettings();
     //! Help → Model Documentation: docs/model.md from the installed copy.
     void showModelDocumentation();
 

@@ -24,6 +24,20 @@
 
 namespace lpg::ui {
 
+//! The plan-wide settings of the plan file (model.md §2.1), edited together.
+struct PlanSettings {
+    std::string name;
+    double sample_interval_s = 0.01; //!< [s]
+    double default_ramp = 0.25;      //!< [-]
+    int cycle_repeats = 1;
+    Dynamics dynamics = Dynamics::QuasiStatic;
+    std::vector<PoseValue> initial_pose; //!< [deg | m]
+
+    static PlanSettings of(const Plan& plan);
+    void applyTo(Plan& plan) const;
+    bool operator==(const PlanSettings&) const;
+};
+
 class PlanDocument : public QObject {
     Q_OBJECT
 
@@ -71,6 +85,9 @@ public:
     std::vector<Task> removeTasks(int index, int count);
     void moveTask(int from, int to);
     void setMachineRef(MachineRef ref);
+    //! Name, Δt, default ramp, cycle repeats, dynamics and initial pose (the task list and the
+    //! machine stay).
+    void setSettings(const PlanSettings& settings);
 
 signals:
     void planAboutToBeReset();
@@ -84,6 +101,8 @@ signals:
     void taskMoved(int from, int to);
     //! The machine (parameters or type) changed; the task list did not.
     void machineChanged();
+    //! The plan's settings (name, Δt, default ramp, cycle repeats, dynamics, initial pose).
+    void settingsChanged();
     void filePathChanged();
     //! A new computation started (the shown results are about to become stale).
     void computationStarted();
