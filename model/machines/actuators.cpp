@@ -87,6 +87,21 @@ double surfaceRollingResistance(const std::string& s) {
     return -1;
 }
 
+TaskParamSpec gradeParam() {
+    return {"grade_percent",
+            TaskParamType::Number,
+            "%",
+            -100,
+            100,
+            false,
+            {},
+            "Slope along +x in percent (default 0)."};
+}
+
+TaskParamSpec rollingResistanceParam(std::string_view help) {
+    return {"rolling_resistance", TaskParamType::Number, "", 0, 1, false, {}, help};
+}
+
 EvalEvent vanishedArmEvent(const char* actuator, double time_s, double arm_m, std::size_t count) {
     EvalEvent e;
     e.severity = Severity::Error;

@@ -67,6 +67,12 @@ void appendDriveChannels(std::vector<ChannelSpec>& out);
 //! Rolling resistance of a named surface (model.md §4.5), or −1 for an unknown name.
 double surfaceRollingResistance(const std::string& surface);
 
+//! The drive tasks' "grade_percent" parameter: slope along +x, −100 … 100 %.
+TaskParamSpec gradeParam();
+//! The drive tasks' "rolling_resistance" parameter (f, 0 … 1) with its help text (which names
+//! what it overrides on that machine).
+TaskParamSpec rollingResistanceParam(std::string_view help);
+
 //! The plan-check error for samples where a cylinder's moment arm vanished.
 EvalEvent vanishedArmEvent(const char* actuator, double time_s, double arm_m, std::size_t count);
 

@@ -3,6 +3,7 @@
 #include "core/messages.h"
 #include "core/numberformat.h"
 #include "core/text.h"
+#include "machines/actuators.h"
 
 #include <cmath>
 
@@ -195,14 +196,7 @@ std::span<const DofInfo> BoomArmCrane::dofs() const {
 
 std::span<const TaskKind> BoomArmCrane::taskKinds() const {
     static const std::vector<TaskKind> kinds = [] {
-        const TaskParamSpec grade{"grade_percent",
-                                  TaskParamType::Number,
-                                  "%",
-                                  -100,
-                                  100,
-                                  false,
-                                  {},
-                                  "Slope along +x in percent (default 0)."};
+        const TaskParamSpec grade = gradeParam();
         const TaskParamSpec surface{"surface",
                                     TaskParamType::String,
                                     "",
@@ -212,14 +206,8 @@ std::span<const TaskKind> BoomArmCrane::taskKinds() const {
                                     {"asphalt", "gravel", "soil", "forest", "sand"},
                                     "Ground; sets the rolling resistance (asphalt 0.015, gravel "
                                     "0.04, soil 0.08, forest 0.15, sand 0.15)."};
-        const TaskParamSpec rolling{"rolling_resistance",
-                                    TaskParamType::Number,
-                                    "",
-                                    0,
-                                    1,
-                                    false,
-                                    {},
-                                    "Rolling-resistance coefficient f; overrides surface."};
+        const TaskParamSpec rolling =
+            rollingResistanceParam("Rolling-resistance coefficient f; overrides surface.");
         return std::vector<TaskKind>{
             {"boom_lift", {}, Boom, +1, false, {}, "Boom lift", "Raise the boom (θ1 increases)."},
             {"boom_lower", {}, Boom, -1, false, {}, "Boom lower", "Lower the boom (θ1 decreases)."},

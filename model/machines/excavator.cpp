@@ -10,6 +10,7 @@
 #include "core/messages.h"
 #include "core/numberformat.h"
 #include "core/text.h"
+#include "machines/actuators.h"
 #include "machines/machinetypes.h"
 #include "plan/plan.h"
 
@@ -353,22 +354,9 @@ std::span<const TaskKind> Excavator::taskKinds() const {
                                           {"crawler", "wheeled"},
                                           "Sets the rolling resistance (crawler f_crawler, wheeled "
                                           "f_wheeled); default: the machine's undercarriage."};
-        const TaskParamSpec grade{"grade_percent",
-                                  TaskParamType::Number,
-                                  "%",
-                                  -100,
-                                  100,
-                                  false,
-                                  {},
-                                  "Slope along +x in percent (default 0)."};
-        const TaskParamSpec rolling{"rolling_resistance",
-                                    TaskParamType::Number,
-                                    "",
-                                    0,
-                                    1,
-                                    false,
-                                    {},
-                                    "Rolling-resistance coefficient f; overrides undercarriage."};
+        const TaskParamSpec grade = gradeParam();
+        const TaskParamSpec rolling =
+            rollingResistanceParam("Rolling-resistance coefficient f; overrides undercarriage.");
         return std::vector<TaskKind>{
             {"boom_lift", {}, Boom, +1, false, {}, "Boom lift", "Raise the boom (θ1 increases)."},
             {"boom_lower", {}, Boom, -1, false, {}, "Boom lower", "Lower the boom (θ1 decreases)."},

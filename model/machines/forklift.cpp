@@ -181,22 +181,9 @@ std::span<const DofInfo> Forklift::dofs() const {
 
 std::span<const TaskKind> Forklift::taskKinds() const {
     static const std::vector<TaskKind> kinds = [] {
-        const TaskParamSpec grade{"grade_percent",
-                                  TaskParamType::Number,
-                                  "%",
-                                  -100,
-                                  100,
-                                  false,
-                                  {},
-                                  "Slope along +x in percent (default 0)."};
-        const TaskParamSpec rolling{"rolling_resistance",
-                                    TaskParamType::Number,
-                                    "",
-                                    0,
-                                    1,
-                                    false,
-                                    {},
-                                    "Rolling-resistance coefficient f; overrides the truck's."};
+        const TaskParamSpec grade = gradeParam();
+        const TaskParamSpec rolling =
+            rollingResistanceParam("Rolling-resistance coefficient f; overrides the truck's.");
         return std::vector<TaskKind>{
             {"drive",
              {},

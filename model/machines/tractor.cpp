@@ -314,8 +314,7 @@ std::span<const TaskKind> Tractor::taskKinds() const {
             return TaskParamSpec{key,   TaskParamType::String, "",  0, 0,
                                  false, std::move(choices),    help};
         };
-        const TaskParamSpec grade = number("grade_percent", "%", -100, 100, false,
-                                           "Slope along +x in percent (default 0).");
+        const TaskParamSpec grade = gradeParam();
         const std::vector<TaskParamSpec> field = {
             text("implement", draftKeys(),
                  "Table 3.1 implement (default: the tractor's mounted implement)."),
@@ -339,8 +338,7 @@ std::span<const TaskKind> Tractor::taskKinds() const {
              {text("surface", {"road", "field"},
                    "road (f_road, default) or field (f_field): road and headland travel (S5)."),
               grade,
-              number("rolling_resistance", "", 0, 1, false,
-                     "Rolling-resistance coefficient f; overrides surface.")},
+              rollingResistanceParam("Rolling-resistance coefficient f; overrides surface.")},
              "Drive",
              "Travel without implement draft (road or headland)."},
             {"plough",

@@ -10,6 +10,7 @@
 #include "core/messages.h"
 #include "core/numberformat.h"
 #include "core/text.h"
+#include "machines/actuators.h"
 #include "machines/machinetypes.h"
 #include "plan/plan.h"
 
@@ -230,14 +231,7 @@ std::span<const DofInfo> WheelLoader::dofs() const {
 
 std::span<const TaskKind> WheelLoader::taskKinds() const {
     static const std::vector<TaskKind> kinds = [] {
-        const TaskParamSpec grade{"grade_percent",
-                                  TaskParamType::Number,
-                                  "%",
-                                  -100,
-                                  100,
-                                  false,
-                                  {},
-                                  "Slope along +x in percent (default 0)."};
+        const TaskParamSpec grade = gradeParam();
         const TaskParamSpec surface{"surface",
                                     TaskParamType::String,
                                     "",
@@ -247,14 +241,8 @@ std::span<const TaskKind> WheelLoader::taskKinds() const {
                                     {"asphalt", "gravel", "soil", "forest", "sand"},
                                     "Ground; sets the rolling resistance (asphalt 0.015, gravel "
                                     "0.04, soil 0.08, forest 0.15, sand 0.15)."};
-        const TaskParamSpec rolling{"rolling_resistance",
-                                    TaskParamType::Number,
-                                    "",
-                                    0,
-                                    1,
-                                    false,
-                                    {},
-                                    "Rolling-resistance coefficient f; overrides surface."};
+        const TaskParamSpec rolling =
+            rollingResistanceParam("Rolling-resistance coefficient f; overrides surface.");
         const TaskParamSpec sp{"s_p", TaskParamType::Number,
                                "m",   0,
                                100,   true,
