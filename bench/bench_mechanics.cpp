@@ -34,14 +34,15 @@ void BM_Mechanics8hSummary(benchmark::State& state) {
     state.counters["samples"] = static_cast<double>(samples);
     state.counters["channels"] = static_cast<double>(channels);
 }
-// Args: threads, samples per block (0 = the default).
+// Args: threads, samples per block (0 = the default, kSummaryBlockSize). Blocks larger than the
+// core's cache show why the default is small.
 BENCHMARK(BM_Mechanics8hSummary)
     ->Args({1, 0})
     ->Args({2, 0})
+    ->Args({1, 128})
     ->Args({1, 1024})
-    ->Args({1, 2048})
-    ->Args({1, 4096})
-    ->Args({2, 2048})
+    ->Args({1, 8192})
+    ->Args({2, 8192})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Mechanics1hProfile(benchmark::State& state) {

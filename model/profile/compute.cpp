@@ -82,7 +82,14 @@ void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const Cha
     double* time = cols[layout.time];
     for (std::size_t i = 0; i < n; ++i)
         time[i] = static_cast<double>(k0 + i) * s.dt;
-    SampleBlock block;
+    // Per-thread block whose pointer lists keep their memory (no allocation per block).
+    thread_local SampleBlock block;
+    block.q.clear();
+    block.qd.clear();
+    block.qdd.clear();
+    block.dof_task.clear();
+    block.dof_last_task.clear();
+    block.out.clear();
     block.first = k0;
     block.size = n;
     block.dt = s.dt;
@@ -91,12 +98,6 @@ void evaluateBlock(const MachineEvaluator& machine, const Schedule& s, const Cha
     // Per-thread scratch for the governing-task indices (no allocation per block).
     thread_local std::vector<std::int32_t> taskScratch;
     taskScratch.resize(2 * s.timelines.size() * n);
-    block.q.reserve(s.timelines.size());
-    block.qd.reserve(s.timelines.size());
-    block.qdd.reserve(s.timelines.size());
-    block.dof_task.reserve(s.timelines.size());
-    block.dof_last_task.reserve(s.timelines.size());
-    block.out.reserve(layout.machine_count);
     for (std::size_t d = 0; d < s.timelines.size(); ++d) {
         std::int32_t* tasks = taskScratch.data() + 2 * d * n;
         std::int32_t* last = tasks + n;
@@ -212,7 +213,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     const Schedule& s = out.schedule;
     ChannelLayout layout = channelLayout(machine);
     const std::size_t N = s.samples;
-    const std::size_t B = std::max<std::size_t>(64, options.block_size);
+    // A summary-only block (every channel, per-thread scratch) fits the core's L2 cache.
+    const std::size_t B = std::max<std::size_t>(
+        64, options.block_size ? options.block_size
+                               : (options.keep_profile || sink ? 8192 : kSummaryBlockSize));
     const std::size_t blocks = (N + B - 1) / B;
     const std::size_t channels = layout.specs.size();
     SummaryAccumulator summary(plan, s, layout);
@@ -234,7 +238,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         p.columns.resize(channels);
         for (auto& c : p.columns)
             resizeColumn(c, static_cast<Eigen::Index>(N));
-        std::vector<std::unique_ptr<BlockStats>> stats(blocks);
+        std::vector<BlockStats> stats(blocks);
         std::vector<std::vector<EvalEvent>> blockEvents(blocks);
         pool.run(blocks, [&](std::size_t b) {
             const std::size_t k0 = b * B;
@@ -244,10 +248,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             for (std::size_t c = 0; c < channels; ++c)
                 ccols[c] = cols[c] = p.columns[c].data() + k0;
             evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b]);
-            stats[b] = summary.reduce(k0, n, ccols);
+            summary.reduce(k0, n, ccols, stats[b]);
         });
         for (std::size_t b = 0; b < blocks; ++b) {
-            summary.merge(*stats[b]);
+            summary.merge(stats[b]);
             mergeEvents(events, blockEvents[b]);
         }
         if (layout.hasTotals()) {
@@ -279,31 +283,47 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     }
 
     if (!sink) {
-        // Summary only: every block independently on per-thread scratch; merge in order.
-        std::vector<std::unique_ptr<BlockStats>> stats(blocks);
-        std::vector<std::vector<EvalEvent>> blockEvents(blocks);
-        pool.run(blocks, [&](std::size_t b) {
+        // Summary only: chunks of consecutive blocks, one chunk per work item. A thread
+        // evaluates a chunk's blocks one after another on its own scratch, small enough to stay
+        // in the core's cache, and folds their stats into the chunk's; the chunks are merged in
+        // grid order. The chunk size is fixed in samples, so the sums do not depend on the
+        // number of threads.
+        const std::size_t perChunk = std::max<std::size_t>(1, kSummaryChunkSamples / B);
+        const std::size_t chunks = (blocks + perChunk - 1) / perChunk;
+        std::vector<BlockStats> stats(chunks);
+        std::vector<std::vector<EvalEvent>> chunkEvents(chunks);
+        pool.run(chunks, [&](std::size_t ch) {
             thread_local std::vector<double> scratch;
+            thread_local std::vector<double*> cols;
+            thread_local std::vector<const double*> ccols;
+            thread_local BlockStats one;
+            thread_local std::vector<EvalEvent> ev;
             scratch.resize(channels * B);
-            const std::size_t k0 = b * B;
-            const std::size_t n = std::min(B, N - k0);
-            std::vector<double*> cols(channels);
-            std::vector<const double*> ccols(channels);
+            cols.resize(channels);
+            ccols.resize(channels);
             for (std::size_t c = 0; c < channels; ++c)
                 ccols[c] = cols[c] = scratch.data() + c * B;
-            evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b], false);
-            stats[b] = summary.reduce(k0, n, ccols);
+            const std::size_t bEnd = std::min(blocks, (ch + 1) * perChunk);
+            for (std::size_t b = ch * perChunk; b < bEnd; ++b) {
+                const std::size_t k0 = b * B;
+                const std::size_t n = std::min(B, N - k0);
+                ev.clear();
+                evaluateBlock(*evaluator, s, layout, k0, n, cols, &ev, false);
+                summary.reduce(k0, n, ccols, one);
+                stats[ch].append(one);
+                mergeEvents(chunkEvents[ch], ev);
+            }
         });
-        for (std::size_t b = 0; b < blocks; ++b) {
-            summary.merge(*stats[b]);
-            mergeEvents(events, blockEvents[b]);
+        for (std::size_t ch = 0; ch < chunks; ++ch) {
+            summary.merge(stats[ch]);
+            mergeEvents(events, chunkEvents[ch]);
         }
     } else {
         // Streaming to a sink: groups of blocks are evaluated (and prepared) in parallel, then
         // handed over in grid order with the running cumulative energy.
         const std::size_t G = 2 * static_cast<std::size_t>(threads);
         std::vector<std::vector<double>> scratch(G, std::vector<double>(channels * B));
-        std::vector<std::unique_ptr<BlockStats>> stats(G);
+        std::vector<BlockStats> stats(G);
         std::vector<std::vector<EvalEvent>> blockEvents(G);
         std::vector<std::shared_ptr<void>> prepared(G);
         auto columnsOf = [&](std::size_t g) {
@@ -324,7 +344,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                     cols[c] = scratch[g].data() + c * B;
                 blockEvents[g].clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], true);
-                stats[g] = summary.reduce(k0, n, columnsOf(g));
+                summary.reduce(k0, n, columnsOf(g), stats[g]);
             });
             for (std::size_t g = 0; g < group && layout.hasTotals(); ++g) {
                 const std::size_t k0 = (b0 + g) * B;
@@ -345,7 +365,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 });
             for (std::size_t g = 0; g < group; ++g) {
                 const std::size_t k0 = (b0 + g) * B;
-                summary.merge(*stats[g]);
+                summary.merge(stats[g]);
                 mergeEvents(events, blockEvents[g]);
                 sink->consumePrepared(k0, std::min(B, N - k0), columnsOf(g),
                                       std::move(prepared[g]));

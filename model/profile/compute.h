@@ -42,12 +42,18 @@ public:
     }
 };
 
+//! Samples per block when only the summary is wanted: every channel of a block stays in the
+//! core's L1/L2 cache (43 channels × 256 × 8 B = 88 kB).
+inline constexpr std::size_t kSummaryBlockSize = 256;
+//! Samples per work item of the summary-only computation (consecutive blocks of one thread).
+inline constexpr std::size_t kSummaryChunkSamples = 32768;
+
 struct ComputeOptions {
-    ScheduleOptions schedule;      //!< --dt / --repeat overrides
-    bool keep_profile = true;      //!< keep every channel in memory (GUI, tests)
-    unsigned threads = 0;          //!< worker threads, 0 = all cores
-    std::size_t block_size = 8192; //!< samples per block
-    Profile* recycle = nullptr;    //!< a previous profile whose column memory may be reused
+    ScheduleOptions schedule;   //!< --dt / --repeat overrides
+    bool keep_profile = true;   //!< keep every channel in memory (GUI, tests)
+    unsigned threads = 0;       //!< worker threads, 0 = all cores
+    std::size_t block_size = 0; //!< samples per block, 0 = automatic
+    Profile* recycle = nullptr; //!< a previous profile whose column memory may be reused
 };
 
 struct Computation {

@@ -168,10 +168,11 @@ SummaryAccumulator::SummaryAccumulator(const Plan& plan, const Schedule& schedul
 
 SummaryAccumulator::~SummaryAccumulator() = default;
 
-std::unique_ptr<BlockStats>
-SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
-                           const std::vector<const double*>& cols) const {
-    auto st = std::make_unique<BlockStats>();
+void SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
+                                const std::vector<const double*>& cols, BlockStats& stats) const {
+    BlockStats* st = &stats;
+    st->ledger.clear();
+    st->ranges.clear();
     st->k0 = k0;
     st->n = n;
     const std::size_t T = d->tracked.size();
@@ -274,7 +275,62 @@ SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
             }
         }
     }
-    return st;
+}
+
+void BlockStats::append(const BlockStats& b) {
+    if (n == 0) {
+        *this = b;
+        return;
+    }
+    n += b.n;
+    last = b.last;
+    for (std::size_t t = 0; t < sum.size(); ++t) {
+        sum[t] += b.sum[t];
+        if (b.max[t].value > max[t].value)
+            max[t] = b.max[t];
+        if (b.maxAbs[t].value > maxAbs[t].value)
+            maxAbs[t] = b.maxAbs[t];
+        const Exceedance& e = b.exceed[t];
+        if (e.any) {
+            Exceedance& g = exceed[t];
+            if (!g.any) {
+                g.any = true;
+                g.first_time = e.first_time;
+            }
+            g.count += e.count;
+            if (e.beyond > g.beyond) {
+                g.beyond = e.beyond;
+                g.max = e.max;
+            }
+        }
+    }
+    // A task copy or a cycle that continues from the previous block has its entry among the
+    // last few: add to it instead of growing the lists block by block.
+    const std::size_t ledgerTail = ledger.size();
+    for (const auto& [slot, J] : b.ledger) {
+        bool found = false;
+        for (std::size_t i = ledgerTail; i-- > 0 && ledgerTail - i <= 2 * b.ledger.size();)
+            if (ledger[i].first == slot) {
+                ledger[i].second += J;
+                found = true;
+                break;
+            }
+        if (!found)
+            ledger.emplace_back(slot, J);
+    }
+    const std::size_t rangeTail = ranges.size();
+    for (const Range& r : b.ranges) {
+        bool found = false;
+        for (std::size_t i = rangeTail; i-- > 0 && rangeTail - i <= 2 * b.ranges.size();)
+            if (ranges[i].tracked == r.tracked && ranges[i].cycle == r.cycle) {
+                ranges[i].min = std::min(ranges[i].min, r.min);
+                ranges[i].max = std::max(ranges[i].max, r.max);
+                found = true;
+                break;
+            }
+        if (!found)
+            ranges.push_back(r);
+    }
 }
 
 void SummaryAccumulator::merge(const BlockStats& st) {

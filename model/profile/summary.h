@@ -104,6 +104,10 @@ struct BlockStats {
         double min, max;
     };
     std::vector<Range> ranges;
+
+    //! Appends the stats of the blocks that follow (`next.k0 == k0 + n`); an empty stats
+    //! (n == 0) becomes a copy of `next`, its memory reused.
+    void append(const BlockStats& next);
 };
 
 class SummaryAccumulator {
@@ -111,9 +115,10 @@ public:
     SummaryAccumulator(const Plan& plan, const Schedule& schedule, const ChannelLayout& layout);
     ~SummaryAccumulator();
 
-    //! Reduces one evaluated block (thread-safe; call from any thread).
-    std::unique_ptr<BlockStats> reduce(std::size_t k0, std::size_t n,
-                                       const std::vector<const double*>& cols) const;
+    //! Reduces one evaluated block into `stats` (thread-safe; call from any thread). `stats`
+    //! is overwritten; its memory is reused, so a caller can keep one per slot.
+    void reduce(std::size_t k0, std::size_t n, const std::vector<const double*>& cols,
+                BlockStats& stats) const;
     //! Merges the stats of consecutive blocks (call in grid order).
     void merge(const BlockStats& stats);
     //! The summary, and plan-check messages (limits exceeded, cylinder ranges) into `messages`.

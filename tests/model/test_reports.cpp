@@ -233,6 +233,53 @@ int runCli(const QStringList& args, QByteArray* err = nullptr) {
     return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
 }
 
+//! Compares two JSON values: equal structure and strings, numbers within `rel` of the larger
+//! magnitude plus 1e-9 (report units: kJ, kW, bar …; for sums that cancel to about zero).
+//! Returns the path of the first difference, empty if none.
+std::string jsonDifference(const lpg::json::Value& a, const lpg::json::Value& b, double rel,
+                           const std::string& path = "$") {
+    using lpg::json::Type;
+    if (a.type() != b.type())
+        return path + ": different types";
+    switch (a.type()) {
+    case Type::Number: {
+        const double x = a.toNumber(), y = b.toNumber();
+        const double scale = std::max({std::fabs(x), std::fabs(y), 1e-300});
+        if (std::fabs(x - y) > rel * scale + 1e-9)
+            return path + ": " + std::to_string(x) + " vs " + std::to_string(y);
+        return {};
+    }
+    case Type::String:
+        return a.toString() == b.toString()
+                   ? std::string()
+                   : path + ": \"" + a.toString() + "\" vs \"" + b.toString() + "\"";
+    case Type::Array: {
+        if (a.toArray().size() != b.toArray().size())
+            return path + ": arrays of different length";
+        for (std::size_t i = 0; i < a.toArray().size(); ++i)
+            if (auto d = jsonDifference(a.toArray()[i], b.toArray()[i], rel,
+                                        path + "[" + std::to_string(i) + "]");
+                !d.empty())
+                return d;
+        return {};
+    }
+    case Type::Object: {
+        if (a.toObject().size() != b.toObject().size())
+            return path + ": objects of different size";
+        for (const auto& [key, value] : a.toObject()) {
+            const lpg::json::Value* other = b.find(key);
+            if (!other)
+                return path + "." + key + ": missing";
+            if (auto d = jsonDifference(value, *other, rel, path + "." + key); !d.empty())
+                return d;
+        }
+        return {};
+    }
+    default:
+        return a == b ? std::string() : path + ": differ";
+    }
+}
+
 } // namespace
 
 class TestReports : public QObject {
@@ -252,6 +299,8 @@ private slots:
     void vanishingMomentArm_data();
     void vanishingMomentArm();
     void cylinderRangesPerCycle();
+    void summaryPathsAgree_data();
+    void summaryPathsAgree();
 
 private:
     QTemporaryDir dir_;
@@ -784,6 +833,46 @@ void TestReports::cylinderRangesPerCycle() {
             QVERIFY2(m.text.find("2 cycles") != std::string::npos, m.text.c_str());
         }
     QCOMPARE(infos, 2);
+}
+
+// The summary-only computation (small cache-resident blocks folded into chunks on two
+// threads) gives the same report as the summary of a full in-memory profile: every energy,
+// peak and its time, the per-task ledger, the cylinder ranges per cycle and the messages.
+// Sums are added in another order, hence the 1e-9.
+void TestReports::summaryPathsAgree_data() {
+    QTest::addColumn<QString>("example");
+    for (const char* e : {"material_handler_cycle", "material_handler_listing2",
+                          "forest_forwarder_cycle", "excavator_truck_loading",
+                          "wheel_loader_v_cycle", "tractor_ploughing_pass", "forklift_vdi60_cycle"})
+        QTest::newRow(e) << QString(e);
+}
+
+void TestReports::summaryPathsAgree() {
+    QFETCH(QString, example);
+    std::string error;
+    const auto text = lpg::io::readFile(lpg::io::examplePlanPath(example.toStdString()), error);
+    QVERIFY2(text, error.c_str());
+    lpg::ComputeOptions full;
+    full.threads = 1;
+    full.schedule.cycle_repeats = 60; // several chunks of 32768 samples
+    std::string why;
+    const auto ref = lpgtest::compute(*text, why, false, full);
+    QVERIFY2(ref, why.c_str());
+    QVERIFY(ref->c.schedule.samples > 2 * lpg::kSummaryChunkSamples);
+    const lpg::json::Value expected =
+        lpg::io::summaryJson(ref->loaded.plan, ref->c.summary, ref->c.messages);
+    for (const std::size_t block : {std::size_t(0), std::size_t(64), std::size_t(1000)}) {
+        lpg::ComputeOptions o = full;
+        o.keep_profile = false;
+        o.threads = 2;
+        o.block_size = block;
+        const auto r = lpgtest::compute(*text, why, false, o);
+        QVERIFY2(r, why.c_str());
+        QVERIFY(r->c.profile.columns.empty());
+        const std::string d = jsonDifference(
+            expected, lpg::io::summaryJson(r->loaded.plan, r->c.summary, r->c.messages), 1e-9);
+        QVERIFY2(d.empty(), qPrintable(QString("block %1: %2").arg(block).arg(d.c_str())));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestReports)
