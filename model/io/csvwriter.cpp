@@ -1,5 +1,6 @@
 #include "csvwriter.h"
 
+#include "core/memory.h"
 #include "core/numberformat.h"
 #include "core/text.h"
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <mutex>
 
 namespace lpg::io {
@@ -115,12 +117,27 @@ std::string csvHeader(const ChannelLayout& layout, char separator) {
     return h;
 }
 
+void TextBuffer::reserve(std::size_t n, std::size_t keep) {
+    if (n <= capacity_)
+        return;
+    const std::size_t cap = std::max(n, capacity_ + capacity_ / 2);
+    std::unique_ptr<char[]> p(new char[cap]); // default-initialised: not zeroed
+    adviseHugePages(p.get(), cap);
+    if (keep > 0)
+        std::memcpy(p.get(), data_.get(), keep);
+    data_ = std::move(p);
+    capacity_ = cap;
+}
+
 CsvWriter::CsvWriter(ChunkWriter out, CsvFormat format, const ActiveTasks* active)
     : out_(std::move(out))
     , format_(format)
     , active_(active) {
-    buffer_.reserve(1u << 22);
-    buffer_.resize(1u << 22); // used_ counts the text in it
+    buffer_.reserve(1u << 22); // used_ counts the text in it
+}
+
+CsvWriter::~CsvWriter() {
+    stopWriter(true);
 }
 
 void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
@@ -135,14 +152,13 @@ void CsvWriter::begin(const ChannelLayout& layout, const Schedule& schedule) {
         names_.push_back(c.name);
     }
     const std::string header = csvHeader(layout, format_.separator) + "\r\n";
-    if (buffer_.size() < used_ + header.size())
-        buffer_.resize(used_ + header.size());
+    buffer_.reserve(used_ + header.size(), used_);
     std::memcpy(buffer_.data() + used_, header.data(), header.size());
     used_ += header.size();
 }
 
 bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const double*>& cols,
-                       std::string& out, std::size_t& used, std::string& error) const {
+                       TextBuffer& out, std::size_t& used, std::string& error) const {
     const char sep = format_.separator;
     const char dec = format_.decimal;
     const std::size_t nc = cols.size();
@@ -162,13 +178,24 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
     std::size_t longestSet = 0;
     for (const std::string& s : active_->sets)
         longestSet = std::max(longestSet, s.size());
-    // At most 24 characters per number plus the separator.
+    // At most 24 characters per number plus the separator; a repeated number is copied as 32
+    // bytes (hence the slack at the end).
+    constexpr std::size_t kCopy = 32;
     const std::size_t rowMax = nc * 26 + longestSet + 4;
-    // The buffer only grows (a resize would zero-fill the worst case of every row each time).
     const std::size_t start = used;
-    if (out.size() < start + n * rowMax)
-        out.resize(start + n * rowMax);
-    char* p = out.data() + start;
+    out.reserve(start + n * rowMax + kCopy, start);
+    char* const base = out.data();
+    char* p = base + start;
+    // A value equal to the one above it (a joint that holds, a constant inertia …) is copied
+    // from the previous row's text instead of formatted again: the previous row is at least
+    // 2·nc − 1 > kCopy bytes back, so the fixed-size copy never overlaps.
+    thread_local std::vector<double> lastValue;
+    thread_local std::vector<std::uint32_t> lastAt;
+    thread_local std::vector<std::uint8_t> lastLength;
+    lastValue.assign(nc, std::numeric_limits<double>::quiet_NaN()); // equal to nothing
+    lastAt.resize(nc);
+    lastLength.resize(nc);
+    const bool copyRepeats = 2 * nc - 1 > kCopy && n * rowMax < (std::size_t{1} << 32);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = k0 + i;
         while (run + 1 < runs.size() && runs[run + 1].first_sample <= k)
@@ -185,7 +212,16 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
             }
             if (c > 0)
                 *p++ = sep;
-            p = formatCsvNumber(p, v, dec);
+            const std::size_t at = static_cast<std::size_t>(p - base) - start;
+            if (copyRepeats && v == lastValue[c]) {
+                std::memcpy(p, base + start + lastAt[c], kCopy);
+                p += lastLength[c];
+            } else {
+                p = formatCsvNumber(p, v, dec);
+                lastValue[c] = v;
+                lastLength[c] = static_cast<std::uint8_t>(p - base - start - at);
+            }
+            lastAt[c] = static_cast<std::uint32_t>(at);
             if (c == 0) {
                 *p++ = sep;
                 if (!runs.empty()) {
@@ -198,13 +234,14 @@ bool CsvWriter::format(std::size_t k0, std::size_t n, const std::vector<const do
         *p++ = '\r';
         *p++ = '\n';
     }
-    used = static_cast<std::size_t>(p - out.data());
+    used = static_cast<std::size_t>(p - base);
     return true;
 }
 
 void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const double*>& cols) {
     if (failed_)
         return;
+    drain(); // blocks handed to the writer thread come first
     if (!format(k0, n, cols, buffer_, used_, error_)) {
         failed_ = true;
         return;
@@ -216,25 +253,25 @@ void CsvWriter::consume(std::size_t k0, std::size_t n, const std::vector<const d
 namespace {
 //! One block formatted by a worker, handed to the writer in order.
 struct PreparedChunk {
-    std::string text;
+    TextBuffer text;
     std::size_t used = 0; //!< bytes of text that are the block's rows
     std::string error;
     bool ok = true;
 };
 } // namespace
 
-std::string CsvWriter::takeBuffer() const {
+TextBuffer CsvWriter::takeBuffer() const {
     // Text buffers go round: a fresh multi-megabyte buffer per block would cost its page faults
     // every time (more than the formatting on a VM).
     const std::lock_guard lock(poolMutex_);
     if (pool_.empty())
         return {};
-    std::string s = std::move(pool_.back());
+    TextBuffer b = std::move(pool_.back());
     pool_.pop_back();
-    return s; // its size is kept: format() writes from the start and counts what it wrote
+    return b;
 }
 
-void CsvWriter::giveBack(std::string&& buffer) {
+void CsvWriter::giveBack(TextBuffer&& buffer) const {
     const std::lock_guard lock(poolMutex_);
     if (pool_.size() < kPoolSize)
         pool_.push_back(std::move(buffer));
@@ -243,6 +280,8 @@ void CsvWriter::giveBack(std::string&& buffer) {
 std::shared_ptr<void> CsvWriter::prepare(std::size_t k0, std::size_t n,
                                          const std::vector<const double*>& cols) const {
     auto chunk = std::make_shared<PreparedChunk>();
+    if (failed_)
+        return chunk; // nothing more is written
     chunk->text = takeBuffer();
     chunk->ok = format(k0, n, cols, chunk->text, chunk->used, chunk->error);
     return chunk;
@@ -254,37 +293,85 @@ void CsvWriter::consumePrepared(std::size_t, std::size_t, const std::vector<cons
         return;
     auto* chunk = static_cast<PreparedChunk*>(prepared.get());
     if (!chunk->ok) {
-        failed_ = true;
-        error_ = chunk->error;
+        fail(chunk->error);
         return;
     }
-    flush();
-    write(chunk->text.data(), chunk->used);
-    giveBack(std::move(chunk->text));
+    if (!writer_.joinable()) {
+        flush(); // the header, before the writer takes over
+        if (failed_)
+            return;
+        writer_ = std::thread([this] { writerLoop(); });
+    }
+    std::unique_lock lock(queueMutex_);
+    queueChanged_.wait(lock, [this] { return queue_.size() < kMaxQueued || failed_; });
+    if (failed_)
+        return;
+    queue_.push_back({std::move(chunk->text), chunk->used});
+    queueChanged_.notify_all();
 }
 
-void CsvWriter::write(const char* data, std::size_t size) {
-    if (failed_ || size == 0)
-        return;
-    if (!out_(data, size)) {
-        failed_ = true;
-        if (error_.empty())
-            error_ = translate("Csv", "write failed");
+void CsvWriter::writerLoop() {
+    std::unique_lock lock(queueMutex_);
+    while (true) {
+        queueChanged_.wait(lock, [this] { return !queue_.empty() || closing_; });
+        if (queue_.empty() || discard_)
+            return;
+        Pending p = std::move(queue_.front());
+        queue_.pop_front();
+        writing_ = true;
+        queueChanged_.notify_all(); // room in the queue
+        lock.unlock();
+        const bool ok = failed_ || out_(p.text.data(), p.used);
+        giveBack(std::move(p.text));
+        lock.lock();
+        writing_ = false;
+        if (!ok && !failed_) {
+            failed_ = true;
+            if (error_.empty())
+                error_ = translate("Csv", "write failed");
+        }
+        queueChanged_.notify_all();
     }
+}
+
+void CsvWriter::drain() {
+    if (!writer_.joinable())
+        return;
+    std::unique_lock lock(queueMutex_);
+    queueChanged_.wait(lock, [this] { return queue_.empty() && !writing_; });
+}
+
+void CsvWriter::stopWriter(bool discard) {
+    if (!writer_.joinable())
+        return;
+    {
+        const std::lock_guard lock(queueMutex_);
+        closing_ = true;
+        discard_ = discard;
+    }
+    queueChanged_.notify_all();
+    writer_.join();
+}
+
+void CsvWriter::fail(const std::string& why) {
+    const std::lock_guard lock(queueMutex_);
+    if (!failed_) {
+        failed_ = true;
+        error_ = why;
+    }
+    queueChanged_.notify_all();
 }
 
 void CsvWriter::flush() {
     if (failed_ || used_ == 0)
         return;
-    if (!out_(buffer_.data(), used_)) {
-        failed_ = true;
-        if (error_.empty())
-            error_ = translate("Csv", "write failed");
-    }
+    if (!out_(buffer_.data(), used_))
+        fail(translate("Csv", "write failed"));
     used_ = 0;
 }
 
 bool CsvWriter::finish() {
+    stopWriter(false); // writes what is queued
     flush();
     return !failed_;
 }

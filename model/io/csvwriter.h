@@ -7,8 +7,14 @@
 #include "io/files.h"
 #include "profile/compute.h"
 
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace lpg::io {
@@ -25,10 +31,40 @@ char* formatCsvNumber(char* p, double value, char decimal);
 //! Appends one number in CSV form. Returns false if it is not finite.
 bool appendCsvNumber(std::string& out, double value, char decimal);
 
+//! A growable byte buffer whose new bytes are left uninitialised: a std::string would zero-fill
+//! megabytes (and fault in their pages) before each block is formatted over them.
+class TextBuffer {
+public:
+    TextBuffer() = default;
+    TextBuffer(TextBuffer&& o) noexcept
+        : data_(std::move(o.data_))
+        , capacity_(std::exchange(o.capacity_, 0)) {}
+    TextBuffer& operator=(TextBuffer&& o) noexcept {
+        data_ = std::move(o.data_);
+        capacity_ = std::exchange(o.capacity_, 0);
+        return *this;
+    }
+    char* data() { return data_.get(); }
+    const char* data() const { return data_.get(); }
+    std::size_t capacity() const { return capacity_; }
+    //! Makes room for at least `n` bytes, keeping the first `keep` bytes.
+    void reserve(std::size_t n, std::size_t keep = 0);
+
+private:
+    std::unique_ptr<char[]> data_;
+    std::size_t capacity_ = 0;
+};
+
 //! Streams the time series to a ChunkWriter as blocks arrive (a BlockSink for compute()).
+//! Blocks formatted in parallel (prepare) are written by a writer thread of its own, in order,
+//! while the next blocks are computed; the ChunkWriter is called from that thread, one call at
+//! a time, and never after finish() or the destructor returned.
 class CsvWriter : public BlockSink {
 public:
     CsvWriter(ChunkWriter out, CsvFormat format, const ActiveTasks* active = nullptr);
+    ~CsvWriter() override;
+    CsvWriter(const CsvWriter&) = delete;
+    CsvWriter& operator=(const CsvWriter&) = delete;
 
     void begin(const ChannelLayout& layout, const Schedule& schedule) override;
     void consume(std::size_t k0, std::size_t n, const std::vector<const double*>& columns) override;
@@ -37,7 +73,8 @@ public:
                                   const std::vector<const double*>& columns) const override;
     void consumePrepared(std::size_t k0, std::size_t n, const std::vector<const double*>& columns,
                          std::shared_ptr<void> prepared) override;
-    //! Flushes the rest; false if a write failed or a value was not finite (see error()).
+    //! Writes the rest and waits for the writer; false if a write failed or a value was not
+    //! finite (see error()).
     bool finish();
     const std::string& error() const { return error_; }
 
@@ -45,24 +82,41 @@ private:
     //! Formats rows k0 … k0+n−1 into `out` from byte `used` on (advancing it); returns false (with
     //! `error`) on a non-finite value.
     bool format(std::size_t k0, std::size_t n, const std::vector<const double*>& columns,
-                std::string& out, std::size_t& used, std::string& error) const;
-    void write(const char* data, std::size_t size);
+                TextBuffer& out, std::size_t& used, std::string& error) const;
     void flush();
-    std::string takeBuffer() const;
-    void giveBack(std::string&& buffer);
+    void fail(const std::string& why);
+    TextBuffer takeBuffer() const;
+    void giveBack(TextBuffer&& buffer) const;
+    void writerLoop();
+    void drain();
+    void stopWriter(bool discard);
+
+    struct Pending {
+        TextBuffer text;
+        std::size_t used = 0;
+    };
     static constexpr std::size_t kPoolSize = 8;
+    static constexpr std::size_t kMaxQueued = 4; //!< formatted blocks waiting for the writer
     ChunkWriter out_;
     CsvFormat format_;
     const ActiveTasks* active_ = nullptr;
     ActiveTasks ownActive_;
     std::vector<double> scales_;
     std::vector<std::string> names_;
-    std::string buffer_;
+    TextBuffer buffer_;
     std::size_t used_ = 0; //!< bytes of buffer_ waiting to be written
     std::string error_;
-    bool failed_ = false;
+    std::atomic<bool> failed_{false};
     mutable std::mutex poolMutex_;
-    mutable std::vector<std::string> pool_; //!< formatted-text buffers for reuse
+    mutable std::vector<TextBuffer> pool_; //!< formatted-text buffers for reuse
+    // The writer thread and its queue.
+    std::thread writer_;
+    std::mutex queueMutex_;
+    std::condition_variable queueChanged_;
+    std::deque<Pending> queue_;
+    bool writing_ = false; //!< the writer holds a block it has taken from the queue
+    bool closing_ = false;
+    bool discard_ = false;
 };
 
 //! Header line of the time-series CSV for a layout (without the trailing newline).

@@ -322,14 +322,18 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         // Streaming to a sink: groups of blocks are evaluated (and prepared) in parallel, then
         // handed over in grid order with the running cumulative energy.
         const std::size_t G = 2 * static_cast<std::size_t>(threads);
-        std::vector<std::vector<double>> scratch(G, std::vector<double>(channels * B));
+        // Uninitialised (every value of a block is written before it is read), on huge pages.
+        const std::size_t slot = channels * B;
+        std::unique_ptr<double[]> scratchMemory(new double[G * slot]);
+        adviseHugePages(scratchMemory.get(), G * slot * sizeof(double));
+        auto scratchOf = [&](std::size_t g) { return scratchMemory.get() + g * slot; };
         std::vector<BlockStats> stats(G);
         std::vector<std::vector<EvalEvent>> blockEvents(G);
         std::vector<std::shared_ptr<void>> prepared(G);
         auto columnsOf = [&](std::size_t g) {
             std::vector<const double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                cols[c] = scratch[g].data() + c * B;
+                cols[c] = scratchOf(g) + c * B;
             return cols;
         };
         double lastDemand = 0;
@@ -341,7 +345,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 const std::size_t n = std::min(B, N - k0);
                 std::vector<double*> cols(channels);
                 for (std::size_t c = 0; c < channels; ++c)
-                    cols[c] = scratch[g].data() + c * B;
+                    cols[c] = scratchOf(g) + c * B;
                 blockEvents[g].clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], true);
                 summary.reduce(k0, n, columnsOf(g), stats[g]);
@@ -349,8 +353,8 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             for (std::size_t g = 0; g < group && layout.hasTotals(); ++g) {
                 const std::size_t k0 = (b0 + g) * B;
                 const std::size_t n = std::min(B, N - k0);
-                double* e = scratch[g].data() + layout.energy * B;
-                const double* dem = scratch[g].data() + layout.total_demand * B;
+                double* e = scratchOf(g) + layout.energy * B;
+                const double* dem = scratchOf(g) + layout.total_demand * B;
                 const double offset =
                     k0 > 0 ? lastEnergy + 0.5 * s.dt * (lastDemand + dem[0]) : 0.0;
                 for (std::size_t i = 0; i < n; ++i)

@@ -301,6 +301,8 @@ private slots:
     void cylinderRangesPerCycle();
     void summaryPathsAgree_data();
     void summaryPathsAgree();
+    void csvTextExact_data();
+    void csvTextExact();
 
 private:
     QTemporaryDir dir_;
@@ -873,6 +875,82 @@ void TestReports::summaryPathsAgree() {
             expected, lpg::io::summaryJson(r->loaded.plan, r->c.summary, r->c.messages), 1e-9);
         QVERIFY2(d.empty(), qPrintable(QString("block %1: %2").arg(block).arg(d.c_str())));
     }
+}
+
+void TestReports::csvTextExact_data() {
+    QTest::addColumn<QString>("example");
+    QTest::addColumn<bool>("german");
+    QTest::newRow("material handler") << QString("material_handler_cycle") << false;
+    QTest::newRow("material handler, German") << QString("material_handler_cycle") << true;
+    QTest::newRow("tractor (few channels)") << QString("tractor_ploughing_pass") << false;
+}
+
+// The CSV text, byte for byte: row by row, every value formatted on its own by
+// formatCsvNumber (so the writer's copy of a value repeated from the row above cannot change
+// a digit), from the streaming path (blocks formatted in parallel, written by the writer
+// thread) and from a profile in memory (the GUI's export).
+void TestReports::csvTextExact() {
+    QFETCH(QString, example);
+    QFETCH(bool, german);
+    const lpg::io::CsvFormat format = german ? lpg::io::CsvFormat::german() : lpg::io::CsvFormat{};
+    std::string error;
+    const auto text = lpg::io::readFile(lpg::io::examplePlanPath(example.toStdString()), error);
+    QVERIFY2(text, error.c_str());
+    lpg::ComputeOptions o;
+    o.schedule.cycle_repeats = 3;
+    o.block_size = 1000; // several blocks and writer-queue turns
+    std::string why;
+    const auto r = lpgtest::compute(*text, why, true, o);
+    QVERIFY2(r, why.c_str());
+    const lpg::Profile& p = r->c.profile;
+    std::string expected = lpg::io::csvHeader(p.layout, format.separator) + "\r\n";
+    char buf[64];
+    for (std::size_t k = 0; k < p.size; ++k) {
+        for (std::size_t c = 0; c < p.columns.size(); ++c) {
+            if (c > 0)
+                expected += format.separator;
+            const double v = p.columns[c][static_cast<Eigen::Index>(k)] * p.layout.specs[c].scale;
+            expected.append(buf, lpg::io::formatCsvNumber(buf, v, format.decimal));
+            if (c == p.layout.time)
+                (expected += format.separator) += p.active.sets[p.active.setAt(k)];
+        }
+        expected += "\r\n";
+    }
+    // Streaming.
+    std::string streamed;
+    int calls = 0;
+    lpg::io::CsvWriter csv(
+        [&](const char* d, std::size_t n) {
+            streamed.append(d, n);
+            ++calls;
+            return true;
+        },
+        format);
+    lpg::ComputeOptions so = o;
+    so.keep_profile = false;
+    so.threads = 2;
+    const lpg::Computation c = lpg::compute(r->loaded.plan, so, &csv);
+    QVERIFY(c.ok());
+    QVERIFY2(csv.finish(), csv.error().c_str());
+    QVERIFY(calls > 2);
+    QCOMPARE(streamed.size(), expected.size());
+    QVERIFY(streamed == expected);
+    // A write that fails (disk full) stops the writer: no call after it, finish() says why.
+    int failingCalls = 0;
+    lpg::io::CsvWriter failing(
+        [&](const char*, std::size_t) {
+            ++failingCalls;
+            return failingCalls < 2;
+        },
+        format);
+    QVERIFY(lpg::compute(r->loaded.plan, so, &failing).ok());
+    QVERIFY(!failing.finish());
+    QCOMPARE(failingCalls, 2);
+    QCOMPARE(failing.error(), std::string("write failed"));
+    // From memory.
+    const QString path = dir_.filePath("exact.csv");
+    QVERIFY2(lpg::io::writeProfileCsv(p, path.toStdString(), format, error), error.c_str());
+    QVERIFY(readAll(path) == expected);
 }
 
 QTEST_GUILESS_MAIN(TestReports)
