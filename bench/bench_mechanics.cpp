@@ -109,6 +109,21 @@ void BM_Csv1hToFile(benchmark::State& state) {
 }
 BENCHMARK(BM_Csv1hToFile)->Unit(benchmark::kMillisecond);
 
+//! The GUI's export: a computed 1-hour profile in memory written as CSV to a file.
+void BM_Csv1hFromProfile(benchmark::State& state) {
+    const Plan plan = bench::shiftPlan(1);
+    const Computation c = compute(plan);
+    const char* dir = std::getenv("LPG_BENCH_DIR");
+    const std::string path = std::string(dir ? dir : "/tmp") + "/lpg_bench_1h_profile.csv";
+    for (auto _ : state) {
+        std::string error;
+        if (!io::writeProfileCsv(c.profile, path, io::CsvFormat{}, error))
+            state.SkipWithError(error.c_str());
+    }
+    std::remove(path.c_str());
+}
+BENCHMARK(BM_Csv1hFromProfile)->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 BENCHMARK_MAIN();

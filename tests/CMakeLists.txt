@@ -59,6 +59,7 @@ if(LPG_BUILD_GUI)
         poseview
         summarypanel
         taskclipboard
+        taskparameters
         taskselector
     )
     foreach(t IN LISTS LPG_UI_TESTS)

@@ -1,8 +1,9 @@
 // Writes translations/model_strings.cpp: every display text the computation core defines as
 // data — machine types and variants, categories, parameter labels, groups and help, task
-// kinds, joints and channels — as QT_TRANSLATE_NOOP entries, so that lupdate extracts them
-// with the contexts the UI translates them in. The output is committed; the test
-// test_model_strings fails when it is out of date (run the target update_model_strings).
+// kinds and the help of their parameters, joints and channels — as QT_TRANSLATE_NOOP entries,
+// so that lupdate extracts them with the contexts the UI translates them in. The output is
+// committed; the test test_model_strings fails when it is out of date (run the target
+// update_model_strings).
 
 #include "io/library.h"
 #include "machines/machine.h"
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
         for (const TaskKind& k : m->taskKinds()) {
             add("TaskKind", k.label);
             add("TaskKindHelp", k.help);
+            for (const TaskParamSpec& p : k.params)
+                add("TaskParamHelp", p.help);
         }
         for (const DofInfo& d : m->dofs())
             add("Channel", d.label);

@@ -2885,6 +2885,133 @@
     </message>
 </context>
 <context>
+    <name>TaskParamHelp</name>
+    <message>
+        <source>Breakout chip thickness (default: the machine&apos;s).</source>
+        <translation>Spandicke beim Losbrechen (Standard: die der Maschine).</translation>
+    </message>
+    <message>
+        <source>Breakout cutting resistance (default: the machine&apos;s).</source>
+        <translation>Schneidwiderstand beim Losbrechen (Standard: der der Maschine).</translation>
+    </message>
+    <message>
+        <source>Chip thickness h (default 0.17 m).</source>
+        <translation>Spandicke h (Standard 0,17 m).</translation>
+    </message>
+    <message>
+        <source>Crop throughput Q (balers).</source>
+        <translation>Gutdurchsatz Q (Pressen).</translation>
+    </message>
+    <message>
+        <source>Curl in the pile: breakout force and the bucket fills to m_max with the progress.</source>
+        <translation>Ankippen im Haufwerk: Losbrechkraft, und die Schaufel füllt sich mit dem Fortschritt bis m_max.</translation>
+    </message>
+    <message>
+        <source>Driveline inertia at the PTO shaft (default: the tractor&apos;s pto.J).</source>
+        <translation>Trägheitsmoment des Antriebsstrangs an der Zapfwelle (Standard: pto.J des Traktors).</translation>
+    </message>
+    <message>
+        <source>Fill fraction after penetrating s_p (default: the machine&apos;s).</source>
+        <translation>Füllgrad nach dem Eindringen um s_p (Standard: der der Maschine).</translation>
+    </message>
+    <message>
+        <source>Ground; sets the rolling resistance (asphalt 0.015, gravel 0.04, soil 0.08, forest 0.15, sand 0.15).</source>
+        <translation>Untergrund; bestimmt den Rollwiderstand (asphalt 0,015, gravel 0,04, soil 0,08, forest 0,15, sand 0,15).</translation>
+    </message>
+    <message>
+        <source>Height of the soil surface relative to the boom foot pin A (default: the ground, −pin_A_height).</source>
+        <translation>Höhe der Bodenoberfläche über dem Auslegerfußbolzen A (Standard: der Boden, −pin_A_height).</translation>
+    </message>
+    <message>
+        <source>Number of rows (drill, planter).</source>
+        <translation>Anzahl der Reihen (Drillmaschine, Einzelkornsägerät).</translation>
+    </message>
+    <message>
+        <source>Number of tools (subsoiler, cultivator).</source>
+        <translation>Anzahl der Werkzeuge (Tieflockerer, Grubber).</translation>
+    </message>
+    <message>
+        <source>Overrides the tractor&apos;s drive type.</source>
+        <translation>Ersetzt die Antriebsart des Traktors.</translation>
+    </message>
+    <message>
+        <source>PTO implement (P_ss = a + b·w + c·Q).</source>
+        <translation>Zapfwellengerät (P_ss = a + b·w + c·Q).</translation>
+    </message>
+    <message>
+        <source>Penetration depth: the pile face is at value_fin − s_p.</source>
+        <translation>Eindringtiefe: die Haufwerksfront liegt bei value_fin − s_p.</translation>
+    </message>
+    <message>
+        <source>Penetration resistance; overrides material.</source>
+        <translation>Eindringwiderstand; ersetzt material.</translation>
+    </message>
+    <message>
+        <source>Rolling-resistance coefficient f; overrides surface.</source>
+        <translation>Rollwiderstandsbeiwert f; ersetzt surface.</translation>
+    </message>
+    <message>
+        <source>Rolling-resistance coefficient f; overrides the truck&apos;s.</source>
+        <translation>Rollwiderstandsbeiwert f; ersetzt den des Staplers.</translation>
+    </message>
+    <message>
+        <source>Rolling-resistance coefficient f; overrides undercarriage.</source>
+        <translation>Rollwiderstandsbeiwert f; ersetzt undercarriage.</translation>
+    </message>
+    <message>
+        <source>Sets K_p from the machine (default gravel).</source>
+        <translation>Bestimmt K_p aus den Daten der Maschine (Standard gravel).</translation>
+    </message>
+    <message>
+        <source>Sets the rolling resistance (crawler f_crawler, wheeled f_wheeled); default: the machine&apos;s undercarriage.</source>
+        <translation>Bestimmt den Rollwiderstand (crawler f_crawler, wheeled f_wheeled); Standard: das Fahrwerk der Maschine.</translation>
+    </message>
+    <message>
+        <source>Slope along +x in percent (default 0).</source>
+        <translation>Steigung in +x-Richtung in Prozent (Standard 0).</translation>
+    </message>
+    <message>
+        <source>Soil class 3, 4 or 5; sets k_c from the machine&apos;s table.</source>
+        <translation>Bodenklasse 3, 4 oder 5; bestimmt k_c aus der Tabelle der Maschine.</translation>
+    </message>
+    <message>
+        <source>Soil texture; sets F_i.</source>
+        <translation>Bodenart; bestimmt F_i.</translation>
+    </message>
+    <message>
+        <source>Specific cutting resistance; overrides soil_class.</source>
+        <translation>Spezifischer Schneidwiderstand; ersetzt soil_class.</translation>
+    </message>
+    <message>
+        <source>Steady-state PTO power at the rated speed; replaces the implement&apos;s.</source>
+        <translation>Stationäre Zapfwellenleistung bei Nenndrehzahl; ersetzt die des Geräts.</translation>
+    </message>
+    <message>
+        <source>Table 3.1 implement (default: the tractor&apos;s mounted implement).</source>
+        <translation>Gerät nach Tabelle 3.1 (Standard: das angebaute Gerät des Traktors).</translation>
+    </message>
+    <message>
+        <source>Traction surface; with the drive type it sets the tractive efficiency TE.</source>
+        <translation>Fahrbahn; bestimmt mit der Antriebsart den Zugwirkungsgrad TE.</translation>
+    </message>
+    <message>
+        <source>Working depth T.</source>
+        <translation>Arbeitstiefe T.</translation>
+    </message>
+    <message>
+        <source>Working width W.</source>
+        <translation>Arbeitsbreite W.</translation>
+    </message>
+    <message>
+        <source>Working width w (mower).</source>
+        <translation>Arbeitsbreite w (Mähwerk).</translation>
+    </message>
+    <message>
+        <source>road (f_road, default) or field (f_field): road and headland travel (S5).</source>
+        <translation>road (f_road, Standard) oder field (f_field): Straßen- und Vorgewendefahrt (S5).</translation>
+    </message>
+</context>
+<context>
     <name>lpg::ui::ActuatorSummaryModel</name>
     <message>
         <source>–</source>
@@ -3790,6 +3917,18 @@ Möchten Sie sie wiederherstellen?</translation>
         <source>Plan &amp;Settings…</source>
         <translation>&amp;Planeinstellungen…</translation>
     </message>
+    <message>
+        <source>Task Parameters</source>
+        <translation>Aufgabenparameter</translation>
+    </message>
+    <message>
+        <source>&amp;Task Parameters</source>
+        <translation>&amp;Aufgabenparameter</translation>
+    </message>
+    <message>
+        <source>Surface, grade, implement, soil … of the selected task</source>
+        <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::PlanDocument</name>
@@ -4328,6 +4467,89 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::TaskParametersPanel</name>
+    <message>
+        <source>between %1 and %2</source>
+        <translation>zwischen %1 und %2</translation>
+    </message>
+    <message>
+        <source>above %1 and at most %2</source>
+        <translation>über %1 und höchstens %2</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>über %1</translation>
+    </message>
+    <message>
+        <source>at least %1</source>
+        <translation>mindestens %1</translation>
+    </message>
+    <message>
+        <source>at most %1</source>
+        <translation>höchstens %1</translation>
+    </message>
+    <message>
+        <source>a finite number</source>
+        <translation>eine endliche Zahl</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <source>The plan has no tasks yet.</source>
+        <translation>Der Plan hat noch keine Aufgaben.</translation>
+    </message>
+    <message>
+        <source>Select a task in the plan to see its parameters.</source>
+        <translation>Wählen Sie eine Aufgabe im Plan, um ihre Parameter zu sehen.</translation>
+    </message>
+    <message>
+        <source>Task %1 · %2</source>
+        <translation>Aufgabe %1 · %2</translation>
+    </message>
+    <message>
+        <source>The machine has no task &quot;%1&quot;; its keys are kept as they are.</source>
+        <translation>Die Maschine hat keine Aufgabe „%1“; ihre Schlüssel bleiben unverändert erhalten.</translation>
+    </message>
+    <message>
+        <source>This task has no machine-specific parameters; duration, values, velocity, ramp and load are edited in the plan table.</source>
+        <translation>Diese Aufgabe hat keine maschinenspezifischen Parameter; Dauer, Werte, Geschwindigkeit, Rampe und Last werden in der Plantabelle bearbeitet.</translation>
+    </message>
+    <message>
+        <source>(default)</source>
+        <translation>(Standard)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>%1 (not allowed)</source>
+        <translation>%1 (nicht zulässig)</translation>
+    </message>
+    <message>
+        <source>Other keys of this task in the plan file, kept as they are: %1</source>
+        <translation>Weitere Schlüssel dieser Aufgabe in der Plandatei, unverändert erhalten: %1</translation>
+    </message>
+    <message>
+        <source>Task %1, %2: &quot;%3&quot; is not a number; enter a number %4, or nothing for the default.</source>
+        <translation>Aufgabe %1, %2: „%3“ ist keine Zahl; geben Sie eine Zahl %4 ein oder nichts für den Standardwert.</translation>
+    </message>
+    <message>
+        <source>Task %1, %2: %3 is out of range; it must be %4.</source>
+        <translation>Aufgabe %1, %2: %3 liegt außerhalb des Bereichs; zulässig ist %4.</translation>
+    </message>
+    <message>
+        <source>Change %1 of task %2</source>
+        <translation>%1 von Aufgabe %2 ändern</translation>
     </message>
 </context>
 <context>

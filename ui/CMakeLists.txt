@@ -36,6 +36,7 @@ add_library(lpg_ui STATIC
     settaskcommand.cpp settaskcommand.h
     startedit.cpp startedit.h
     summarypanel.cpp summarypanel.h
+    taskparameterspanel.cpp taskparameterspanel.h
     taskclipboard.cpp taskclipboard.h
     taskdefaults.cpp taskdefaults.h
     taskselector.cpp taskselector.h

@@ -14,6 +14,7 @@
 #include "reportexport.h"
 #include "setsettingscommand.h"
 #include "summarypanel.h"
+#include "taskparameterspanel.h"
 #include "taskselector.h"
 #include "units.h"
 
@@ -168,6 +169,13 @@ void MainWindow::createDocks() {
     historyDock_->setWidget(history);
     addDockWidget(Qt::RightDockWidgetArea, historyDock_);
     tabifyDockWidget(machineDock_, historyDock_);
+
+    taskParameters_ = new TaskParametersPanel(document_, this);
+    taskParametersDock_ = new QDockWidget(tr("Task Parameters"), this);
+    taskParametersDock_->setObjectName(QStringLiteral("TaskParametersDock"));
+    taskParametersDock_->setWidget(taskParameters_);
+    addDockWidget(Qt::RightDockWidgetArea, taskParametersDock_);
+    tabifyDockWidget(machineDock_, taskParametersDock_);
     machineDock_->raise();
 }
 
@@ -216,6 +224,14 @@ void MainWindow::createMenus() {
     selectAll->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     planEditor_->QWidget::addAction(selectAll);
     edit->addSeparator();
+    QAction* params = edit->addAction(tr("&Task Parameters"), this, [this] {
+        taskParametersDock_->show();
+        taskParametersDock_->raise();
+        taskParameters_->focusFirstEditor();
+    });
+    params->setObjectName(QStringLiteral("TaskParametersAction"));
+    params->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    params->setToolTip(tr("Surface, grade, implement, soil … of the selected task"));
     QAction* settings = edit->addAction(tr("Plan &Settings…"), this, &MainWindow::editPlanSettings);
     settings->setObjectName(QStringLiteral("PlanSettingsAction"));
     settings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
@@ -224,8 +240,8 @@ void MainWindow::createMenus() {
     edit->addAction(chartPanel_->copyCsvAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock :
-         {taskDock_, machineDock_, poseDock_, checkDock_, summaryDock_, historyDock_})
+    for (QDockWidget* dock : {taskDock_, machineDock_, taskParametersDock_, poseDock_, checkDock_,
+                              summaryDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
     QMenu* charts = menuBar()->addMenu(tr("&Charts"));
     charts->addAction(chartPanel_->resetZoomAction());
@@ -297,6 +313,15 @@ void MainWindow::connectViews() {
                     rows << r;
                 chartPanel_->setHighlightedTasks(rows);
             });
+    // One selected task → its machine-specific parameters.
+    auto showTaskParameters = [this] {
+        const std::vector<int> rows = planEditor_->selectedRows();
+        taskParameters_->setTask(rows.size() == 1 ? rows.front() : -1);
+    };
+    connect(planEditor_->view()->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            showTaskParameters);
+    connect(planEditor_->view()->model(), &QAbstractItemModel::modelReset, this,
+            showTaskParameters);
     connect(chartPanel_, &ChartPanel::tasksClicked, this, [this](const QList<int>& tasks) {
         planEditor_->selectRows(std::vector<int>(tasks.begin(), tasks.end()));
     });
@@ -355,6 +380,8 @@ void MainWindow::showEvent(QShowEvent* event) {
         addDockWidget(Qt::LeftDockWidgetArea, machineDock_);
         tabifyDockWidget(taskDock_, machineDock_);
         tabifyDockWidget(taskDock_, historyDock_);
+        addDockWidget(Qt::LeftDockWidgetArea, taskParametersDock_);
+        tabifyDockWidget(taskDock_, taskParametersDock_);
         taskDock_->raise();
         resizeDocks({taskDock_}, {std::clamp(w * 28 / 100, 240, 320)}, Qt::Horizontal);
         resizeDocks({taskDock_, poseDock_}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);

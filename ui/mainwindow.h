@@ -35,6 +35,7 @@ class PlanDocument;
 class PlanEditor;
 class PoseView;
 class SummaryPanel;
+class TaskParametersPanel;
 class TaskSelector;
 
 class MainWindow : public QMainWindow {
@@ -57,6 +58,8 @@ public:
     QDockWidget* checkDock() const { return checkDock_; }
     QDockWidget* poseDock() const { return poseDock_; }
     QDockWidget* summaryDock() const { return summaryDock_; }
+    QDockWidget* taskParametersDock() const { return taskParametersDock_; }
+    TaskParametersPanel* taskParametersPanel() const { return taskParameters_; }
 
     // --- work without dialogs (false + a message naming the file and the problem) ---------
     //! Reads a plan; on failure the current document stays as it is. An example (a file in
@@ -133,6 +136,8 @@ private:
     QDockWidget* machineDock_ = nullptr;
     QDockWidget* checkDock_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
+    QDockWidget* taskParametersDock_ = nullptr;
+    TaskParametersPanel* taskParameters_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* examplesMenu_ = nullptr;
     QLabel* statusSummary_ = nullptr;

@@ -2,6 +2,7 @@
 
 #include "core/memory.h"
 #include "core/numberformat.h"
+#include "core/parallel.h"
 #include "core/text.h"
 
 #include <algorithm>
@@ -384,12 +385,30 @@ bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat 
             CsvWriter csv(w, format, &profile.active);
             Schedule dummy;
             csv.begin(profile.layout, dummy);
+            // Groups of blocks formatted in parallel, handed over in order (the writer thread
+            // writes one group while the next is formatted).
             const std::size_t B = 8192;
-            std::vector<const double*> cols(profile.columns.size());
-            for (std::size_t k0 = 0; k0 < profile.size; k0 += B) {
+            const std::size_t blocks = (profile.size + B - 1) / B;
+            ThreadPool pool(workerCount(blocks));
+            const std::size_t G = 2 * static_cast<std::size_t>(pool.size());
+            std::vector<std::shared_ptr<void>> prepared(G);
+            auto columnsAt = [&](std::size_t k0) {
+                std::vector<const double*> cols(profile.columns.size());
                 for (std::size_t c = 0; c < cols.size(); ++c)
                     cols[c] = profile.columns[c].data() + k0;
-                csv.consume(k0, std::min(B, profile.size - k0), cols);
+                return cols;
+            };
+            for (std::size_t b0 = 0; b0 < blocks; b0 += G) {
+                const std::size_t group = std::min(G, blocks - b0);
+                pool.run(group, [&](std::size_t g) {
+                    const std::size_t k0 = (b0 + g) * B;
+                    prepared[g] = csv.prepare(k0, std::min(B, profile.size - k0), columnsAt(k0));
+                });
+                for (std::size_t g = 0; g < group; ++g) {
+                    const std::size_t k0 = (b0 + g) * B;
+                    csv.consumePrepared(k0, std::min(B, profile.size - k0), {},
+                                        std::move(prepared[g]));
+                }
             }
             if (!csv.finish()) {
                 error = csv.error();

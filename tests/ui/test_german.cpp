@@ -11,8 +11,11 @@
 #include "plandocument.h"
 #include "planeditor.h"
 #include "plantablemodel.h"
+#include "taskparameterspanel.h"
 #include "uitestsupport.h"
 #include "units.h"
+
+#include <QLineEdit>
 
 #include "io/csvwriter.h"
 #include "machineparametermodel.h"
@@ -93,6 +96,7 @@ void TestGerman::menusHeadersDocks() {
     QCOMPARE(w.machineDock()->windowTitle(), QStringLiteral("Maschine"));
     QCOMPARE(w.taskSelectorDock()->windowTitle(), QStringLiteral("Arbeitsaufgaben"));
     QCOMPARE(w.checkDock()->windowTitle(), QStringLiteral("Planprüfung"));
+    QCOMPARE(w.taskParametersDock()->windowTitle(), QStringLiteral("Aufgabenparameter"));
     // The task kinds (data of the core) are translated in the table.
     QCOMPARE(model->data(model->index(0, PlanTableModel::column(PlanTableModel::Column::Task)))
                  .toString(),
@@ -149,6 +153,16 @@ void TestGerman::coreMessagesAndParameters() {
     const QString text = labels.join(QLatin1Char('|'));
     QVERIFY2(text.contains(QStringLiteral("Geometrie")), qPrintable(text.left(300)));
     QVERIFY2(text.contains(QStringLiteral("Auslegerlänge")), qPrintable(text.left(300)));
+    // A task parameter's help (data of the core) and the panel's own texts.
+    PlanDocument tractor(test::presets());
+    QVERIFY(test::loadExample(tractor, "tractor_ploughing_pass"));
+    TaskParametersPanel panel(&tractor);
+    panel.setTask(0);
+    QWidget* depth = panel.editor(QStringLiteral("depth_cm"));
+    QVERIFY(depth);
+    QCOMPARE(depth->toolTip(), QStringLiteral("Arbeitstiefe T."));
+    QCOMPARE(static_cast<QLineEdit*>(panel.editor(QStringLiteral("tools")))->placeholderText(),
+             QStringLiteral("Standard"));
 }
 
 void TestGerman::qtsOwnTexts() {
