@@ -95,8 +95,8 @@ private:
         TextBuffer text;
         std::size_t used = 0;
     };
-    static constexpr std::size_t kPoolSize = 8;
-    static constexpr std::size_t kMaxQueued = 4; //!< formatted blocks waiting for the writer
+    static constexpr std::size_t kPoolSize = 20;
+    static constexpr std::size_t kMaxQueued = 16; //!< formatted blocks waiting for the writer
     ChunkWriter out_;
     CsvFormat format_;
     const ActiveTasks* active_ = nullptr;

@@ -7,6 +7,10 @@
 #include <QFileInfo>
 #include <QSaveFile>
 
+#if defined(__linux__)
+#include <fcntl.h>
+#endif
+
 namespace lpg::io {
 
 namespace {
@@ -81,6 +85,8 @@ bool writeFileAtomically(const std::string& path,
         return false;
     }
     bool writeFailed = false;
+    qint64 written = 0;     // bytes handed to the file
+    qint64 writtenBack = 0; // bytes whose writeback to the disk has been started
     const ChunkWriter writer = [&](const char* data, std::size_t size) {
         if (writeFailed)
             return false;
@@ -88,6 +94,17 @@ bool writeFileAtomically(const std::string& path,
             writeFailed = true;
             return false;
         }
+        written += static_cast<qint64>(size);
+#if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
+        // Start writing large files back to the disk while the rest is produced, so commit()'s
+        // fsync waits for the last megabytes only (a hint: errors show up at the fsync).
+        constexpr qint64 kWriteBackStep = qint64{8} << 20;
+        if (written - writtenBack >= kWriteBackStep && f.flush()) {
+            ::sync_file_range(f.handle(), writtenBack, written - writtenBack,
+                              SYNC_FILE_RANGE_WRITE);
+            writtenBack = written;
+        }
+#endif
         return true;
     };
     const bool produced = produce(writer);
