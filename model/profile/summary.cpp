@@ -277,20 +277,19 @@ void SummaryAccumulator::reduce(std::size_t k0, std::size_t n,
     }
 }
 
-void BlockStats::append(const BlockStats& b) {
-    if (n == 0) {
-        *this = b;
-        return;
-    }
-    n += b.n;
-    last = b.last;
+namespace {
+
+//! Folds the per-channel stats of the blocks that follow into the running ones: sums add, the
+//! first of equal peaks stays, exceedances keep their first time and their worst sample.
+void foldTracked(const BlockStats& next, std::vector<double>& sum, std::vector<Peak>& max,
+                 std::vector<Peak>& maxAbs, std::vector<Exceedance>& exceed) {
     for (std::size_t t = 0; t < sum.size(); ++t) {
-        sum[t] += b.sum[t];
-        if (b.max[t].value > max[t].value)
-            max[t] = b.max[t];
-        if (b.maxAbs[t].value > maxAbs[t].value)
-            maxAbs[t] = b.maxAbs[t];
-        const Exceedance& e = b.exceed[t];
+        sum[t] += next.sum[t];
+        if (next.max[t].value > max[t].value)
+            max[t] = next.max[t];
+        if (next.maxAbs[t].value > maxAbs[t].value)
+            maxAbs[t] = next.maxAbs[t];
+        const Exceedance& e = next.exceed[t];
         if (e.any) {
             Exceedance& g = exceed[t];
             if (!g.any) {
@@ -304,6 +303,18 @@ void BlockStats::append(const BlockStats& b) {
             }
         }
     }
+}
+
+} // namespace
+
+void BlockStats::append(const BlockStats& b) {
+    if (n == 0) {
+        *this = b;
+        return;
+    }
+    n += b.n;
+    last = b.last;
+    foldTracked(b, sum, max, maxAbs, exceed);
     // A task copy or a cycle that continues from the previous block has its entry among the
     // last few: add to it instead of growing the lists block by block.
     const std::size_t ledgerTail = ledger.size();
@@ -334,32 +345,12 @@ void BlockStats::append(const BlockStats& b) {
 }
 
 void SummaryAccumulator::merge(const BlockStats& st) {
-    const std::size_t T = d->tracked.size();
     if (!d->started) {
         d->first = st.first;
         d->started = true;
     }
-    for (std::size_t t = 0; t < T; ++t) {
-        d->last[t] = st.last[t];
-        d->sum[t] += st.sum[t];
-        if (st.max[t].value > d->max[t].value)
-            d->max[t] = st.max[t];
-        if (st.maxAbs[t].value > d->maxAbs[t].value)
-            d->maxAbs[t] = st.maxAbs[t];
-        const Exceedance& e = st.exceed[t];
-        if (e.any) {
-            Exceedance& g = d->exceed[t];
-            if (!g.any) {
-                g.any = true;
-                g.first_time = e.first_time;
-            }
-            g.count += e.count;
-            if (e.beyond > g.beyond) {
-                g.beyond = e.beyond;
-                g.max = e.max;
-            }
-        }
-    }
+    d->last = st.last;
+    foldTracked(st, d->sum, d->max, d->maxAbs, d->exceed);
     for (const auto& [slot, J] : st.ledger)
         d->ledger[slot] += J;
     for (const BlockStats::Range& r : st.ranges) {
