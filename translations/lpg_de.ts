@@ -3365,6 +3365,31 @@
         <source>Copied %1 to %2 (%3 rows) as CSV</source>
         <translation>%1 bis %2 (%3 Zeilen) als CSV kopiert</translation>
     </message>
+    <message>
+        <source>Reset Zoom</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Gesamtansicht</translation>
+    </message>
+    <message>
+        <source>Horizontal Zoom Only</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Nur Zeitachse</translation>
+    </message>
+    <message>
+        <source>Show Accelerations</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Beschleunigungen</translation>
+    </message>
+    <message>
+        <source>Copy Visible Range as CSV</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Bereich als CSV</translation>
+    </message>
+    <message>
+        <source>Export Charts…</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Exportieren…</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::CheckMessageModel</name>

@@ -15,8 +15,6 @@
 #include "uitestsupport.h"
 #include "units.h"
 
-#include <QLineEdit>
-
 #include "io/csvwriter.h"
 #include "machineparametermodel.h"
 #include "plan/planjson.h"
@@ -26,9 +24,12 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QTableView>
+#include <QToolBar>
+#include <QToolButton>
 #include <QtTest>
 
 using namespace lpg;
@@ -185,6 +186,13 @@ void TestGerman::screenshot() {
     const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
     QDir().mkpath(dir);
     QVERIFY(w.grab().toImage().save(dir + QStringLiteral("/german.png")));
+    // The chart toolbar's short German labels fit: no overflow chevron at 1400 px.
+    auto* bar = w.chartPanel()->findChild<QToolBar*>();
+    QVERIFY(bar);
+    auto* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+    QVERIFY(!chevron || chevron->isHidden());
+    QCOMPARE(w.chartPanel()->resetZoomAction()->iconText(), QStringLiteral("Gesamtansicht"));
+    QVERIFY(w.chartPanel()->resetZoomAction()->text().contains(QStringLiteral("zurücksetzen")));
 }
 
 QTEST_MAIN(TestGerman)

@@ -245,6 +245,12 @@ ChartPanel::ChartPanel(PlanDocument* document, QWidget* parent)
         setLoadQuantity(static_cast<LoadQuantity>(loadBox_->itemData(i).toInt()));
     });
 
+    // The toolbar's own (short) labels: the menus keep the full texts.
+    resetZoom_->setIconText(tr("Reset Zoom", "chart toolbar button; short"));
+    horizontalZoom_->setIconText(tr("Horizontal Zoom Only", "chart toolbar button; short"));
+    accelerations_->setIconText(tr("Show Accelerations", "chart toolbar button; short"));
+    copyCsv_->setIconText(tr("Copy Visible Range as CSV", "chart toolbar button; short"));
+    exportImage_->setIconText(tr("Export Charts…", "chart toolbar button; short"));
     toolBar_->setIconSize(QSize(16, 16));
     toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
     toolBar_->addAction(resetZoom_);
