@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 
 using namespace lpg;
@@ -31,13 +32,35 @@ std::string quoted(std::string_view s) {
     return out + "\"";
 }
 
+//! Words that machines name differently (German: the bucket of an excavator is a Löffel, of a
+//! wheel loader a Schaufel; a forklift's mast tilts — Neigen — a loader's bucket tips — Kippen).
+//! A label of these machines that starts with one of them also gets an entry disambiguated by
+//! the machine type id; the UI asks for that one first (ui/units.h, machineText()).
+bool perMachine(std::string_view machine, std::string_view text) {
+    const auto startsWith = [&](std::string_view w) { return text.substr(0, w.size()) == w; };
+    if (machine == "excavator")
+        return startsWith("Bucket");
+    if (machine == "wheel_loader")
+        return startsWith("Bucket") || startsWith("Tilt");
+    if (machine == "forklift")
+        return startsWith("Tilt");
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::set<std::pair<std::string, std::string>> strings; // (context, text), sorted: stable
+    // (context, text, disambiguation), sorted: stable
+    std::set<std::tuple<std::string, std::string, std::string>> strings;
     auto add = [&](const char* context, std::string_view text) {
         if (!text.empty())
-            strings.emplace(context, std::string(text));
+            strings.emplace(context, std::string(text), std::string());
+    };
+    // The common entry and, for the words of perMachine(), the machine's own.
+    auto addFor = [&](const char* context, std::string_view text, std::string_view machine) {
+        add(context, text);
+        if (!text.empty() && perMachine(machine, text))
+            strings.emplace(context, std::string(text), std::string(machine));
     };
     for (const Category c :
          {Category::Construction, Category::Industry, Category::Forestry, Category::Agriculture})
@@ -57,9 +80,10 @@ int main(int argc, char** argv) {
             std::cerr << "extract_model_strings: no preset " << type->default_preset << "\n";
             return 1;
         }
+        const std::string_view id = type->id;
         for (const ParamSpec& p : m->parameterSpecs()) {
-            add("MachineParameter", p.label);
-            add("MachineParameterGroup", p.group);
+            addFor("MachineParameter", p.label, id);
+            addFor("MachineParameterGroup", p.group, id);
             add("MachineParameterHelp", p.help);
         }
         for (const TaskKind& k : m->taskKinds()) {
@@ -69,9 +93,9 @@ int main(int argc, char** argv) {
                 add("TaskParamHelp", p.help);
         }
         for (const DofInfo& d : m->dofs())
-            add("Channel", d.label);
+            addFor("Channel", d.label, id);
         for (const ChannelSpec& c : m->channels())
-            add("Channel", c.label);
+            addFor("Channel", c.label, id);
     }
     // The channels the profile adds (joint values, rates, totals): those of every example.
     for (const std::string& path : io::examplePlanPaths()) {
@@ -81,10 +105,11 @@ int main(int argc, char** argv) {
         ComputeOptions options;
         options.keep_profile = false;
         const Computation c = compute(loaded.plan, options);
+        const std::string_view id = loaded.plan.machine.machine->type().id;
         for (const ChannelSpec& s : c.profile.layout.specs)
-            add("Channel", s.label);
+            addFor("Channel", s.label, id);
         for (const ActuatorSummary& a : c.summary.actuators)
-            add("Channel", a.label);
+            addFor("Channel", a.label, id);
     }
 
     std::ostringstream out;
@@ -94,8 +119,13 @@ int main(int argc, char** argv) {
            "#include <QtGlobal>\n\n"
            "// clang-format off\n"
            "[[maybe_unused]] static const char* const kModelStrings[] = {\n";
-    for (const auto& [context, text] : strings)
-        out << "    QT_TRANSLATE_NOOP(" << quoted(context) << ", " << quoted(text) << "),\n";
+    for (const auto& [context, text, machine] : strings) {
+        if (machine.empty())
+            out << "    QT_TRANSLATE_NOOP(" << quoted(context) << ", " << quoted(text) << "),\n";
+        else
+            out << "    QT_TRANSLATE_NOOP3(" << quoted(context) << ", " << quoted(text) << ", "
+                << quoted(machine) << "),\n";
+    }
     out << "};\n// clang-format on\n";
 
     if (argc > 1) {

@@ -427,6 +427,171 @@
         <source>Travel rate</source>
         <translation>Fahrgeschwindigkeit</translation>
     </message>
+    <message>
+        <source>Bucket</source>
+        <comment>excavator</comment>
+        <translation>Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufel</translation>
+    </message>
+    <message>
+        <source>Bucket acceleration</source>
+        <comment>excavator</comment>
+        <translation>Löffelbeschleunigung</translation>
+    </message>
+    <message>
+        <source>Bucket acceleration</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufelbeschleunigung</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder force</source>
+        <comment>excavator</comment>
+        <translation>Kraft Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder length</source>
+        <comment>excavator</comment>
+        <translation>Länge Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder pressure</source>
+        <comment>excavator</comment>
+        <translation>Druck Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder speed</source>
+        <comment>excavator</comment>
+        <translation>Geschwindigkeit Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket demand</source>
+        <comment>excavator</comment>
+        <translation>Leistungsbedarf Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket joint torque</source>
+        <comment>excavator</comment>
+        <translation>Gelenkmoment Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket power</source>
+        <comment>excavator</comment>
+        <translation>Leistung Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket rate</source>
+        <comment>excavator</comment>
+        <translation>Löffelgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Bucket rate</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufelgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Bucket recoverable</source>
+        <comment>excavator</comment>
+        <translation>Rückgewinnbare Leistung Löffel</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <comment>forklift</comment>
+        <translation>Neigung</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <comment>wheel_loader</comment>
+        <translation>Kippen</translation>
+    </message>
+    <message>
+        <source>Tilt acceleration</source>
+        <comment>forklift</comment>
+        <translation>Neigebeschleunigung</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder force</source>
+        <comment>forklift</comment>
+        <translation>Kraft Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder force</source>
+        <comment>wheel_loader</comment>
+        <translation>Kraft Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder length</source>
+        <comment>wheel_loader</comment>
+        <translation>Länge Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder pressure</source>
+        <comment>forklift</comment>
+        <translation>Druck Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder pressure</source>
+        <comment>wheel_loader</comment>
+        <translation>Druck Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder speed</source>
+        <comment>forklift</comment>
+        <translation>Geschwindigkeit Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder speed</source>
+        <comment>wheel_loader</comment>
+        <translation>Geschwindigkeit Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt demand</source>
+        <comment>forklift</comment>
+        <translation>Leistungsbedarf Neigung</translation>
+    </message>
+    <message>
+        <source>Tilt demand</source>
+        <comment>wheel_loader</comment>
+        <translation>Leistungsbedarf Kippen</translation>
+    </message>
+    <message>
+        <source>Tilt joint torque</source>
+        <comment>forklift</comment>
+        <translation>Gelenkmoment Neigung</translation>
+    </message>
+    <message>
+        <source>Tilt joint torque</source>
+        <comment>wheel_loader</comment>
+        <translation>Gelenkmoment Kippen</translation>
+    </message>
+    <message>
+        <source>Tilt power</source>
+        <comment>forklift</comment>
+        <translation>Leistung Neigung</translation>
+    </message>
+    <message>
+        <source>Tilt power</source>
+        <comment>wheel_loader</comment>
+        <translation>Leistung Kippen</translation>
+    </message>
+    <message>
+        <source>Tilt rate</source>
+        <comment>forklift</comment>
+        <translation>Neigegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Tilt recoverable</source>
+        <comment>forklift</comment>
+        <translation>Rückgewinnbare Leistung Neigung</translation>
+    </message>
+    <message>
+        <source>Tilt recoverable</source>
+        <comment>wheel_loader</comment>
+        <translation>Rückgewinnbare Leistung Kippen</translation>
+    </message>
 </context>
 <context>
     <name>Check</name>
@@ -1397,6 +1562,166 @@
         <source>Working width</source>
         <translation>Arbeitsbreite</translation>
     </message>
+    <message>
+        <source>Bucket</source>
+        <comment>excavator</comment>
+        <translation>Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufel</translation>
+    </message>
+    <message>
+        <source>Bucket acceleration limit</source>
+        <comment>excavator</comment>
+        <translation>Beschleunigungsgrenzwert Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket acceleration limit</source>
+        <comment>wheel_loader</comment>
+        <translation>Beschleunigungsgrenzwert Schaufel</translation>
+    </message>
+    <message>
+        <source>Bucket angle at the shortest length</source>
+        <comment>excavator</comment>
+        <translation>Löffelwinkel bei Mindestlänge</translation>
+    </message>
+    <message>
+        <source>Bucket capacity</source>
+        <comment>excavator</comment>
+        <translation>Löffelinhalt</translation>
+    </message>
+    <message>
+        <source>Bucket capacity</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufelinhalt</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder bore</source>
+        <comment>excavator</comment>
+        <translation>Kolbendurchmesser Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder longest length</source>
+        <comment>excavator</comment>
+        <translation>Maximallänge Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder moment arm</source>
+        <comment>excavator</comment>
+        <translation>Hebelarm Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder rod</source>
+        <comment>excavator</comment>
+        <translation>Stangendurchmesser Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinder shortest length</source>
+        <comment>excavator</comment>
+        <translation>Mindestlänge Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket cylinders</source>
+        <comment>excavator</comment>
+        <translation>Anzahl Löffelzylinder</translation>
+    </message>
+    <message>
+        <source>Bucket length</source>
+        <comment>excavator</comment>
+        <translation>Löffellänge</translation>
+    </message>
+    <message>
+        <source>Bucket length</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufellänge</translation>
+    </message>
+    <message>
+        <source>Bucket mass</source>
+        <comment>excavator</comment>
+        <translation>Löffelmasse</translation>
+    </message>
+    <message>
+        <source>Bucket mass</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufelmasse</translation>
+    </message>
+    <message>
+        <source>Bucket width</source>
+        <comment>excavator</comment>
+        <translation>Löffelbreite</translation>
+    </message>
+    <message>
+        <source>Bucket width</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufelbreite</translation>
+    </message>
+    <message>
+        <source>Bucket-to-arm angle at the shortest length</source>
+        <comment>wheel_loader</comment>
+        <translation>Winkel Schaufel–Hubarm bei Mindestlänge</translation>
+    </message>
+    <message>
+        <source>Tilt acceleration limit</source>
+        <comment>forklift</comment>
+        <translation>Beschleunigungsgrenzwert Neigen</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder bore</source>
+        <comment>forklift</comment>
+        <translation>Kolbendurchmesser Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder bore</source>
+        <comment>wheel_loader</comment>
+        <translation>Kolbendurchmesser Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder longest length</source>
+        <comment>wheel_loader</comment>
+        <translation>Maximallänge Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder moment arm</source>
+        <comment>forklift</comment>
+        <translation>Hebelarm Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder moment arm</source>
+        <comment>wheel_loader</comment>
+        <translation>Hebelarm Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder rod</source>
+        <comment>forklift</comment>
+        <translation>Stangendurchmesser Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder rod</source>
+        <comment>wheel_loader</comment>
+        <translation>Stangendurchmesser Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinder shortest length</source>
+        <comment>wheel_loader</comment>
+        <translation>Mindestlänge Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinders</source>
+        <comment>forklift</comment>
+        <translation>Anzahl Neigezylinder</translation>
+    </message>
+    <message>
+        <source>Tilt cylinders</source>
+        <comment>wheel_loader</comment>
+        <translation>Anzahl Kippzylinder</translation>
+    </message>
+    <message>
+        <source>Tilt pivot height</source>
+        <comment>forklift</comment>
+        <translation>Höhe Neigedrehpunkt</translation>
+    </message>
 </context>
 <context>
     <name>MachineParameterGroup</name>
@@ -1451,6 +1776,16 @@
     <message>
         <source>Upper carriage</source>
         <translation>Oberwagen</translation>
+    </message>
+    <message>
+        <source>Bucket</source>
+        <comment>excavator</comment>
+        <translation>Löffel</translation>
+    </message>
+    <message>
+        <source>Bucket</source>
+        <comment>wheel_loader</comment>
+        <translation>Schaufel</translation>
     </message>
 </context>
 <context>

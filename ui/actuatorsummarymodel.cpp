@@ -67,7 +67,7 @@ QVariant ActuatorSummaryModel::data(const QModelIndex& index, int role) const {
     const auto c = static_cast<Column>(index.column());
     if (c == Column::Actuator) {
         if (role == Qt::DisplayRole || role == SortRole)
-            return QCoreApplication::translate("Channel", a.label.c_str());
+            return machineText("Channel", a.label, document_->machine());
         return {};
     }
     const std::optional<double> v = value(a, c);

@@ -103,7 +103,7 @@ QVariant LedgerModel::headerData(int section, Qt::Orientation orientation, int r
     if (a < 0 || a > actuatorCount())
         return {};
     const ActuatorSummary& act = computation_->summary.actuators[static_cast<std::size_t>(a)];
-    return tr("%1 [kJ]").arg(QCoreApplication::translate("Channel", act.label.c_str()));
+    return tr("%1 [kJ]").arg(machineText("Channel", act.label, document_->machine()));
 }
 
 } // namespace lpg::ui

@@ -106,9 +106,9 @@ void MachineEditor::rebuildBoxTables() {
         boxModels_.push_back(boxes);
         auto* label =
             new QLabel(QStringLiteral("<b>%1</b>")
-                           .arg(MachineParameterModel::labelText(specs[i]).toHtmlEscaped()),
+                           .arg(MachineParameterModel::labelText(specs[i], m).toHtmlEscaped()),
                        boxArea_);
-        label->setToolTip(MachineParameterModel::toolTipText(specs[i]));
+        label->setToolTip(MachineParameterModel::toolTipText(specs[i], m));
         label->setContentsMargins(4, 4, 4, 0);
         auto* table = new QTableView(boxArea_);
         table->setObjectName(QStringLiteral("boxTable"));

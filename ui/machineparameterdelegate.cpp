@@ -2,6 +2,7 @@
 
 #include "boxtablemodel.h"
 #include "machineparametermodel.h"
+#include "plandocument.h"
 #include "quantityspinbox.h"
 #include "units.h"
 
@@ -29,7 +30,8 @@ int decimalsFor(const QString& unit) {
 MachineParameterDelegate::MachineParameterDelegate(QObject* parent)
     : QStyledItemDelegate(parent) {}
 
-void MachineParameterDelegate::configure(QuantitySpinBox* box, const ParamSpec& spec) {
+void MachineParameterDelegate::configure(QuantitySpinBox* box, const ParamSpec& spec,
+                                         const Machine* machine) {
     const QString unit = unitText(spec.unit);
     box->setUnit(unit);
     const int decimals = spec.integer ? 0 : decimalsFor(unit);
@@ -43,7 +45,7 @@ void MachineParameterDelegate::configure(QuantitySpinBox* box, const ParamSpec& 
     if (spec.max_open && std::isfinite(spec.max))
         hi -= step;
     box->setRange(lo, hi);
-    box->setToolTip(MachineParameterModel::toolTipText(spec));
+    box->setToolTip(MachineParameterModel::toolTipText(spec, machine));
 }
 
 QWidget* MachineParameterDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option,
@@ -59,7 +61,7 @@ QWidget* MachineParameterDelegate::createEditor(QWidget* parent, const QStyleOpt
             return box;
         }
         auto* box = new QuantitySpinBox(parent);
-        configure(box, *spec);
+        configure(box, *spec, model->document()->machine());
         return box;
     }
     if (qobject_cast<const BoxTableModel*>(index.model())) {

@@ -4,7 +4,8 @@
 
 namespace lpg {
 struct ParamSpec;
-}
+class Machine;
+} // namespace lpg
 
 namespace lpg::ui {
 
@@ -29,7 +30,7 @@ public:
                               const QModelIndex& index) const override;
 
     //! Configures a spin box for a Number parameter (unit, range, decimals, tooltip).
-    static void configure(QuantitySpinBox* box, const ParamSpec& spec);
+    static void configure(QuantitySpinBox* box, const ParamSpec& spec, const Machine* machine);
 };
 
 } // namespace lpg::ui

@@ -48,17 +48,17 @@ MachineParameterModel::MachineParameterModel(PlanDocument* document, QObject* pa
             &MachineParameterModel::machineChanged);
 }
 
-QString MachineParameterModel::labelText(const ParamSpec& spec) {
-    return QCoreApplication::translate("MachineParameter", std::string(spec.label).c_str());
+QString MachineParameterModel::labelText(const ParamSpec& spec, const Machine* machine) {
+    return machineText("MachineParameter", spec.label, machine);
 }
 
-QString MachineParameterModel::groupText(const QString& group) {
-    return QCoreApplication::translate("MachineParameterGroup", group.toUtf8().constData());
+QString MachineParameterModel::groupText(const QString& group, const Machine* machine) {
+    return machineText("MachineParameterGroup", group.toStdString(), machine);
 }
 
-QString MachineParameterModel::toolTipText(const ParamSpec& spec) {
+QString MachineParameterModel::toolTipText(const ParamSpec& spec, const Machine* machine) {
     QStringList lines;
-    lines << QStringLiteral("<b>%1</b>").arg(labelText(spec).toHtmlEscaped());
+    lines << QStringLiteral("<b>%1</b>").arg(labelText(spec, machine).toHtmlEscaped());
     if (!spec.help.empty())
         lines << QCoreApplication::translate("MachineParameterHelp", std::string(spec.help).c_str())
                      .toHtmlEscaped();
@@ -214,7 +214,8 @@ QVariant MachineParameterModel::data(const QModelIndex& index, int role) const {
         if (index.row() >= static_cast<int>(groups_.size()))
             return {};
         if (index.column() == column(Column::Parameter) && role == Qt::DisplayRole)
-            return groupText(groups_[static_cast<std::size_t>(index.row())].name);
+            return groupText(groups_[static_cast<std::size_t>(index.row())].name,
+                             document_->machine());
         if (role == Qt::FontRole) {
             QFont f;
             f.setBold(true);
@@ -231,7 +232,7 @@ QVariant MachineParameterModel::data(const QModelIndex& index, int role) const {
     case Qt::DisplayRole:
         switch (c) {
         case Column::Parameter:
-            return labelText(s);
+            return labelText(s, document_->machine());
         case Column::Value:
             return valueText(*m, p);
         case Column::Count:
@@ -247,7 +248,7 @@ QVariant MachineParameterModel::data(const QModelIndex& index, int role) const {
             return QString::fromStdString(m->choice(static_cast<std::size_t>(p)));
         return valueText(*m, p);
     case Qt::ToolTipRole: {
-        QString tip = toolTipText(s);
+        QString tip = toolTipText(s, document_->machine());
         if (const auto comp = document_->computation()) {
             const std::string field = "machine." + std::string(s.key);
             for (const Message& msg : comp->messages.items())
@@ -357,7 +358,7 @@ bool MachineParameterModel::setData(const QModelIndex& index, const QVariant& va
     document_->undoStack()->push(new SetMachineCommand(
         document_,
         withMachine(document_->machineRef(), std::shared_ptr<const Machine>(std::move(edited))),
-        tr("Change %1").arg(labelText(s)), toQString(s.key)));
+        tr("Change %1").arg(labelText(s, document_->machine())), toQString(s.key)));
     return true;
 }
 

@@ -49,12 +49,12 @@ public:
     QModelIndex indexOfKey(const QString& key, Column column = Column::Value) const;
     const ParamSpec* specAt(const QModelIndex& index) const;
 
-    //! Translated label of a parameter ("Boom length").
-    static QString labelText(const ParamSpec& spec);
+    //! Translated label of a parameter of `machine` ("Boom length").
+    static QString labelText(const ParamSpec& spec, const Machine* machine);
     //! Tooltip: help, symbol, unit and valid range.
-    static QString toolTipText(const ParamSpec& spec);
+    static QString toolTipText(const ParamSpec& spec, const Machine* machine);
     //! Translated name of a group.
-    static QString groupText(const QString& group);
+    static QString groupText(const QString& group, const Machine* machine);
 
 private:
     struct Group {

@@ -90,14 +90,11 @@ PlanSettingsDialog::PlanSettingsDialog(PlanDocument* document, QWidget* parent)
             box->setToolTip(
                 tr("Value of %1 (%2) at t = 0 (\"initial_pose\"); the machine's "
                    "default is %3")
-                    .arg(QCoreApplication::translate("Channel", std::string(d.label).c_str()),
-                         toQString(d.symbol),
+                    .arg(machineText("Channel", d.label, m), toQString(d.symbol),
                          formatQuantity(m->defaultPose(static_cast<int>(i)), dofUnitText(d.kind))));
-            poseForm->addRow(
-                QStringLiteral("%1 %2:").arg(
-                    QCoreApplication::translate("Channel", std::string(d.label).c_str()),
-                    toQString(d.symbol)),
-                box);
+            poseForm->addRow(QStringLiteral("%1 %2:").arg(machineText("Channel", d.label, m),
+                                                          toQString(d.symbol)),
+                             box);
             pose_.push_back(box);
             poseShown_.push_back(value);
         }

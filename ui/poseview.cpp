@@ -338,7 +338,7 @@ QStringList PoseView::stateText() const {
                                                            : 1e-1;
             const double value = p.columns[c][static_cast<Eigen::Index>(k)] * s.scale;
             lines << tr("%1 %2 = %3")
-                         .arg(QCoreApplication::translate("Channel", s.label.c_str()),
+                         .arg(machineText("Channel", s.label, document_->machine()),
                               toQString(d.symbol),
                               formatQuantity(std::round(value / step) * step + 0.0,
                                              unitText(s.unit), 6));

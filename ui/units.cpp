@@ -46,6 +46,13 @@ QString dofUnitText(DofKind kind, int derivative) {
     return unitText(dofUnit(kind, derivative));
 }
 
+QString machineText(const char* context, std::string_view text, const Machine* machine) {
+    const std::string source(text);
+    const std::string id = machine ? std::string(machine->type().id) : std::string();
+    // Qt falls back to the entry without disambiguation when there is no machine-specific one.
+    return QCoreApplication::translate(context, source.c_str(), id.empty() ? nullptr : id.c_str());
+}
+
 QString taskKindLabel(const TaskKind& kind) {
     return QCoreApplication::translate("TaskKind", std::string(kind.label).c_str());
 }

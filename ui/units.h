@@ -30,6 +30,11 @@ QString formatQuantity(double value, const QString& unit, int significant = 6);
 //! one-sentence description (the core defines them as data; translations/model_strings.cpp
 //! lists them for lupdate).
 QString taskKindLabel(const TaskKind& kind);
+//! A display text the core defines as data (context "Channel", "MachineParameter",
+//! "MachineParameterGroup"), translated for the machine it belongs to: where machines name a
+//! thing differently ("Bucket": Löffel of an excavator, Schaufel of a wheel loader) the .ts has
+//! an entry disambiguated by the machine type id, else the common entry applies.
+QString machineText(const char* context, std::string_view text, const Machine* machine);
 QString taskKindHelp(const TaskKind& kind);
 
 //! Unit of a DOF value (derivative 0), rate (1) or acceleration (2), in display spelling.

@@ -154,6 +154,30 @@ void TestGerman::coreMessagesAndParameters() {
     const QString text = labels.join(QLatin1Char('|'));
     QVERIFY2(text.contains(QStringLiteral("Geometrie")), qPrintable(text.left(300)));
     QVERIFY2(text.contains(QStringLiteral("Auslegerlänge")), qPrintable(text.left(300)));
+    // Machines that name a part differently get their own word: the bucket of an excavator is
+    // a Löffel, of a wheel loader a Schaufel; the loader's bucket tips (Kippzylinder), the
+    // forklift's mast tilts (Neigezylinder).
+    auto machineOf = [](const char* example) {
+        io::LoadedPlan l = io::loadPlanFile(io::examplePlanPath(example), *test::presets());
+        return l.plan.machine.machine;
+    };
+    const auto excavator = machineOf("excavator_truck_loading");
+    const auto loader = machineOf("wheel_loader_v_cycle");
+    const auto forklift = machineOf("forklift_vdi60_cycle");
+    QVERIFY(excavator && loader && forklift);
+    QCOMPARE(machineText("Channel", "Bucket", excavator.get()), QStringLiteral("Löffel"));
+    QCOMPARE(machineText("Channel", "Bucket", loader.get()), QStringLiteral("Schaufel"));
+    QCOMPARE(machineText("MachineParameter", "Bucket mass", excavator.get()),
+             QStringLiteral("Löffelmasse"));
+    QCOMPARE(machineText("MachineParameter", "Bucket mass", loader.get()),
+             QStringLiteral("Schaufelmasse"));
+    QCOMPARE(machineText("Channel", "Tilt cylinder force", loader.get()),
+             QStringLiteral("Kraft Kippzylinder"));
+    QCOMPARE(machineText("Channel", "Tilt cylinder force", forklift.get()),
+             QStringLiteral("Kraft Neigezylinder"));
+    // Words every machine shares use the common entry.
+    QCOMPARE(machineText("Channel", "Boom", excavator.get()), QStringLiteral("Ausleger"));
+    QCOMPARE(machineText("Channel", "Boom", nullptr), QStringLiteral("Ausleger"));
     // A task parameter's help (data of the core) and the panel's own texts.
     PlanDocument tractor(test::presets());
     QVERIFY(test::loadExample(tractor, "tractor_ploughing_pass"));

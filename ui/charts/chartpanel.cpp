@@ -55,8 +55,8 @@ constexpr double kTotalWidth = 2.4;  // pen width of the totals [px]
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 constexpr std::size_t kDenseSamplesPerPixel = 16; // above: thin aliased pens (see refreshChart)
 
-QString channelLabel(const std::string& label) {
-    return QCoreApplication::translate("Channel", label.c_str());
+QString channelLabel(const std::string& label, const Machine* machine) {
+    return machineText("Channel", label, machine);
 }
 
 //! A step of 1, 2 or 5 × 10ⁿ that divides `span` into at most about `ticks` intervals.
@@ -378,12 +378,12 @@ ChartPanel::chartDefinitions() const {
     auto dofLabel = [&](const std::string& dof) {
         for (const ChannelSpec& s : layout.specs)
             if (s.role == ChannelRole::Position && s.dof == dof)
-                return channelLabel(s.label);
+                return channelLabel(s.label, document_->machine());
         return toQString(dof);
     };
     auto actuatorLabel = [&](const std::string& id) {
         if (const ActuatorSummary* a = summary.findActuator(id); a && !a->label.empty())
-            return channelLabel(a->label);
+            return channelLabel(a->label, document_->machine());
         return toQString(id);
     };
     auto series = [&](ChartKind kind, std::size_t c) {
@@ -455,7 +455,7 @@ ChartPanel::chartDefinitions() const {
             if (spec.role != role)
                 continue;
             SeriesDef d = series(ChartKind::Load, c);
-            d.name = channelLabel(spec.label);
+            d.name = channelLabel(spec.label, document_->machine());
             d.colourKey = spec.actuator;
             defs.push_back(std::move(d));
         }
@@ -1141,7 +1141,8 @@ std::vector<std::pair<QString, double>> ChartPanel::intervalEnergies() const {
     for (std::size_t c : p.layout.demands) {
         const std::string& id = p.layout.specs[c].actuator;
         const ActuatorSummary* a = computation_->summary.findActuator(id);
-        const QString name = a && !a->label.empty() ? channelLabel(a->label) : toQString(id);
+        const QString name =
+            a && !a->label.empty() ? channelLabel(a->label, document_->machine()) : toQString(id);
         out.emplace_back(name, trapezoid(columnSpan(p, c), ka, kb, p.dt));
     }
     if (p.layout.hasTotals())
