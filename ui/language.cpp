@@ -3,6 +3,8 @@
 #include "coretranslation.h"
 #include "preferences.h"
 
+#include "core/numberformat.h"
+
 #include "io/library.h"
 
 #include <QCoreApplication>
@@ -40,6 +42,9 @@ void setLocaleFor(QLocale::Language language) {
         QLocale::setDefault(QLocale(language, language == QLocale::English
                                                   ? QLocale::UnitedStates
                                                   : QLocale::AnyTerritory));
+    // The core's messages write their numbers with the same decimal mark.
+    const QString point = QLocale().decimalPoint();
+    setMessageDecimalMark(point == QLatin1String(",") ? ',' : '.');
 }
 } // namespace
 

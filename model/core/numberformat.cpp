@@ -1,5 +1,7 @@
 #include "numberformat.h"
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,27 @@ void appendShortest(std::string& out, double value) {
     out.append(buf, res.ptr);
 }
 
+namespace {
+
+std::atomic<char> g_decimalMark{'.'};
+
+std::string withMark(std::string s) {
+    const char mark = g_decimalMark.load(std::memory_order_relaxed);
+    if (mark != '.')
+        std::replace(s.begin(), s.end(), '.', mark);
+    return s;
+}
+
+} // namespace
+
+void setMessageDecimalMark(char mark) {
+    g_decimalMark.store(mark, std::memory_order_relaxed);
+}
+
+char messageDecimalMark() {
+    return g_decimalMark.load(std::memory_order_relaxed);
+}
+
 std::string formatNumber(double value) {
     if (std::isnan(value))
         return "nan";
@@ -23,12 +46,16 @@ std::string formatNumber(double value) {
         return value > 0 ? "inf" : "-inf";
     std::string s;
     appendShortest(s, value);
-    return s;
+    return withMark(std::move(s));
 }
 
 std::string formatRounded(double value, int significant) {
+    return withMark(formatRoundedPoint(value, significant));
+}
+
+std::string formatRoundedPoint(double value, int significant) {
     if (!std::isfinite(value))
-        return formatNumber(value);
+        return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
     if (value == 0.0)
         return "0";
     char buf[64];

@@ -322,7 +322,7 @@ std::unique_ptr<Machine> scaleMachine(const Machine& ref, double mass) {
     // Exact operating mass (k·m_ref may differ from `mass` in the last bit).
     if (const int om = m->findParameter("operating_mass"); om >= 0)
         m->setNumber(static_cast<std::size_t>(om), mass);
-    m->id = ref.id + "_scaled_" + formatRounded(mass, 9) + "kg";
+    m->id = ref.id + "_scaled_" + formatRoundedPoint(mass, 9) + "kg";
     m->name =
         substitute(translate("Machine", "%1, scaled to %2 kg"), {ref.name, formatRounded(mass, 9)});
     return m;

@@ -39,7 +39,7 @@ bool ParamSpec::accepts(double v) const {
 std::string ParamSpec::rangeText() const {
     std::string s = min_open || !std::isfinite(min) ? "(" : "[";
     s += std::isfinite(min) ? formatNumber(min) : "-inf";
-    s += ", ";
+    s += messageDecimalMark() == ',' ? "; " : ", "; // [0,5; 1] where the comma is decimal
     s += std::isfinite(max) ? formatNumber(max) : "inf";
     s += max_open || !std::isfinite(max) ? ")" : "]";
     return s;

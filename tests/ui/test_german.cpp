@@ -17,6 +17,7 @@
 
 #include "io/csvwriter.h"
 #include "machineparametermodel.h"
+#include "machines/machinejson.h"
 #include "plan/planjson.h"
 #include "preferences.h"
 #include "json/jsonwriter.h"
@@ -124,6 +125,9 @@ void TestGerman::numbersUseTheDecimalComma() {
     const std::string json = json::write(planToJson(w.document()->plan()));
     QVERIFY(json.find("0.45") != std::string::npos);
     QVERIFY(json.find("0,45") == std::string::npos);
+    // A machine scaled in the German UI keeps '.' in its id (data), its name is German text.
+    const auto scaled = scaleMachine(*w.document()->machine(), 35000.5);
+    QCOMPARE(scaled->id, std::string("material_handler_35t_scaled_35000.5kg"));
     char buffer[64];
     char* end = io::formatCsvNumber(buffer, 0.45, io::CsvFormat().decimal);
     QCOMPARE(QString::fromLatin1(buffer, static_cast<qsizetype>(end - buffer)),
@@ -142,6 +146,12 @@ void TestGerman::coreMessagesAndParameters() {
         if (m.task == 3)
             found = found || QString::fromStdString(m.text).contains(QStringLiteral("Aufgabe 4"));
     QVERIFY(found);
+    // Its numbers have the decimal comma too ("von 5 s auf 5,05051 s").
+    bool comma = false;
+    for (const Message& m : c.messages.items())
+        if (m.task == 3)
+            comma = comma || QString::fromStdString(m.text).contains(QStringLiteral("5,05051 s"));
+    QVERIFY(comma);
     // The machine editor's groups and parameter labels.
     const QAbstractItemModel* params = w.machineEditor()->model();
     QStringList labels;
