@@ -795,6 +795,193 @@
     </message>
 </context>
 <context>
+    <name>Json</name>
+    <message>
+        <source>line %1, column %2: %3</source>
+        <translation>Zeile %1, Spalte %2: %3</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>die Datei ist leer</translation>
+    </message>
+    <message>
+        <source>unexpected text after the end of the document: %1</source>
+        <translation>unerwarteter Text nach dem Ende des Dokuments: %1</translation>
+    </message>
+    <message>
+        <source>the listing is empty</source>
+        <translation>das Listing ist leer</translation>
+    </message>
+    <message>
+        <source>expected a list of task dicts after &apos;%1&apos;</source>
+        <translation>nach „%1“ wird eine Liste von Aufgaben-Dicts erwartet</translation>
+    </message>
+    <message>
+        <source>unexpected text after the listing: %1 (a listing holds one list of task dicts and no Python statements)</source>
+        <translation>unerwarteter Text nach dem Listing: %1 (ein Listing enthält eine Liste von Aufgaben-Dicts und keine Python-Anweisungen)</translation>
+    </message>
+    <message>
+        <source>the file is not valid UTF-8 (byte 0x%1 at offset %2)</source>
+        <translation>die Datei ist kein gültiges UTF-8 (Byte 0x%1 an Position %2)</translation>
+    </message>
+    <message>
+        <source>the file contains a NUL byte (is it a binary file?)</source>
+        <translation>die Datei enthält ein NUL-Byte (ist es eine Binärdatei?)</translation>
+    </message>
+    <message>
+        <source>end of file</source>
+        <translation>Dateiende</translation>
+    </message>
+    <message>
+        <source>the document has more than %1 values</source>
+        <translation>das Dokument hat mehr als %1 Werte</translation>
+    </message>
+    <message>
+        <source>unexpected end of file: a value is missing</source>
+        <translation>unerwartetes Dateiende: ein Wert fehlt</translation>
+    </message>
+    <message>
+        <source>expected a value, found %1</source>
+        <translation>erwartet wird ein Wert, gefunden: %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a valid JSON number; values must be finite</source>
+        <translation>„%1“ ist keine gültige JSON-Zahl; Werte müssen endlich sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is Python syntax; JSON uses true, false and null (use Import paper listing for Python-style text)</source>
+        <translation>„%1“ ist Python-Syntax; JSON verwendet true, false und null (für Text im Python-Stil: Listing aus dem Paper importieren)</translation>
+    </message>
+    <message>
+        <source>expected a value, found &apos;%1&apos;</source>
+        <translation>erwartet wird ein Wert, gefunden: „%1“</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not allowed: values must be finite numbers</source>
+        <translation>„%1“ ist nicht erlaubt: Werte müssen endliche Zahlen sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a literal value (a listing may contain only numbers, strings, lists and dicts, not variables or code)</source>
+        <translation>„%1“ ist kein Literal (ein Listing darf nur Zahlen, Zeichenketten, Listen und Dicts enthalten, keine Variablen oder Code)</translation>
+    </message>
+    <message>
+        <source>a JSON number cannot start with &apos;+&apos;</source>
+        <translation>eine JSON-Zahl darf nicht mit „+“ beginnen</translation>
+    </message>
+    <message>
+        <source>malformed number: digits expected after the exponent</source>
+        <translation>fehlerhafte Zahl: nach dem Exponenten werden Ziffern erwartet</translation>
+    </message>
+    <message>
+        <source>malformed number %1</source>
+        <translation>fehlerhafte Zahl %1</translation>
+    </message>
+    <message>
+        <source>malformed number: unexpected &apos;%1&apos;</source>
+        <translation>fehlerhafte Zahl: unerwartetes „%1“</translation>
+    </message>
+    <message>
+        <source>malformed number %1: leading zeros are not allowed</source>
+        <translation>fehlerhafte Zahl %1: führende Nullen sind nicht erlaubt</translation>
+    </message>
+    <message>
+        <source>malformed number %1: digits are required around &apos;.&apos;</source>
+        <translation>fehlerhafte Zahl %1: vor und nach „.“ sind Ziffern nötig</translation>
+    </message>
+    <message>
+        <source>number %1 is out of range (values must be finite)</source>
+        <translation>die Zahl %1 liegt außerhalb des Wertebereichs (Werte müssen endlich sein)</translation>
+    </message>
+    <message>
+        <source>unterminated string (missing closing %1)</source>
+        <translation>nicht abgeschlossene Zeichenkette (schließendes %1 fehlt)</translation>
+    </message>
+    <message>
+        <source>unterminated string (line break inside a string)</source>
+        <translation>nicht abgeschlossene Zeichenkette (Zeilenumbruch in einer Zeichenkette)</translation>
+    </message>
+    <message>
+        <source>control character in a string</source>
+        <translation>Steuerzeichen in einer Zeichenkette</translation>
+    </message>
+    <message>
+        <source>unterminated string</source>
+        <translation>nicht abgeschlossene Zeichenkette</translation>
+    </message>
+    <message>
+        <source>invalid escape \&apos; in a JSON string</source>
+        <translation>ungültige Escape-Sequenz \&apos; in einer JSON-Zeichenkette</translation>
+    </message>
+    <message>
+        <source>unpaired surrogate in \u escape</source>
+        <translation>ungepaartes Surrogat in einer \u-Escape-Sequenz</translation>
+    </message>
+    <message>
+        <source>invalid surrogate pair in \u escape</source>
+        <translation>ungültiges Surrogatpaar in einer \u-Escape-Sequenz</translation>
+    </message>
+    <message>
+        <source>\u0000 is not allowed in a string</source>
+        <translation>\u0000 ist in einer Zeichenkette nicht erlaubt</translation>
+    </message>
+    <message>
+        <source>invalid escape \%1 in a string</source>
+        <translation>ungültige Escape-Sequenz \%1 in einer Zeichenkette</translation>
+    </message>
+    <message>
+        <source>invalid \u escape: four hex digits expected</source>
+        <translation>ungültige \u-Escape-Sequenz: vier Hexadezimalziffern erwartet</translation>
+    </message>
+    <message>
+        <source>nesting is deeper than %1 levels</source>
+        <translation>die Verschachtelung ist tiefer als %1 Ebenen</translation>
+    </message>
+    <message>
+        <source>unexpected end of file: the list opened here is not closed with &apos;%1&apos;</source>
+        <translation>unerwartetes Dateiende: die hier geöffnete Liste wird nicht mit „%1“ geschlossen</translation>
+    </message>
+    <message>
+        <source>a list has more than %1 entries</source>
+        <translation>eine Liste hat mehr als %1 Einträge</translation>
+    </message>
+    <message>
+        <source>trailing comma before &apos;%1&apos;</source>
+        <translation>überzähliges Komma vor „%1“</translation>
+    </message>
+    <message>
+        <source>expected &apos;,&apos; or &apos;%1&apos; in a list, found %2</source>
+        <translation>in einer Liste wird „,“ oder „%1“ erwartet, gefunden: %2</translation>
+    </message>
+    <message>
+        <source>unexpected end of file: the object opened here is not closed with &apos;}&apos;</source>
+        <translation>unerwartetes Dateiende: das hier geöffnete Objekt wird nicht mit „}“ geschlossen</translation>
+    </message>
+    <message>
+        <source>keys must be in double quotes in JSON (use Import paper listing for Python-style text)</source>
+        <translation>Schlüssel müssen in JSON in doppelten Anführungszeichen stehen (für Text im Python-Stil: Listing aus dem Paper importieren)</translation>
+    </message>
+    <message>
+        <source>expected a quoted key, found %1</source>
+        <translation>erwartet wird ein Schlüssel in Anführungszeichen, gefunden: %1</translation>
+    </message>
+    <message>
+        <source>expected &apos;:&apos; after the key &quot;%1&quot;, found %2</source>
+        <translation>nach dem Schlüssel &quot;%1&quot; wird „:“ erwartet, gefunden: %2</translation>
+    </message>
+    <message>
+        <source>duplicate key &quot;%1&quot;</source>
+        <translation>doppelter Schlüssel &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>trailing comma before &apos;}&apos;</source>
+        <translation>überzähliges Komma vor „}“</translation>
+    </message>
+    <message>
+        <source>expected &apos;,&apos; or &apos;}&apos; after the value of &quot;%1&quot;, found %2</source>
+        <translation>nach dem Wert von &quot;%1&quot; wird „,“ oder „}“ erwartet, gefunden: %2</translation>
+    </message>
+</context>
+<context>
     <name>Machine</name>
     <message>
         <source>machine %1: &quot;%2&quot; must be smaller than the bore (%3 mm), got %4 mm</source>

@@ -1,5 +1,7 @@
 #include "jsonparser.h"
 
+#include "core/text.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -11,8 +13,8 @@ namespace lpg::json {
 std::string ParseError::toString() const {
     if (location.line <= 0)
         return message;
-    return "line " + std::to_string(location.line) + ", column " + std::to_string(location.column) +
-           ": " + message;
+    return substitute(translate("Json", "line %1, column %2: %3"),
+                      {std::to_string(location.line), std::to_string(location.column), message});
 }
 
 namespace {
@@ -87,11 +89,12 @@ public:
         skipBom();
         skipSpace();
         if (atEnd())
-            fail("the file is empty");
+            fail(translate("Json", "the file is empty"));
         Value v = parseValue(0);
         skipSpace();
         if (!atEnd())
-            fail("unexpected text after the end of the document: " + describeHere());
+            fail(substitute(translate("Json", "unexpected text after the end of the document: %1"),
+                            {describeHere()}));
         return v;
     }
 
@@ -100,7 +103,7 @@ public:
         skipBom();
         skipSpace();
         if (atEnd())
-            fail("the listing is empty");
+            fail(translate("Json", "the listing is empty"));
         // Optional prefix: `identifier =` or `'name':` (the paper prints both forms).
         const std::size_t save = pos_;
         std::string name;
@@ -127,7 +130,7 @@ public:
             *prefixName = name;
         skipSpace();
         if (atEnd())
-            fail("expected a list of task dicts after '" + name + "'");
+            fail(substitute(translate("Json", "expected a list of task dicts after '%1'"), {name}));
         Value v = parseValue(0);
         skipSpace();
         if (peek() == ',') { // a listing copied out of a dict ends with a comma
@@ -135,8 +138,10 @@ public:
             skipSpace();
         }
         if (!atEnd())
-            fail("unexpected text after the listing: " + describeHere() +
-                 " (a listing holds one list of task dicts and no Python statements)");
+            fail(substitute(translate("Json", "unexpected text after the listing: %1 (a listing "
+                                              "holds one list of task dicts and no Python "
+                                              "statements)"),
+                            {describeHere()}));
         return v;
     }
 
@@ -174,10 +179,12 @@ private:
         for (std::size_t i = 0; i < s_.size();) {
             const std::size_t len = utf8SequenceLength(s_, i);
             if (len == 0)
-                failAt(i, "the file is not valid UTF-8 (byte 0x" + hexByte(s_[i]) + " at offset " +
-                              std::to_string(i) + ")");
+                failAt(i,
+                       substitute(translate("Json",
+                                            "the file is not valid UTF-8 (byte 0x%1 at offset %2)"),
+                                  {hexByte(s_[i]), std::to_string(i)}));
             if (s_[i] == '\0')
-                failAt(i, "the file contains a NUL byte (is it a binary file?)");
+                failAt(i, translate("Json", "the file contains a NUL byte (is it a binary file?)"));
             i += len;
         }
     }
@@ -227,7 +234,7 @@ private:
 
     std::string describeHere() const {
         if (atEnd())
-            return "end of file";
+            return translate("Json", "end of file");
         std::size_t len = 0;
         while (pos_ + len < s_.size() && len < 16 && s_[pos_ + len] != '\n')
             ++len;
@@ -239,7 +246,8 @@ private:
 
     void countValue() {
         if (++values_ > limits_.max_values)
-            fail("the document has more than " + std::to_string(limits_.max_values) + " values");
+            fail(substitute(translate("Json", "the document has more than %1 values"),
+                            {std::to_string(limits_.max_values)}));
     }
 
     Value parseValue(int depth) {
@@ -258,9 +266,9 @@ private:
         } else if (isIdentStart(c)) {
             v = parseWord();
         } else if (atEnd()) {
-            fail("unexpected end of file: a value is missing");
+            fail(translate("Json", "unexpected end of file: a value is missing"));
         } else {
-            fail("expected a value, found " + describeHere());
+            fail(substitute(translate("Json", "expected a value, found %1"), {describeHere()}));
         }
         v.setLocation(locationOf(start));
         return v;
@@ -277,12 +285,17 @@ private:
             if (w == "null")
                 return Value(nullptr);
             if (w == "NaN" || w == "nan" || w == "Infinity" || w == "inf")
-                failAt(start, "'" + w + "' is not a valid JSON number; values must be finite");
+                failAt(
+                    start,
+                    substitute(
+                        translate("Json", "'%1' is not a valid JSON number; values must be finite"),
+                        {w}));
             if (w == "True" || w == "False" || w == "None")
-                failAt(start, "'" + w +
-                                  "' is Python syntax; JSON uses true, false and null "
-                                  "(use Import paper listing for Python-style text)");
-            failAt(start, "expected a value, found '" + w + "'");
+                failAt(start, substitute(translate("Json", "'%1' is Python syntax; JSON uses true, "
+                                                           "false and null (use Import paper "
+                                                           "listing for Python-style text)"),
+                                         {w}));
+            failAt(start, substitute(translate("Json", "expected a value, found '%1'"), {w}));
         }
         if (w == "True")
             return Value(true);
@@ -291,10 +304,14 @@ private:
         if (w == "None")
             return Value(nullptr);
         if (w == "nan" || w == "inf" || w == "float")
-            failAt(start, "'" + w + "' is not allowed: values must be finite numbers");
-        failAt(start, "'" + w +
-                          "' is not a literal value (a listing may contain only numbers, "
-                          "strings, lists and dicts, not variables or code)");
+            failAt(
+                start,
+                substitute(translate("Json", "'%1' is not allowed: values must be finite numbers"),
+                           {w}));
+        failAt(start, substitute(translate("Json", "'%1' is not a literal value (a listing may "
+                                                   "contain only numbers, strings, lists and "
+                                                   "dicts, not variables or code)"),
+                                 {w}));
     }
 
     Value parseNumber() {
@@ -302,7 +319,7 @@ private:
         bool plus = false;
         if (peek() == '+') {
             if (syntax_ == Syntax::Json)
-                fail("a JSON number cannot start with '+'");
+                fail(translate("Json", "a JSON number cannot start with '+'"));
             plus = true;
             ++pos_;
         } else if (peek() == '-') {
@@ -325,7 +342,7 @@ private:
                 if (peek() == '+' || peek() == '-')
                     ++pos_;
                 if (!(peek() >= '0' && peek() <= '9'))
-                    fail("malformed number: digits expected after the exponent");
+                    fail(translate("Json", "malformed number: digits expected after the exponent"));
             } else if (c == '_' && syntax_ == Syntax::PythonLiteral && sawDigit) {
                 ++pos_;
             } else {
@@ -333,18 +350,26 @@ private:
             }
         }
         if (!sawDigit)
-            failAt(start, "malformed number " + std::string(s_.substr(start, pos_ - start + 1)));
+            failAt(start, substitute(translate("Json", "malformed number %1"),
+                                     {std::string(s_.substr(start, pos_ - start + 1))}));
         if (isIdentChar(peek()))
-            fail("malformed number: unexpected '" + std::string(1, peek()) + "'");
+            fail(substitute(translate("Json", "malformed number: unexpected '%1'"),
+                            {std::string(1, peek())}));
         std::string text(s_.substr(start + (plus ? 1 : 0), pos_ - start - (plus ? 1 : 0)));
         if (syntax_ == Syntax::Json) {
             // RFC 8259: no leading zeros, digits on both sides of the point.
             const std::size_t d = text[0] == '-' ? 1 : 0;
             if (text.size() > d + 1 && text[d] == '0' && text[d + 1] >= '0' && text[d + 1] <= '9')
-                failAt(start, "malformed number " + text + ": leading zeros are not allowed");
+                failAt(start,
+                       substitute(
+                           translate("Json", "malformed number %1: leading zeros are not allowed"),
+                           {text}));
             if (text[d] == '.' || text.find(".e") != std::string::npos ||
                 text.find(".E") != std::string::npos || text.back() == '.')
-                failAt(start, "malformed number " + text + ": digits are required around '.'");
+                failAt(start,
+                       substitute(
+                           translate("Json", "malformed number %1: digits are required around '.'"),
+                           {text}));
         } else {
             std::erase(text, '_');
         }
@@ -354,12 +379,16 @@ private:
         // from_chars does not accept a leading '+', and "5." / ".5" need no special casing.
         auto [ptr, ec] = std::from_chars(b, e, value);
         if (ec == std::errc::result_out_of_range) {
-            failAt(start, "number " + text + " is out of range (values must be finite)");
+            failAt(start, substitute(translate("Json",
+                                               "number %1 is out of range (values must be finite)"),
+                                     {text}));
         }
         if (ec != std::errc() || ptr != e)
-            failAt(start, "malformed number " + text);
+            failAt(start, substitute(translate("Json", "malformed number %1"), {text}));
         if (!std::isfinite(value))
-            failAt(start, "number " + text + " is out of range (values must be finite)");
+            failAt(start, substitute(translate("Json",
+                                               "number %1 is out of range (values must be finite)"),
+                                     {text}));
         return Value(value);
     }
 
@@ -371,16 +400,18 @@ private:
         while (true) {
             if (atEnd())
                 failAt(start,
-                       "unterminated string (missing closing " + std::string(1, quote) + ")");
+                       substitute(translate("Json", "unterminated string (missing closing %1)"),
+                                  {std::string(1, quote)}));
             const char c = s_[pos_];
             if (c == quote) {
                 ++pos_;
                 break;
             }
             if (c == '\n')
-                failAt(start, "unterminated string (line break inside a string)");
+                failAt(start,
+                       translate("Json", "unterminated string (line break inside a string)"));
             if (static_cast<unsigned char>(c) < 0x20)
-                fail("control character in a string");
+                fail(translate("Json", "control character in a string"));
             if (c != '\\') {
                 out += c;
                 ++pos_;
@@ -388,7 +419,7 @@ private:
             }
             ++pos_;
             if (atEnd())
-                failAt(start, "unterminated string");
+                failAt(start, translate("Json", "unterminated string"));
             const char esc = s_[pos_++];
             switch (esc) {
             case '"':
@@ -396,7 +427,7 @@ private:
                 break;
             case '\'':
                 if (syntax_ == Syntax::Json)
-                    fail("invalid escape \\' in a JSON string");
+                    fail(translate("Json", "invalid escape \\' in a JSON string"));
                 out += '\'';
                 break;
             case '\\':
@@ -424,22 +455,23 @@ private:
                 unsigned cp = readHex4();
                 if (cp >= 0xD800 && cp <= 0xDBFF) {
                     if (peek() != '\\' || peekAt(1) != 'u')
-                        fail("unpaired surrogate in \\u escape");
+                        fail(translate("Json", "unpaired surrogate in \\u escape"));
                     pos_ += 2;
                     const unsigned lo = readHex4();
                     if (lo < 0xDC00 || lo > 0xDFFF)
-                        fail("invalid surrogate pair in \\u escape");
+                        fail(translate("Json", "invalid surrogate pair in \\u escape"));
                     cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
                 } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
-                    fail("unpaired surrogate in \\u escape");
+                    fail(translate("Json", "unpaired surrogate in \\u escape"));
                 }
                 if (cp == 0)
-                    fail("\\u0000 is not allowed in a string");
+                    fail(translate("Json", "\\u0000 is not allowed in a string"));
                 appendUtf8(out, cp);
                 break;
             }
             default:
-                fail("invalid escape \\" + std::string(1, esc) + " in a string");
+                fail(substitute(translate("Json", "invalid escape \\%1 in a string"),
+                                {std::string(1, esc)}));
             }
         }
         return Value(std::move(out));
@@ -457,7 +489,7 @@ private:
             else if (c >= 'A' && c <= 'F')
                 d = static_cast<unsigned>(c - 'A' + 10);
             else
-                fail("invalid \\u escape: four hex digits expected");
+                fail(translate("Json", "invalid \\u escape: four hex digits expected"));
             v = v * 16 + d;
             ++pos_;
         }
@@ -466,7 +498,8 @@ private:
 
     void checkDepth(int depth) const {
         if (depth > limits_.max_depth)
-            fail("nesting is deeper than " + std::to_string(limits_.max_depth) + " levels");
+            fail(substitute(translate("Json", "nesting is deeper than %1 levels"),
+                            {std::to_string(limits_.max_depth)}));
     }
 
     Value parseArray(int depth) {
@@ -484,10 +517,13 @@ private:
         while (true) {
             skipSpace();
             if (atEnd())
-                failAt(start, "unexpected end of file: the list opened here is not closed with '" +
-                                  std::string(1, close) + "'");
+                failAt(start,
+                       substitute(translate("Json", "unexpected end of file: the list opened "
+                                                    "here is not closed with '%1'"),
+                                  {std::string(1, close)}));
             if (arr.size() >= limits_.max_array)
-                fail("a list has more than " + std::to_string(limits_.max_array) + " entries");
+                fail(substitute(translate("Json", "a list has more than %1 entries"),
+                                {std::to_string(limits_.max_array)}));
             arr.push_back(parseValue(depth));
             skipSpace();
             if (peek() == ',') {
@@ -495,7 +531,8 @@ private:
                 skipSpace();
                 if (peek() == close) {
                     if (syntax_ == Syntax::Json)
-                        fail("trailing comma before '" + std::string(1, close) + "'");
+                        fail(substitute(translate("Json", "trailing comma before '%1'"),
+                                        {std::string(1, close)}));
                     ++pos_;
                     break;
                 }
@@ -506,10 +543,12 @@ private:
                 break;
             }
             if (atEnd())
-                failAt(start, "unexpected end of file: the list opened here is not closed with '" +
-                                  std::string(1, close) + "'");
-            fail("expected ',' or '" + std::string(1, close) + "' in a list, found " +
-                 describeHere());
+                failAt(start,
+                       substitute(translate("Json", "unexpected end of file: the list opened "
+                                                    "here is not closed with '%1'"),
+                                  {std::string(1, close)}));
+            fail(substitute(translate("Json", "expected ',' or '%1' in a list, found %2"),
+                            {std::string(1, close), describeHere()}));
         }
         return Value(std::move(arr));
     }
@@ -527,25 +566,27 @@ private:
         while (true) {
             skipSpace();
             if (atEnd())
-                failAt(start,
-                       "unexpected end of file: the object opened here is not closed with '}'");
+                failAt(start, translate("Json", "unexpected end of file: the object opened here is "
+                                                "not closed with '}'"));
             const char q = peek();
             if (!(q == '"' || (syntax_ == Syntax::PythonLiteral && q == '\''))) {
                 if (syntax_ == Syntax::Json && q == '\'')
-                    fail("keys must be in double quotes in JSON (use Import paper listing for "
-                         "Python-style text)");
-                fail("expected a quoted key, found " + describeHere());
+                    fail(translate("Json", "keys must be in double quotes in JSON (use Import "
+                                           "paper listing for Python-style text)"));
+                fail(substitute(translate("Json", "expected a quoted key, found %1"),
+                                {describeHere()}));
             }
             const std::size_t keyPos = pos_;
             Value key = parseString();
             skipSpace();
             if (peek() != ':')
-                fail("expected ':' after the key \"" + key.toString() + "\", found " +
-                     describeHere());
+                fail(substitute(translate("Json", "expected ':' after the key \"%1\", found %2"),
+                                {key.toString(), describeHere()}));
             ++pos_;
             skipSpace();
             if (obj.find(key.toString()))
-                failAt(keyPos, "duplicate key \"" + key.toString() + "\"");
+                failAt(keyPos,
+                       substitute(translate("Json", "duplicate key \"%1\""), {key.toString()}));
             countValue();
             Value v = parseValue(depth);
             obj.toObject().emplace_back(key.toString(), std::move(v));
@@ -555,7 +596,7 @@ private:
                 skipSpace();
                 if (peek() == '}') {
                     if (syntax_ == Syntax::Json)
-                        fail("trailing comma before '}'");
+                        fail(translate("Json", "trailing comma before '}'"));
                     ++pos_;
                     break;
                 }
@@ -566,10 +607,11 @@ private:
                 break;
             }
             if (atEnd())
-                failAt(start,
-                       "unexpected end of file: the object opened here is not closed with '}'");
-            fail("expected ',' or '}' after the value of \"" + key.toString() + "\", found " +
-                 describeHere());
+                failAt(start, translate("Json", "unexpected end of file: the object opened here is "
+                                                "not closed with '}'"));
+            fail(substitute(
+                translate("Json", "expected ',' or '}' after the value of \"%1\", found %2"),
+                {key.toString(), describeHere()}));
         }
         return obj;
     }

@@ -164,6 +164,13 @@ void TestGerman::coreMessagesAndParameters() {
     const QString text = labels.join(QLatin1Char('|'));
     QVERIFY2(text.contains(QStringLiteral("Geometrie")), qPrintable(text.left(300)));
     QVERIFY2(text.contains(QStringLiteral("Auslegerlänge")), qPrintable(text.left(300)));
+    // The JSON reader's messages are German too, with line and column.
+    const io::LoadedPlan bad = io::parsePlanText("{\"format\": \"lpg-plan\",\n  \"version\": 1,,}",
+                                                 "bad.lpg.json", *test::presets());
+    QVERIFY(!bad.ok());
+    const QString badText = QString::fromStdString(bad.messages.items().front().text);
+    QVERIFY2(badText.contains(QStringLiteral("Zeile 2, Spalte")), qPrintable(badText));
+    QVERIFY2(badText.contains(QStringLiteral("Schlüssel")), qPrintable(badText));
     // Machines that name a part differently get their own word: the bucket of an excavator is
     // a Löffel, of a wheel loader a Schaufel; the loader's bucket tips (Kippzylinder), the
     // forklift's mast tilts (Neigezylinder).
