@@ -94,8 +94,10 @@ int main(int argc, char** argv) {
         }
         for (const DofInfo& d : m->dofs())
             addFor("Channel", d.label, id);
-        for (const ChannelSpec& c : m->channels())
+        for (const ChannelSpec& c : m->channels()) {
             addFor("Channel", c.label, id);
+            add("Limit", c.limit.name); // "the stroke", "the swing torque limit"
+        }
     }
     // The channels the profile adds (joint values, rates, totals): those of every example.
     for (const std::string& path : io::examplePlanPaths()) {

@@ -980,6 +980,41 @@
         <source>expected &apos;,&apos; or &apos;}&apos; after the value of &quot;%1&quot;, found %2</source>
         <translation>nach dem Wert von &quot;%1&quot; wird „,“ oder „}“ erwartet, gefunden: %2</translation>
     </message>
+    <message>
+        <source>a boolean</source>
+        <translation>ein Wahrheitswert</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>eine Zeichenkette</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>eine Liste</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+</context>
+<context>
+    <name>Limit</name>
+    <message>
+        <source>p_max</source>
+        <translation>p_max</translation>
+    </message>
+    <message>
+        <source>the stroke</source>
+        <translation>der Hub</translation>
+    </message>
+    <message>
+        <source>the swing torque limit</source>
+        <translation>die Drehmomentgrenze des Drehwerks</translation>
+    </message>
 </context>
 <context>
     <name>Machine</name>

@@ -1,5 +1,7 @@
 #include "jsonvalue.h"
 
+#include "core/text.h"
+
 #include <algorithm>
 
 namespace lpg::json {
@@ -64,20 +66,20 @@ bool operator==(const Value& a, const Value& b) {
     return false;
 }
 
-std::string_view typeName(Type t) {
+std::string typeName(Type t) {
     switch (t) {
     case Type::Null:
         return "null";
     case Type::Bool:
-        return "a boolean";
+        return translate("Json", "a boolean");
     case Type::Number:
-        return "a number";
+        return translate("Json", "a number");
     case Type::String:
-        return "a string";
+        return translate("Json", "a string");
     case Type::Array:
-        return "a list";
+        return translate("Json", "a list");
     case Type::Object:
-        return "an object";
+        return translate("Json", "an object");
     }
     return "?";
 }

@@ -84,8 +84,8 @@ private:
     Location loc_;
 };
 
-//! Name of a type as used in messages ("a number", "an object", ...).
-std::string_view typeName(Type t);
+//! Name of a type as used in messages ("a number", "an object", ...), translated.
+std::string typeName(Type t);
 
 //! Recursively merges `overlay` into `base`: objects merge member by member, every other value
 //! (arrays included) replaces the base value whole.

@@ -459,12 +459,13 @@ Summary SummaryAccumulator::finish(Messages& messages) const {
                                     formatRounded(lim.upper * sc, 4), spec.unit});
             messages.add(
                 {Severity::Warning,
-                 substitute(translate("Check",
-                                      "%1 reaches %2 %3 at t = %4 s, %5 (%6; first at t = %7 s, "
-                                      "%8 samples)"),
-                            {spec.label, formatRounded(e.max.value * sc, 4), spec.unit,
-                             formatRounded(e.max.time_s), range, lim.name,
-                             formatRounded(e.first_time), std::to_string(e.count)}),
+                 substitute(
+                     translate("Check", "%1 reaches %2 %3 at t = %4 s, %5 (%6; first at t = %7 s, "
+                                        "%8 samples)"),
+                     {translate("Channel", spec.label.c_str()), formatRounded(e.max.value * sc, 4),
+                      spec.unit, formatRounded(e.max.time_s), range,
+                      translate("Limit", lim.name.c_str()), formatRounded(e.first_time),
+                      std::to_string(e.count)}),
                  task, lim.param.empty() ? std::string() : "machine." + lim.param, e.first_time,
                  "check.limit"});
         }
