@@ -7,6 +7,7 @@
 
 #include "io/library.h"
 #include "machines/machine.h"
+#include "machines/tractor.h"
 #include "profile/compute.h"
 
 #include <cstdio>
@@ -99,6 +100,11 @@ int main(int argc, char** argv) {
             add("Limit", c.limit.name); // "the stroke", "the swing torque limit"
         }
     }
+    // The implements of the tractor's tables (named in plan-check messages).
+    for (const DraftImplement& d : draftImplements())
+        add("Implement", d.label);
+    for (const PtoImplement& p : ptoImplements())
+        add("Implement", p.label);
     // The channels the profile adds (joint values, rates, totals): those of every example.
     for (const std::string& path : io::examplePlanPaths()) {
         io::LoadedPlan loaded = io::loadPlanFile(path, presets);

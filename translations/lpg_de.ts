@@ -795,6 +795,61 @@
     </message>
 </context>
 <context>
+    <name>Implement</name>
+    <message>
+        <source>Disk mower</source>
+        <translation>Scheibenmähwerk</translation>
+    </message>
+    <message>
+        <source>Field cultivator, primary tillage</source>
+        <translation>Grubber, Grundbodenbearbeitung</translation>
+    </message>
+    <message>
+        <source>Field cultivator, secondary tillage</source>
+        <translation>Grubber, Saatbettbereitung</translation>
+    </message>
+    <message>
+        <source>Grain drill</source>
+        <translation>Drillmaschine</translation>
+    </message>
+    <message>
+        <source>Large round baler</source>
+        <translation>Rundballenpresse (groß)</translation>
+    </message>
+    <message>
+        <source>Large square baler</source>
+        <translation>Großpackenpresse</translation>
+    </message>
+    <message>
+        <source>Moldboard plough</source>
+        <translation>Streichblechpflug</translation>
+    </message>
+    <message>
+        <source>Row planter, drawn</source>
+        <translation>Einzelkornsägerät, gezogen</translation>
+    </message>
+    <message>
+        <source>Row planter, mounted</source>
+        <translation>Einzelkornsägerät, angebaut</translation>
+    </message>
+    <message>
+        <source>Small square baler</source>
+        <translation>Kleinballenpresse</translation>
+    </message>
+    <message>
+        <source>Subsoiler</source>
+        <translation>Tieflockerer</translation>
+    </message>
+    <message>
+        <source>Tandem disk harrow, primary tillage</source>
+        <translation>Tandem-Scheibenegge, Grundbodenbearbeitung</translation>
+    </message>
+    <message>
+        <source>Tandem disk harrow, secondary tillage</source>
+        <translation>Tandem-Scheibenegge, Saatbettbereitung</translation>
+    </message>
+</context>
+<context>
     <name>Json</name>
     <message>
         <source>line %1, column %2: %3</source>

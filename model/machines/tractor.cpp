@@ -114,6 +114,11 @@ using P = TractorParams;
 constexpr double kG = 9.81;     // [m/s²]
 constexpr double kRhoAir = 1.2; // [kg/m³]
 
+//! An implement's name for messages, translated ("Moldboard plough" → "Streichblechpflug").
+std::string implementLabel(std::string_view label) {
+    return translate("Implement", std::string(label).c_str());
+}
+
 std::vector<std::string_view> draftKeys() {
     std::vector<std::string_view> k;
     for (const DraftImplement& d : draftImplements())
@@ -465,7 +470,7 @@ Tractor::TaskSetting Tractor::resolveTask(const Task& task, int index, Messages*
         if (needsWidth && !width) {
             problem(Severity::Error, "width",
                     substitute(translate("Check", "the %1 needs its working width \"width\" [m]%2"),
-                               {std::string(imp->label),
+                               {implementLabel(imp->label),
                                 perWidth ? std::string()
                                          : translate("Check", " (it sets the size class)")}));
             s.kind = TaskSetting::None;
@@ -475,7 +480,7 @@ Tractor::TaskSetting Tractor::resolveTask(const Task& task, int index, Messages*
         } else if (!count) {
             problem(Severity::Error, "tools",
                     substitute(translate("Check", "the %1's draft is per %2: give \"%3\""),
-                               {std::string(imp->label),
+                               {implementLabel(imp->label),
                                 imp->unit == DraftUnit::Row ? translate("Check", "row")
                                                             : translate("Check", "tool"),
                                 imp->unit == DraftUnit::Row ? "rows" : "tools"}));
@@ -489,7 +494,7 @@ Tractor::TaskSetting Tractor::resolveTask(const Task& task, int index, Messages*
                 problem(Severity::Error, "depth_cm",
                         substitute(translate("Check", "the %1 needs its working depth "
                                                       "\"depth_cm\" [cm]"),
-                                   {std::string(imp->label)}));
+                                   {implementLabel(imp->label)}));
                 s.kind = TaskSetting::None;
             } else {
                 T = *depth;
@@ -498,7 +503,7 @@ Tractor::TaskSetting Tractor::resolveTask(const Task& task, int index, Messages*
             problem(Severity::Info, "depth_cm",
                     substitute(translate("Check", "the %1's draft has no depth term; "
                                                   "\"depth_cm\" is ignored"),
-                               {std::string(imp->label)}));
+                               {implementLabel(imp->label)}));
         }
         const std::optional<std::string> texture = taskString(task, "texture");
         const std::optional<std::string> surface = taskString(task, "surface");
@@ -546,14 +551,14 @@ Tractor::TaskSetting Tractor::resolveTask(const Task& task, int index, Messages*
         if (imp->b_kW_m > 0 && !w) {
             problem(Severity::Error, "width",
                     substitute(translate("Check", "the %1 needs its working width \"width\" [m]"),
-                               {std::string(imp->label)}));
+                               {implementLabel(imp->label)}));
             s.kind = TaskSetting::None;
         }
         if (imp->c_kWh_t > 0 && !q) {
             problem(Severity::Error, "throughput_t_h",
                     substitute(
                         translate("Check", "the %1 needs its throughput \"throughput_t_h\" [t/h]"),
-                        {std::string(imp->label)}));
+                        {implementLabel(imp->label)}));
             s.kind = TaskSetting::None;
         }
         s.P_ss_W = (imp->a_kW + imp->b_kW_m * w.value_or(0) + imp->c_kWh_t * q.value_or(0)) * 1e3;

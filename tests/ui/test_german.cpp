@@ -16,10 +16,12 @@
 #include "units.h"
 
 #include "io/csvwriter.h"
+#include "io/files.h"
 #include "machineparametermodel.h"
 #include "machines/machinejson.h"
 #include "plan/planjson.h"
 #include "preferences.h"
+#include "profile/compute.h"
 #include "json/jsonwriter.h"
 
 #include <QDialogButtonBox>
@@ -32,6 +34,8 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
+
+#include <cstring>
 
 using namespace lpg;
 using namespace lpg::ui;
@@ -171,6 +175,24 @@ void TestGerman::coreMessagesAndParameters() {
     const QString badText = QString::fromStdString(bad.messages.items().front().text);
     QVERIFY2(badText.contains(QStringLiteral("Zeile 2, Spalte")), qPrintable(badText));
     QVERIFY2(badText.contains(QStringLiteral("Schlüssel")), qPrintable(badText));
+    // An implement named in a plan-check message: a subsoiler without its number of tools.
+    std::string why;
+    const auto tractorText =
+        io::readFile(io::examplePlanPath("tractor_ploughing_pass"), why).value_or(std::string());
+    std::string subsoiler = tractorText;
+    const std::size_t at = subsoiler.find("moldboard_plough");
+    QVERIFY(at != std::string::npos);
+    subsoiler.replace(at, std::strlen("moldboard_plough"), "subsoiler");
+    const io::LoadedPlan sub = io::parsePlanText(subsoiler, "sub.lpg.json", *test::presets());
+    QVERIFY(sub.ok());
+    const Computation sc = compute(sub.plan);
+    bool implementNamed = false;
+    for (const Message& m : sc.messages.items())
+        implementNamed = implementNamed ||
+                         QString::fromStdString(m.text).contains(QStringLiteral("Tieflockerer"));
+    QVERIFY2(implementNamed, sc.messages.items().empty()
+                                 ? "no messages"
+                                 : sc.messages.items().front().text.c_str());
     // Machines that name a part differently get their own word: the bucket of an excavator is
     // a Löffel, of a wheel loader a Schaufel; the loader's bucket tips (Kippzylinder), the
     // forklift's mast tilts (Neigezylinder).
