@@ -742,6 +742,10 @@
         <source>write failed</source>
         <translation>Schreiben fehlgeschlagen</translation>
     </message>
+    <message>
+        <source>the export was cancelled; no file was written</source>
+        <translation>der Export wurde abgebrochen; es wurde keine Datei geschrieben</translation>
+    </message>
 </context>
 <context>
     <name>Files</name>
@@ -4565,6 +4569,14 @@ Möchten Sie sie wiederherstellen?</translation>
     <message>
         <source>Surface, grade, implement, soil … of the selected task</source>
         <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
+    </message>
+    <message>
+        <source>Writing %1 …</source>
+        <translation>%1 wird geschrieben …</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
     </message>
 </context>
 <context>

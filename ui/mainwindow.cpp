@@ -27,6 +27,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -35,12 +36,16 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTimer>
 #include <QUndoView>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 namespace lpg::ui {
 
@@ -514,10 +519,52 @@ bool MainWindow::exportCsv(const QString& path, bool germanFormat, QString& erro
     options.summaryPath = summaryPathFor(path);
     options.format = germanFormat ? io::CsvFormat::german() : io::CsvFormat();
     QString why;
-    if (!exportReports(*document_, options, why)) {
+    const auto fail = [&] {
         error = tr("Could not export %1:\n\n%2").arg(QDir::toNativeSeparators(path), why);
         return false;
-    }
+    };
+    const auto computation = document_->waitForComputation() ? document_->computation() : nullptr;
+    if (!computation || !computation->ok())
+        return exportReports(*document_, options, why) || fail(); // says why
+    // The files are written on a worker thread; a progress dialog with Cancel appears when that
+    // takes more than a moment (an 8-hour plan is about 900 MB of CSV).
+    const Plan plan = document_->plan();
+    std::atomic<std::size_t> rows{0};
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> done{false};
+    bool written = false;
+    std::thread worker([&] {
+        written = writeReports(*computation, plan, options, why, [&](std::size_t r, std::size_t) {
+            rows = r;
+            return !cancel.load();
+        });
+        done = true;
+    });
+    const std::size_t total = computation->profile.size;
+    QProgressDialog progress(tr("Writing %1 …").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
+                             1000, this);
+    progress.setWindowTitle(tr("Export CSV Report"));
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(progressDelay_);
+    progress.setValue(0);
+    QEventLoop loop;
+    QTimer poll;
+    poll.setInterval(30);
+    connect(&poll, &QTimer::timeout, &loop, [&] {
+        if (progress.wasCanceled())
+            cancel = true;
+        if (total > 0 && !done)
+            progress.setValue(
+                static_cast<int>(1000.0 * static_cast<double>(rows) / static_cast<double>(total)));
+        if (done)
+            loop.quit();
+    });
+    poll.start();
+    loop.exec();
+    worker.join();
+    progress.reset();
+    if (!written)
+        return fail();
     statusBar()->showMessage(
         tr("Exported %1 and %2")
             .arg(QDir::toNativeSeparators(path), QDir::toNativeSeparators(options.summaryPath)),

@@ -70,6 +70,8 @@ public:
     bool saveFile(const QString& path, QString& error);
     bool importListingFile(const QString& path, const QString& presetId, QString& error);
     bool exportCsv(const QString& path, bool germanFormat, QString& error);
+    //! How long an export runs before its progress dialog appears (tests set 0).
+    void setProgressDelay(int milliseconds) { progressDelay_ = milliseconds; }
 
     //! Path of the example plan an id names ("material_handler_cycle"), or "".
     static QString examplePath(const QString& id);
@@ -136,6 +138,7 @@ private:
     QDockWidget* machineDock_ = nullptr;
     QDockWidget* checkDock_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
+    int progressDelay_ = 400; //!< [ms]
     QDockWidget* taskParametersDock_ = nullptr;
     TaskParametersPanel* taskParameters_ = nullptr;
     QMenu* recentMenu_ = nullptr;

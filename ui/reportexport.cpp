@@ -21,19 +21,29 @@ bool exportReports(PlanDocument& document, const ReportOptions& options, QString
             "ReportExport", "the plan has errors (see the plan check); nothing was written");
         return false;
     }
-    if (computation->profile.size == 0) {
+    return writeReports(*computation, document.plan(), options, error);
+}
+
+bool writeReports(const Computation& computation, const Plan& plan, const ReportOptions& options,
+                  QString& error, const io::CsvProgress& progress) {
+    if (!computation.ok()) {
+        error = QCoreApplication::translate(
+            "ReportExport", "the plan has errors (see the plan check); nothing was written");
+        return false;
+    }
+    if (computation.profile.size == 0) {
         error = QCoreApplication::translate("ReportExport", "the profile is empty");
         return false;
     }
     std::string why;
-    if (!io::writeProfileCsv(computation->profile, options.timeSeriesPath.toStdString(),
-                             options.format, why)) {
+    if (!io::writeProfileCsv(computation.profile, options.timeSeriesPath.toStdString(),
+                             options.format, why, progress)) {
         error = QString::fromStdString(why);
         return false;
     }
     if (!options.summaryPath.isEmpty() &&
-        !io::writeSummary(options.summaryPath.toStdString(), document.plan(), computation->summary,
-                          computation->messages, options.format, why)) {
+        !io::writeSummary(options.summaryPath.toStdString(), plan, computation.summary,
+                          computation.messages, options.format, why)) {
         error = QString::fromStdString(why);
         return false;
     }

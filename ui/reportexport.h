@@ -23,4 +23,10 @@ QString summaryPathFor(const QString& timeSeriesPath);
 //! for the German format). Each file is written atomically. Returns false with a one-line reason.
 bool exportReports(PlanDocument& document, const ReportOptions& options, QString& error);
 
+//! The writing part of exportReports() for a finished computation of `plan`: thread-safe (it
+//! touches no document), so it can run off the GUI thread. `progress` is told the time-series
+//! rows written; returning false cancels (no file is written).
+bool writeReports(const Computation& computation, const Plan& plan, const ReportOptions& options,
+                  QString& error, const io::CsvProgress& progress = {});
+
 } // namespace lpg::ui

@@ -378,7 +378,7 @@ bool CsvWriter::finish() {
 }
 
 bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format,
-                     std::string& error) {
+                     std::string& error, const CsvProgress& progress) {
     return writeFileAtomically(
         path,
         [&](const ChunkWriter& w) {
@@ -408,6 +408,11 @@ bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat 
                     const std::size_t k0 = (b0 + g) * B;
                     csv.consumePrepared(k0, std::min(B, profile.size - k0), {},
                                         std::move(prepared[g]));
+                }
+                const std::size_t rows = std::min(profile.size, (b0 + group) * B);
+                if (progress && !progress(rows, profile.size)) {
+                    error = translate("Csv", "the export was cancelled; no file was written");
+                    return false;
                 }
             }
             if (!csv.finish()) {

@@ -122,8 +122,13 @@ private:
 //! Header line of the time-series CSV for a layout (without the trailing newline).
 std::string csvHeader(const ChannelLayout& layout, char separator);
 
-//! Writes a computed profile as CSV, atomically.
+//! Told the rows written so far and the total; returns false to cancel.
+using CsvProgress = std::function<bool(std::size_t rows, std::size_t total)>;
+
+//! Writes a computed profile as CSV, atomically. `progress` (optional) is called from the
+//! calling thread after every few blocks; if it returns false, nothing is written and `error`
+//! says the export was cancelled.
 bool writeProfileCsv(const Profile& profile, const std::string& path, CsvFormat format,
-                     std::string& error);
+                     std::string& error, const CsvProgress& progress = {});
 
 } // namespace lpg::io

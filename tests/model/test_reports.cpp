@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -949,8 +950,29 @@ void TestReports::csvTextExact() {
     QCOMPARE(failing.error(), std::string("write failed"));
     // From memory.
     const QString path = dir_.filePath("exact.csv");
-    QVERIFY2(lpg::io::writeProfileCsv(p, path.toStdString(), format, error), error.c_str());
+    std::vector<std::size_t> reported;
+    QVERIFY2(lpg::io::writeProfileCsv(p, path.toStdString(), format, error,
+                                      [&](std::size_t rows, std::size_t total) {
+                                          reported.push_back(rows);
+                                          return total == p.size;
+                                      }),
+             error.c_str());
     QVERIFY(readAll(path) == expected);
+    // Progress: rising, ending at every row.
+    QVERIFY(!reported.empty());
+    QVERIFY(std::is_sorted(reported.begin(), reported.end()));
+    QCOMPARE(reported.back(), p.size);
+    // Cancelled at the first report: the previous file stays as it was, no partial file.
+    QVERIFY(!lpg::io::writeProfileCsv(p, path.toStdString(), format, error,
+                                      [](std::size_t, std::size_t) { return false; }));
+    QVERIFY2(error.find("cancelled") != std::string::npos, error.c_str());
+    QVERIFY(readAll(path) == expected);
+    const QString fresh = dir_.filePath("cancelled.csv");
+    QVERIFY(!lpg::io::writeProfileCsv(p, fresh.toStdString(), format, error,
+                                      [](std::size_t, std::size_t) { return false; }));
+    QVERIFY(!QFileInfo::exists(fresh));
+    QCOMPARE(QDir(dir_.path()).entryList({QStringLiteral("cancelled.csv*")}, QDir::Files).size(),
+             0);
 }
 
 QTEST_GUILESS_MAIN(TestReports)

@@ -17,6 +17,7 @@
 #include "quantityspinbox.h"
 #include "removetaskscommand.h"
 #include "reportexport.h"
+#include "setsettingscommand.h"
 #include "settaskcommand.h"
 #include "startedit.h"
 #include "summarypanel.h"
@@ -43,6 +44,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QProcess>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSet>
@@ -160,6 +162,7 @@ private slots:
     void exportCsvMatchesCli_data();
     void exportCsvMatchesCli();
     void exportRefusesAPlanWithErrors();
+    void exportShowsProgressAndCancels();
     void checkModel();
     void settingsRestoreTheLayout();
     void coreMessagesAreTranslatable();
@@ -360,6 +363,52 @@ void TestMainWindow::exportCsvMatchesCli() {
     QVERIFY(
         summary.startsWith(german ? "section;quantity;value;unit" : "section,quantity,value,unit"));
     QCOMPARE(summary, readAll(cliSummary));
+}
+
+// A long export runs on a worker thread behind a progress dialog; Cancel leaves no file.
+void TestMainWindow::exportShowsProgressAndCancels() {
+    auto w = newWindow();
+    PlanSettings s = PlanSettings::of(w->document()->plan());
+    s.cycle_repeats = 232; // 2 hours, 721 000 rows
+    w->document()->undoStack()->push(new SetSettingsCommand(w->document(), s));
+    QVERIFY(w->document()->waitForComputation());
+    w->setProgressDelay(0);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    bool sawDialog = false;
+    QTimer cancel;
+    cancel.setInterval(5);
+    connect(&cancel, &QTimer::timeout, [&] {
+        for (QProgressDialog* d : w->findChildren<QProgressDialog*>())
+            if (d->isVisible()) {
+                if (!sawDialog)
+                    d->grab().save(screenshotDir() + QStringLiteral("/export-progress.png"));
+                sawDialog = true;
+                QVERIFY(d->labelText().contains(QStringLiteral("cancelled.csv")));
+                d->cancel();
+            }
+    });
+    cancel.start();
+    const QString path = tmp_.filePath(QStringLiteral("cancelled.csv"));
+    QString error;
+    QVERIFY(!w->exportCsv(path, false, error));
+    cancel.stop();
+    QVERIFY(sawDialog);
+    QVERIFY2(error.contains(QStringLiteral("cancelled")), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(path));
+    QVERIFY(!QFileInfo::exists(summaryPathFor(path)));
+    // Without Cancel it completes: every row, the summary next to it.
+    const QString done = tmp_.filePath(QStringLiteral("two-hours.csv"));
+    QVERIFY2(w->exportCsv(done, false, error), qPrintable(error));
+    QFile f(done);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    std::size_t lines = 0;
+    while (!f.atEnd()) {
+        const QByteArray chunk = f.read(1 << 20);
+        lines += static_cast<std::size_t>(chunk.count('\n'));
+    }
+    QCOMPARE(lines, w->document()->computation()->profile.size + 1);
+    QVERIFY(QFileInfo::exists(summaryPathFor(done)));
 }
 
 void TestMainWindow::exportRefusesAPlanWithErrors() {
