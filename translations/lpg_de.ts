@@ -3992,19 +3992,19 @@
         <translation>Nur Zeitachse</translation>
     </message>
     <message>
-        <source>Show Accelerations</source>
+        <source>Export Charts…</source>
+        <comment>chart toolbar button; short</comment>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Accelerations</source>
         <comment>chart toolbar button; short</comment>
         <translation>Beschleunigungen</translation>
     </message>
     <message>
-        <source>Copy Visible Range as CSV</source>
+        <source>Copy Range as CSV</source>
         <comment>chart toolbar button; short</comment>
         <translation>Bereich als CSV</translation>
-    </message>
-    <message>
-        <source>Export Charts…</source>
-        <comment>chart toolbar button; short</comment>
-        <translation>Exportieren…</translation>
     </message>
 </context>
 <context>

@@ -386,7 +386,8 @@ void MainWindow::showEvent(QShowEvent* event) {
         tabifyDockWidget(taskDock_, machineDock_);
         tabifyDockWidget(taskDock_, historyDock_);
         addDockWidget(Qt::LeftDockWidgetArea, taskParametersDock_);
-        tabifyDockWidget(taskDock_, taskParametersDock_);
+        tabifyDockWidget(poseDock_, taskParametersDock_); // four tabs above would be unreadable
+        poseDock_->raise();
         taskDock_->raise();
         resizeDocks({taskDock_}, {std::clamp(w * 28 / 100, 240, 320)}, Qt::Horizontal);
         resizeDocks({taskDock_, poseDock_}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);

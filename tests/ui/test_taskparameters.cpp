@@ -2,6 +2,7 @@
 // undoable edits that reach the computation, clear messages for bad input (naming the task and
 // the key), values outside the choices shown and kept, and the empty states.
 
+#include "charts/chartpanel.h"
 #include "mainwindow.h"
 #include "plandocument.h"
 #include "planeditor.h"
@@ -15,6 +16,8 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -62,6 +65,7 @@ private slots:
     void choices();
     void emptyStates();
     void inTheMainWindow();
+    void narrowWindow();
 };
 
 void TestTaskParameters::showsTheKeysOfTheTask() {
@@ -277,6 +281,25 @@ void TestTaskParameters::inTheMainWindow() {
     const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
     QDir().mkpath(dir);
     QVERIFY(image.save(dir + QStringLiteral("/task-parameters.png")));
+}
+
+// Below 1200 px the docks share the left side: Task Parameters is a tab next to the pose view
+// (three tabs above stay readable), and the chart toolbar still fits without its chevron.
+void TestTaskParameters::narrowWindow() {
+    MainWindow w(test::presets());
+    QString error;
+    QVERIFY2(w.loadFile(test::examplePath("material_handler_cycle"), error), qPrintable(error));
+    w.resize(1024, 640);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.document()->waitForComputation());
+    QTest::qWait(50);
+    QVERIFY(w.tabifiedDockWidgets(w.poseDock()).contains(w.taskParametersDock()));
+    QVERIFY(!w.tabifiedDockWidgets(w.taskSelectorDock()).contains(w.taskParametersDock()));
+    auto* bar = w.chartPanel()->findChild<QToolBar*>();
+    QVERIFY(bar);
+    auto* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+    QVERIFY(!chevron || chevron->isHidden());
 }
 
 QTEST_MAIN(TestTaskParameters)

@@ -248,8 +248,8 @@ ChartPanel::ChartPanel(PlanDocument* document, QWidget* parent)
     // The toolbar's own (short) labels: the menus keep the full texts.
     resetZoom_->setIconText(tr("Reset Zoom", "chart toolbar button; short"));
     horizontalZoom_->setIconText(tr("Horizontal Zoom Only", "chart toolbar button; short"));
-    accelerations_->setIconText(tr("Show Accelerations", "chart toolbar button; short"));
-    copyCsv_->setIconText(tr("Copy Visible Range as CSV", "chart toolbar button; short"));
+    accelerations_->setIconText(tr("Accelerations", "chart toolbar button; short"));
+    copyCsv_->setIconText(tr("Copy Range as CSV", "chart toolbar button; short"));
     exportImage_->setIconText(tr("Export Charts…", "chart toolbar button; short"));
     toolBar_->setIconSize(QSize(16, 16));
     toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
