@@ -514,6 +514,8 @@ void TestMainWindow::screenshots() {
         QVERIFY(QTest::qWaitForWindowExposed(w.get()));
         QVERIFY(w->document()->waitForComputation());
         w->planEditor()->selectRows({3});
+        // The cursor after the rotation: the cursor line and the pose view at t = 17.2 s.
+        w->chartPanel()->setCursorTime(17.2);
         QTest::qWait(50);
         const QImage image = w->grab().toImage();
         QCOMPARE(image.size(), s.size * image.devicePixelRatio());
