@@ -136,7 +136,7 @@ void TaskParametersPanel::setTask(int index) {
 
 QWidget* TaskParametersPanel::editor(const QString& key) const {
     for (const Field& f : fields_)
-        if (QString::fromUtf8(f.spec.key.data(), static_cast<qsizetype>(f.spec.key.size())) == key)
+        if (toQString(f.spec.key) == key)
             return f.editor;
     return nullptr;
 }
@@ -174,8 +174,8 @@ void TaskParametersPanel::rebuild() {
         if (kind) {
             for (const TaskParamSpec& spec : kind->params) {
                 Field field{spec, nullptr};
-                const QString key =
-                    QString::fromUtf8(spec.key.data(), static_cast<qsizetype>(spec.key.size()));
+                const std::size_t index = fields_.size(); // the slot this field will take
+                const QString key = toQString(spec.key);
                 QWidget* row = nullptr;
                 if (spec.type == TaskParamType::Number ||
                     (spec.type == TaskParamType::String && spec.choices.empty())) {
@@ -184,10 +184,8 @@ void TaskParametersPanel::rebuild() {
                     edit->setClearButtonEnabled(true);
                     field.editor = edit;
                     const bool number = spec.type == TaskParamType::Number;
-                    connect(edit, &QLineEdit::editingFinished, this, [this, number, key] {
-                        for (const Field& f : fields_)
-                            if (f.editor && f.editor->objectName() == key)
-                                number ? numberEdited(f) : textEdited(f);
+                    connect(edit, &QLineEdit::editingFinished, this, [this, number, index] {
+                        number ? numberEdited(fields_[index]) : textEdited(fields_[index]);
                     });
                     const QString unit = unitText(spec.unit);
                     if (!unit.isEmpty()) {
@@ -203,11 +201,8 @@ void TaskParametersPanel::rebuild() {
                 } else {
                     auto* combo = new QComboBox;
                     field.editor = combo;
-                    connect(combo, &QComboBox::activated, this, [this, key] {
-                        for (const Field& f : fields_)
-                            if (f.editor && f.editor->objectName() == key)
-                                choiceActivated(f);
-                    });
+                    connect(combo, &QComboBox::activated, this,
+                            [this, index] { choiceActivated(fields_[index]); });
                     row = combo;
                 }
                 field.editor->setObjectName(key);
@@ -270,8 +265,7 @@ void TaskParametersPanel::refreshValues() {
                 combo->addItem(tr("no"), false);
             } else {
                 for (std::string_view c : f.spec.choices)
-                    combo->addItem(QString::fromUtf8(c.data(), static_cast<qsizetype>(c.size())),
-                                   QString::fromUtf8(c.data(), static_cast<qsizetype>(c.size())));
+                    combo->addItem(toQString(c), toQString(c));
             }
             int current = 0;
             if (v) {
@@ -317,8 +311,7 @@ void TaskParametersPanel::numberEdited(const Field& f) {
     double v = locale().toDouble(text, &ok);
     if (!ok)
         v = QLocale::c().toDouble(text, &ok); // "0.5" in a German UI as well
-    const QString key =
-        QString::fromUtf8(f.spec.key.data(), static_cast<qsizetype>(f.spec.key.size()));
+    const QString key = toQString(f.spec.key);
     if (!ok) {
         showError(tr("Task %1, %2: \"%3\" is not a number; enter a number %4, or nothing for the "
                      "default.")
@@ -374,10 +367,7 @@ void TaskParametersPanel::commit(const TaskParamSpec& spec, std::optional<TaskVa
         t.extra.erase(it);
     }
     auto* command = new SetTaskCommand(document_, task_, std::move(t), TaskField::Whole);
-    command->setText(
-        tr("Change %1 of task %2")
-            .arg(QString::fromUtf8(spec.key.data(), static_cast<qsizetype>(spec.key.size())))
-            .arg(task_ + 1));
+    command->setText(tr("Change %1 of task %2").arg(toQString(spec.key)).arg(task_ + 1));
     document_->undoStack()->push(command);
 }
 

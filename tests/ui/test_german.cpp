@@ -250,10 +250,7 @@ void TestGerman::screenshot() {
     QDir().mkpath(dir);
     QVERIFY(w.grab().toImage().save(dir + QStringLiteral("/german.png")));
     // The chart toolbar's short German labels fit: no overflow chevron at 1400 px.
-    auto* bar = w.chartPanel()->findChild<QToolBar*>();
-    QVERIFY(bar);
-    auto* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
-    QVERIFY(!chevron || chevron->isHidden());
+    QVERIFY(!test::toolBarOverflows(w.chartPanel()));
     QCOMPARE(w.chartPanel()->resetZoomAction()->iconText(), QStringLiteral("Gesamtansicht"));
     QVERIFY(w.chartPanel()->resetZoomAction()->text().contains(QStringLiteral("zurücksetzen")));
 }

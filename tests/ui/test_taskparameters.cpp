@@ -296,10 +296,7 @@ void TestTaskParameters::narrowWindow() {
     QTest::qWait(50);
     QVERIFY(w.tabifiedDockWidgets(w.poseDock()).contains(w.taskParametersDock()));
     QVERIFY(!w.tabifiedDockWidgets(w.taskSelectorDock()).contains(w.taskParametersDock()));
-    auto* bar = w.chartPanel()->findChild<QToolBar*>();
-    QVERIFY(bar);
-    auto* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
-    QVERIFY(!chevron || chevron->isHidden());
+    QVERIFY(!test::toolBarOverflows(w.chartPanel()));
 }
 
 QTEST_MAIN(TestTaskParameters)

@@ -14,11 +14,21 @@
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
 #include <QtTest>
 
 #include <memory>
 
 namespace lpg::ui::test {
+
+//! True if `widget`'s (first) toolbar hides actions behind its overflow chevron.
+inline bool toolBarOverflows(const QWidget* widget) {
+    const auto* bar = widget->findChild<QToolBar*>();
+    const auto* chevron =
+        bar ? bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button")) : nullptr;
+    return !bar || (chevron && !chevron->isHidden());
+}
 
 inline void isolateSettings() {
     QStandardPaths::setTestModeEnabled(true);
