@@ -11,21 +11,34 @@ add_library(lpg_model STATIC
     json/jsonparser.cpp json/jsonparser.h
     json/jsonvalue.cpp json/jsonvalue.h
     json/jsonwriter.cpp json/jsonwriter.h
-    machines/actuators.cpp machines/actuators.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h
     machines/boomarmmechanics.cpp
     machines/excavator.cpp machines/excavator.h
+    machines/excavatormechanics.cpp
     machines/forestforwarder.cpp
     machines/forklift.cpp machines/forklift.h
+    machines/forkliftmechanics.cpp
     machines/machine.cpp machines/machine.h
     machines/machinebase.h
     machines/machinejson.cpp machines/machinejson.h
     machines/machinetypes.cpp machines/machinetypes.h
     machines/materialhandler.cpp
     machines/parameters.cpp machines/parameters.h
+    machines/parts/binding.cpp machines/parts/binding.h
+    machines/parts/cylinder.cpp machines/parts/cylinder.h
+    machines/parts/drive.cpp machines/parts/drive.h
+    machines/parts/events.cpp machines/parts/events.h
+    machines/parts/geometry.h
+    machines/parts/hitch.cpp machines/parts/hitch.h
+    machines/parts/hydraulics.cpp machines/parts/hydraulics.h
+    machines/parts/payload.h
+    machines/parts/pto.cpp machines/parts/pto.h
+    machines/parts/swing.cpp machines/parts/swing.h
+    machines/parts/taskparams.cpp machines/parts/taskparams.h
     machines/tractor.cpp machines/tractor.h
-    machines/planarmechanics.cpp machines/planarmechanics.h
+    machines/tractormechanics.cpp
     machines/wheelloader.cpp machines/wheelloader.h
+    machines/wheelloadermechanics.cpp
     motion/motionprofile.cpp motion/motionprofile.h
     plan/listingimport.cpp plan/listingimport.h
     plan/plan.h

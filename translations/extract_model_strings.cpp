@@ -7,7 +7,6 @@
 
 #include "io/library.h"
 #include "machines/machine.h"
-#include "machines/tractor.h"
 #include "profile/compute.h"
 
 #include <cstdio>
@@ -33,18 +32,14 @@ std::string quoted(std::string_view s) {
     return out + "\"";
 }
 
-//! Words that machines name differently (German: the bucket of an excavator is a Löffel, of a
-//! wheel loader a Schaufel; a forklift's mast tilts — Neigen — a loader's bucket tips — Kippen).
-//! A label of these machines that starts with one of them also gets an entry disambiguated by
-//! the machine type id; the UI asks for that one first (ui/units.h, machineText()).
-bool perMachine(std::string_view machine, std::string_view text) {
-    const auto startsWith = [&](std::string_view w) { return text.substr(0, w.size()) == w; };
-    if (machine == "excavator")
-        return startsWith("Bucket");
-    if (machine == "wheel_loader")
-        return startsWith("Bucket") || startsWith("Tilt");
-    if (machine == "forklift")
-        return startsWith("Tilt");
+//! True when a label of machine type `type` starts with one of the words the type names
+//! differently from other machines (MachineType::own_words: the bucket of an excavator is a
+//! Löffel, of a wheel loader a Schaufel). Such labels also get an entry disambiguated by the
+//! type id; the UI asks for that one first (ui/units.h, machineText()).
+bool perMachine(const MachineType& type, std::string_view text) {
+    for (std::string_view w : type.own_words)
+        if (text.substr(0, w.size()) == w)
+            return true;
     return false;
 }
 
@@ -58,10 +53,10 @@ int main(int argc, char** argv) {
             strings.emplace(context, std::string(text), std::string());
     };
     // The common entry and, for the words of perMachine(), the machine's own.
-    auto addFor = [&](const char* context, std::string_view text, std::string_view machine) {
+    auto addFor = [&](const char* context, std::string_view text, const MachineType& type) {
         add(context, text);
-        if (!text.empty() && perMachine(machine, text))
-            strings.emplace(context, std::string(text), std::string(machine));
+        if (!text.empty() && perMachine(type, text))
+            strings.emplace(context, std::string(text), std::string(type.id));
     };
     for (const Category c :
          {Category::Construction, Category::Industry, Category::Forestry, Category::Agriculture})
@@ -71,8 +66,8 @@ int main(int argc, char** argv) {
     const PresetCatalog presets = io::loadPresets(messages);
     for (const MachineType* type : machineTypes()) {
         add("MachineType", type->name);
-        for (std::string_view v : type->variants)
-            add("MachineVariant", v);
+        for (const MachineVariant& v : type->variants)
+            add("MachineVariant", v.name);
     }
     // A machine of every preset: its parameters, tasks and joints.
     for (const MachineType* type : machineTypes()) {
@@ -81,7 +76,7 @@ int main(int argc, char** argv) {
             std::cerr << "extract_model_strings: no preset " << type->default_preset << "\n";
             return 1;
         }
-        const std::string_view id = type->id;
+        const MachineType& id = *type;
         for (const ParamSpec& p : m->parameterSpecs()) {
             addFor("MachineParameter", p.label, id);
             addFor("MachineParameterGroup", p.group, id);
@@ -93,6 +88,8 @@ int main(int argc, char** argv) {
             for (const TaskParamSpec& p : k.params)
                 add("TaskParamHelp", p.help);
         }
+        for (const auto& [context, text] : m->messageTerms()) // implements named in messages
+            add(context, text);
         for (const DofInfo& d : m->dofs())
             addFor("Channel", d.label, id);
         for (const ChannelSpec& c : m->channels()) {
@@ -100,11 +97,6 @@ int main(int argc, char** argv) {
             add("Limit", c.limit.name); // "the stroke", "the swing torque limit"
         }
     }
-    // The implements of the tractor's tables (named in plan-check messages).
-    for (const DraftImplement& d : draftImplements())
-        add("Implement", d.label);
-    for (const PtoImplement& p : ptoImplements())
-        add("Implement", p.label);
     // The channels the profile adds (joint values, rates, totals): those of every example.
     for (const std::string& path : io::examplePlanPaths()) {
         io::LoadedPlan loaded = io::loadPlanFile(path, presets);
@@ -113,7 +105,7 @@ int main(int argc, char** argv) {
         ComputeOptions options;
         options.keep_profile = false;
         const Computation c = compute(loaded.plan, options);
-        const std::string_view id = loaded.plan.machine.machine->type().id;
+        const MachineType& id = loaded.plan.machine.machine->type();
         for (const ChannelSpec& s : c.profile.layout.specs)
             addFor("Channel", s.label, id);
         for (const ActuatorSummary& a : c.summary.actuators)

@@ -1,44 +1,17 @@
 #include "machinevariant.h"
 
-#include <algorithm>
-#include <array>
-#include <utility>
-
 namespace lpg::ui {
-
-namespace {
-//! Words a variant may use for a parameter keyword (both directions are tried).
-constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kSynonyms = {{
-    {"crawler", "tracks"},
-    {"tracked", "tracks"},
-    {"wheeled", "wheels"},
-}};
-
-bool offers(const ParamSpec& spec, std::string_view word) {
-    return std::find(spec.choices.begin(), spec.choices.end(), word) != spec.choices.end();
-}
-} // namespace
 
 VariantChoice variantChoice(const Machine& machine, std::string_view variant) {
     if (variant.empty())
         return {};
-    const auto specs = machine.parameterSpecs();
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t i = 0; i < specs.size(); ++i) {
-            const ParamSpec& s = specs[i];
-            if (s.type != ParamType::Choice)
-                continue;
-            if (pass == 0 && offers(s, variant))
-                return {static_cast<int>(i), std::string(variant)};
-            if (pass == 1)
-                for (const auto& [a, b] : kSynonyms) {
-                    if (a == variant && offers(s, b))
-                        return {static_cast<int>(i), std::string(b)};
-                    if (b == variant && offers(s, a))
-                        return {static_cast<int>(i), std::string(a)};
-                }
+    // The machine type says which choice parameter and value each of its variants sets.
+    for (const MachineVariant& v : machine.type().variants)
+        if (v.name == variant && !v.param.empty()) {
+            const int param = machine.findParameter(v.param);
+            if (param >= 0)
+                return {param, std::string(v.value)};
         }
-    }
     return {};
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 
 // Machine-type variants of the working-task selector (machines.md §5: "Excavator (crawler |
-// wheeled)") mapped onto the machine's parameters generically: a variant selects the value of
-// the choice parameter that offers it — by its own word or a known synonym (crawler → tracks,
-// wheeled → wheels). No machine type is named here.
+// wheeled)") mapped onto the machine's parameters: each variant of a MachineType names the
+// choice parameter and the value it sets. No machine type is named here.
 
 #include "machines/machinejson.h"
 

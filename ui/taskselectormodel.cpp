@@ -58,7 +58,9 @@ void TaskSelectorModel::build() {
                 appendRow(categoryItem);
             }
             const std::unique_ptr<Machine> prototype = type->create();
-            std::vector<std::string_view> variants = type->variants;
+            std::vector<std::string_view> variants;
+            for (const MachineVariant& v : type->variants)
+                variants.push_back(v.name);
             if (variants.empty())
                 variants.push_back({});
             const bool hasPreset = presets.find(type->default_preset) != nullptr;

@@ -5,6 +5,10 @@
 // differ in their presets (arm-cylinder layout, upper-carriage boxes, bearing friction).
 
 #include "machines/machinebase.h"
+#include "machines/parts/cylinder.h"
+#include "machines/parts/drive.h"
+#include "machines/parts/hydraulics.h"
+#include "machines/parts/swing.h"
 
 #include <vector>
 
@@ -17,29 +21,16 @@ enum class ArmLayout {
 
 enum class Undercarriage { Wheels, Tracks };
 
-struct BoomCylinderParams {
-    double l_AB = 0;    //!< boom pin B's distance from the boom foot A [m]
-    double x_c = 0;     //!< base pin C, horizontal from A (forward +) [m]
-    double y_c = 0;     //!< base pin C, vertical from A (below A < 0) [m]
-    double n = 1;       //!< number of cylinders [-]
-    double bore_mm = 0; //!< piston diameter D [mm]
-    double rod_mm = 0;  //!< rod diameter d [mm]
+struct BoomCylinderParams : parts::CylinderBore {
+    double l_AB = 0; //!< boom pin B's distance from the boom foot A [m]
+    double x_c = 0;  //!< base pin C, horizontal from A (forward +) [m]
+    double y_c = 0;  //!< base pin C, vertical from A (below A < 0) [m]
 };
 
-struct ArmCylinderParams {
+struct ArmCylinderParams : parts::CylinderBore {
     ArmLayout layout = ArmLayout::Direct;
-    double l_BD = 0;    //!< base pin B' on the boom, distance from the boom tip D [m]
-    double l_DC = 0;    //!< arm pin C' distance from D [m]
-    double n = 1;       //!< number of cylinders [-]
-    double bore_mm = 0; //!< piston diameter [mm]
-    double rod_mm = 0;  //!< rod diameter [mm]
-};
-
-struct JointValues {
-    double boom = 0;   //!< θ1 [deg | deg/s²]
-    double arm = 0;    //!< θ2 [deg | deg/s²]
-    double swing = 0;  //!< ψ [deg | deg/s²]
-    double travel = 0; //!< x [m | m/s²]
+    double l_BD = 0; //!< base pin B' on the boom, distance from the boom tip D [m]
+    double l_DC = 0; //!< arm pin C' distance from D [m]
 };
 
 struct BoomArmParams {
@@ -52,18 +43,12 @@ struct BoomArmParams {
     double m_grapple = 0;      //!< grapple / tool at E [kg]
     BoomCylinderParams boom_cylinder;
     ArmCylinderParams arm_cylinder;
-    std::vector<Box> boxes;  //!< rigid upper-carriage blocks (frame, counterweight …)
-    double mu = 0;           //!< slewing-ring friction coefficient [-]
-    double D_L = 0;          //!< slewing-ring raceway diameter [m]
-    double p_back_bar = 2.5; //!< pressure held while lowering [bar]
-    double p_max_bar = 0;    //!< relief pressure, plan check limit [bar]
-    JointValues a_max;       //!< acceleration limits [deg/s², travel m/s²], 0 = none
+    std::vector<Box> boxes;           //!< rigid upper-carriage blocks (frame, counterweight …)
+    parts::SlewingRingParams slewing; //!< μ, D_L
+    parts::HydraulicLimits hydraulics;
     Undercarriage undercarriage = Undercarriage::Wheels;
-    double delta = 1.05;      //!< rotating-mass factor δ [-]
-    double eta_drive = 0.85;  //!< driveline efficiency [-]
-    double c_dA = 0;          //!< drag area [m²]
+    parts::DriveParams drive; //!< δ, η_drive, c_dA
     double f = 0;             //!< default rolling-resistance coefficient [-]
-    JointValues default_pose; //!< [deg, travel m]
 };
 
 class BoomArmCrane final : public MachineBase<BoomArmCrane, BoomArmParams> {
@@ -87,6 +72,7 @@ public:
 
 protected:
     void validateExtra(Messages& out) const override;
+    std::vector<ActuatorPort> actuatorPorts() const override;
 
 private:
     const MachineType* type_;

@@ -8,7 +8,7 @@
 #include "core/numberformat.h"
 #include "core/simd.h"
 #include "core/text.h"
-#include "machines/actuators.h"
+#include "machines/parts/events.h"
 #include "plan/plan.h"
 
 #include <algorithm>
@@ -19,9 +19,8 @@ namespace lpg {
 
 namespace {
 
-constexpr double kG = 9.81;      // [m/s²] (model.md: g = 9.81)
-constexpr double kRhoAir = 1.2;  // [kg/m³]
-constexpr double kMinArm = 1e-5; // a moment arm below this [m] counts as vanished
+using parts::kG;
+using parts::kMinArm;
 
 enum Channel : std::size_t {
     BoomTorque,
@@ -51,12 +50,6 @@ enum Channel : std::size_t {
     DriveDemand,
     DriveRecoverable,
     ChannelCount
-};
-
-struct DriveTask {
-    double f = 0;     //!< rolling resistance [-]
-    double sin_g = 0; //!< sin γ
-    double cos_g = 1; //!< cos γ
 };
 
 //! Inputs of the per-sample kernel: trigonometry of pass 1, kinematics, outputs, constants.
@@ -190,17 +183,9 @@ template <bool rigid>
                               mtip * 2 * xE * xEd;
             const double Mk = kG * std::fabs(boxM + mb * xb + ma * xa + mtip * xE);
             const double Fa = kG * (boxMass + mb + ma + mtip);
-            const double Mf = mu / 2 * (4.4 * Mk + Fa * DL);
-            const double w = wS[i];
-            const double friction = w > 0 ? Mf : (w < 0 ? -Mf : 0.0);
-            const double M = I * aS[i] + Id * w + friction;
-            const double P = M * w;
-            out[SwingInertia][i] = I;
-            out[SwingTorque][i] = M;
-            out[SwingFriction][i] = friction;
-            out[SwingPower][i] = P;
-            out[SwingDemand][i] = P > 0 ? P : 0.0;
-            out[SwingRecoverable][i] = P < 0 ? -P : 0.0;
+            const double Mf = parts::slewingRingFriction(mu, DL, Mk, Fa);
+            parts::writeSwing(out, SwingInertia, i,
+                              parts::swingSample(I, Id, aS[i], wS[i], Mf, 0.0));
         }
     }
 }
@@ -217,69 +202,35 @@ class BoomArmEvaluator final : public MachineEvaluator {
 public:
     BoomArmEvaluator(const BoomArmParams& p, const Plan& plan)
         : p_(p)
-        , boom_(p.boom_cylinder.n, p.boom_cylinder.bore_mm, p.boom_cylinder.rod_mm)
-        , arm_(p.arm_cylinder.n, p.arm_cylinder.bore_mm, p.arm_cylinder.rod_mm)
+        , boom_(p.boom_cylinder)
+        , arm_(p.arm_cylinder)
         , rigid_(plan.dynamics == Dynamics::RigidBody) {
-        p_back_ = p.p_back_bar * 1e5;
+        p_back_ = p.hydraulics.p_back();
         s_arm_ = p.arm_cylinder.layout == ArmLayout::Direct ? 1.0 : -1.0;
         for (const Box& b : p.boxes) {
             box_inertia_ += b.mass * ((b.length * b.length + b.width * b.width) / 12 + b.d * b.d);
             box_moment_ += b.mass * b.d;
             box_mass_ += b.mass;
         }
-        drive_.resize(plan.tasks.size());
-        for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
-            const Task& t = plan.tasks[i];
-            DriveTask& d = drive_[i];
-            d.f = p.f;
-            if (const TaskValue* s = t.findExtra("surface");
-                s && std::holds_alternative<std::string>(*s)) {
-                const double f = surfaceRollingResistance(std::get<std::string>(*s));
-                if (f >= 0)
-                    d.f = f;
-            }
-            if (const TaskValue* f = t.findExtra("rolling_resistance");
-                f && std::holds_alternative<double>(*f))
-                d.f = std::get<double>(*f);
-            if (const TaskValue* g = t.findExtra("grade_percent");
-                g && std::holds_alternative<double>(*g)) {
-                const double gamma = std::atan(std::get<double>(*g) / 100);
-                d.sin_g = std::sin(gamma);
-                d.cos_g = std::cos(gamma);
-            }
-        }
+        drive_.reserve(plan.tasks.size());
+        for (const Task& t : plan.tasks)
+            drive_.push_back(parts::resolveDrive(t, p.f, "surface", parts::groundSurfaces()));
     }
 
     void evaluate(const SampleBlock& b) const override;
 
 private:
-    void vanished(const SampleBlock& b, const double* arm, const char* actuator) const;
-
     BoomArmParams p_;
-    HydraulicCylinder boom_;
-    HydraulicCylinder arm_;
+    parts::CylinderAreas boom_;
+    parts::CylinderAreas arm_;
     bool rigid_;
     double p_back_ = 0;
     double s_arm_ = 1;
     double box_inertia_ = 0; //!< Σ m·((l² + w²)/12 + d²) [kg m²]
     double box_moment_ = 0;  //!< Σ m·d [kg m]
     double box_mass_ = 0;    //!< Σ m [kg]
-    std::vector<DriveTask> drive_;
+    std::vector<parts::DriveSettings> drive_;
 };
-
-//! Reports the first sample of a block whose moment arm vanished, with the count.
-void BoomArmEvaluator::vanished(const SampleBlock& b, const double* arm,
-                                const char* actuator) const {
-    if (!b.events)
-        return;
-    const std::size_t count = simd::countBelowAbs(arm, b.size, kMinArm);
-    if (count == 0)
-        return;
-    std::size_t first = 0;
-    while (first + 1 < b.size && std::fabs(arm[first]) >= kMinArm)
-        ++first;
-    b.events->push_back(vanishedArmEvent(actuator, b.time[first], arm[first], count));
-}
 
 namespace {
 
@@ -356,8 +307,8 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
                p_.boom_cylinder.y_c,
                p_.arm_cylinder.l_BD,
                p_.arm_cylinder.l_DC * s_arm_,
-               p_.mu,
-               p_.D_L,
+               p_.slewing.mu,
+               p_.slewing.D_L,
                box_inertia_,
                box_moment_,
                box_mass_,
@@ -370,8 +321,8 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
         kernelRigid(k);
     else
         kernelQuasiStatic(k);
-    vanished(b, rBoom, "boom");
-    vanished(b, rArm, "arm");
+    parts::reportVanishedArms(b, rBoom, "boom");
+    parts::reportVanishedArms(b, rArm, "arm");
 
     // Drive (§4.5): F = 0 outside drive tasks; runs of one task share its settings.
     const double* xd = b.qd[D::Travel];
@@ -389,23 +340,12 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
             std::fill(out[DriveDemand] + i, out[DriveDemand] + j, 0.0);
             std::fill(out[DriveRecoverable] + i, out[DriveRecoverable] + j, 0.0);
         } else {
-            const DriveTask& d = drive_[static_cast<std::size_t>(t)];
-            const double mOp = p_.operating_mass;
-            const double delta = p_.delta;
-            const double drag = 0.5 * kRhoAir * p_.c_dA;
-            const double eta = p_.eta_drive;
-            for (std::size_t k = i; k < j; ++k) {
-                const double m = mOp + payload[k];
-                const double v = xd[k];
-                const double sgn = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
-                const double F = delta * m * xdd[k] + m * kG * d.sin_g +
-                                 sgn * (m * kG * d.f * d.cos_g + drag * v * v);
-                const double P = F * v;
-                out[DriveForce][k] = F;
-                out[DrivePower][k] = P;
-                out[DriveDemand][k] = P >= 0 ? P / eta : 0.0;
-                out[DriveRecoverable][k] = P < 0 ? -P * eta : 0.0;
-            }
+            const parts::DriveSettings& d = drive_[static_cast<std::size_t>(t)];
+            for (std::size_t k = i; k < j; ++k)
+                parts::writeDrive(
+                    out, DriveForce, k,
+                    parts::driveForce(d, p_.drive, p_.operating_mass + payload[k], xd[k], xdd[k]),
+                    xd[k], p_.drive.eta_drive);
         }
         i = j;
     }
@@ -416,23 +356,12 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
 std::vector<ChannelSpec> BoomArmCrane::channels() const {
     std::vector<ChannelSpec> c;
     c.reserve(ChannelCount);
-    CylinderChannels cyl;
-    cyl.p_max_Pa = params.p_max_bar * 1e5;
-    appendCylinderChannels(c, "boom", "Boom", cyl);
-    appendCylinderChannels(c, "arm", "Arm", cyl);
-    c.push_back(makeChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia,
-                            "swing"));
-    c.push_back(
-        makeChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing"));
-    c.push_back(makeChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
-                            ChannelRole::Friction, "swing"));
-    c.push_back(
-        makeChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
-    c.push_back(
-        makeChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
-    c.push_back(makeChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                            ChannelRole::Recoverable, "swing"));
-    appendDriveChannels(c);
+    parts::CylinderChannels cyl;
+    cyl.p_max_Pa = params.hydraulics.p_max();
+    parts::appendCylinderChannels(c, "boom", "Boom", cyl);
+    parts::appendCylinderChannels(c, "arm", "Arm", cyl);
+    parts::appendSwingChannels(c);
+    parts::appendDriveChannels(c);
     return c;
 }
 

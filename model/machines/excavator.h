@@ -1,25 +1,21 @@
 #pragma once
 
 // Excavator (machines.md §1): boom, arm and bucket on a slewing upper structure, crawler or
-// wheeled undercarriage; soil cutting and payload growth while digging (S6). Mechanics,
-// parameters and drawing: excavator.cpp; preset: resources/machines/excavator_20t.json.
+// wheeled undercarriage; soil cutting and payload growth while digging (S6). Parameters,
+// tasks and checks: excavator.cpp; mechanics and drawing: excavatormechanics.cpp; preset:
+// resources/machines/excavator_20t.json.
 
 #include "machines/machinebase.h"
-#include "machines/planarmechanics.h"
+#include "machines/parts/cylinder.h"
+#include "machines/parts/drive.h"
+#include "machines/parts/hydraulics.h"
+#include "machines/parts/swing.h"
 
 #include <vector>
 
 namespace lpg {
 
 enum class ExcavatorUndercarriage { Crawler, Wheeled };
-
-struct ExcavatorJoints {
-    double boom = 0;   //!< θ1 [deg | deg/s²]
-    double arm = 0;    //!< θ2 [deg | deg/s²]
-    double bucket = 0; //!< θ3 [deg | deg/s²]
-    double swing = 0;  //!< ψ_s [deg | deg/s²]
-    double travel = 0; //!< x [m | m/s²]
-};
 
 struct ExcavatorParams {
     double operating_mass = 0;  //!< whole machine m [kg]
@@ -32,18 +28,16 @@ struct ExcavatorParams {
     double m_bucket = 0;        //!< empty bucket m_k [kg]
     double pin_height = 0;      //!< boom foot pin A above ground [m]
     double r_A = 0;             //!< slew axis behind A, horizontal [m]
-    PinCylinderParams boom_cylinder;
-    PinCylinderParams arm_cylinder;
-    ConstantArmCylinderParams bucket_cylinder;
-    double p_back_bar = 2.5; //!< pressure held while a load lowers itself [bar]
-    double p_max_bar = 0;    //!< relief pressure [bar]
+    parts::PinCylinderParams boom_cylinder;
+    parts::PinCylinderParams arm_cylinder;
+    parts::ConstantArmCylinderParams bucket_cylinder;
+    parts::HydraulicLimits hydraulics;
     struct {
         double mass = 0; //!< upper structure (frame + counterweight) [kg]
         double I = 0;    //!< its moment of inertia about the slew axis [kg m²]
         double x = 0;    //!< its centre of mass from the slew axis (behind < 0) [m]
     } upper_structure;
-    double mu = 0;  //!< slewing-ring friction coefficient [-]
-    double D_L = 0; //!< slewing-ring raceway diameter [m]
+    parts::SlewingRingParams slewing;
     struct {
         double D = 0;              //!< displacement D_sw [m³/rad]
         double torque_max_kNm = 0; //!< torque limit (plan check) [kNm]
@@ -61,13 +55,9 @@ struct ExcavatorParams {
         double class5_kPa = 0; //!< class 5 [kPa]
     } k_c;
     ExcavatorUndercarriage undercarriage = ExcavatorUndercarriage::Crawler;
-    double f_crawler = 0;         //!< rolling resistance, crawler on a firm site [-]
-    double f_wheeled = 0;         //!< rolling resistance, wheels on road [-]
-    double delta = 1;             //!< rotating-mass factor δ [-]
-    double eta_drive = 1;         //!< driveline efficiency η_d [-]
-    double c_dA = 0;              //!< drag area [m²]
-    ExcavatorJoints a_max;        //!< acceleration limits [deg/s², travel m/s²], 0 = none
-    ExcavatorJoints default_pose; //!< [deg, travel m]
+    double f_crawler = 0;     //!< rolling resistance, crawler on a firm site [-]
+    double f_wheeled = 0;     //!< rolling resistance, wheels on road [-]
+    parts::DriveParams drive; //!< δ, η_d, c_dA
 
     //! m_max = V_b·f_fill·ρ_bank/s_w [kg].
     double maxPayload() const {
@@ -97,6 +87,7 @@ public:
 
 protected:
     void validateExtra(Messages& out) const override;
+    std::vector<ActuatorPort> actuatorPorts() const override;
 
 private:
     const MachineType* type_;

@@ -1,25 +1,26 @@
 #pragma once
 
 // Counterbalance forklift truck (machines.md §4): two-stage mast lift with a 2:1 chain, mast
-// tilt, travel drive (S5). Preset resources/machines/forklift_2_5t.json.
+// tilt, travel drive (S5). Parameters, tasks and checks: forklift.cpp; mechanics and drawing:
+// forkliftmechanics.cpp; preset resources/machines/forklift_2_5t.json.
 
 #include "machines/machinebase.h"
+#include "machines/parts/cylinder.h"
+#include "machines/parts/drive.h"
+#include "machines/parts/hydraulics.h"
 
 #include <vector>
 
 namespace lpg {
 
-struct ForkliftCylinderParams {
-    double n = 2;       //!< cylinders acting in parallel [-]
-    double bore_mm = 0; //!< piston (plunger) diameter [mm]
-    double rod_mm = 0;  //!< rod diameter [mm], 0 = plunger (single-acting ram)
+//! The lift cylinders: two plungers by default (rod 0, single-acting rams).
+struct ForkliftLiftCylinderParams : parts::CylinderBore {
+    ForkliftLiftCylinderParams() { n = 2; }
 };
 
-struct ForkliftTiltCylinderParams {
-    double n = 2;       //!< [-]
-    double bore_mm = 0; //!< [mm]
-    double rod_mm = 0;  //!< [mm]
-    double rho = 0;     //!< constant moment arm about the tilt pivot [m] (< 0: pulls to tilt back)
+struct ForkliftTiltCylinderParams : parts::CylinderBore {
+    double rho = 0; //!< constant moment arm about the tilt pivot [m] (< 0: pulls to tilt back)
+    ForkliftTiltCylinderParams() { n = 2; }
 };
 
 //! Centre-of-mass positions in mast coordinates about the tilt pivot (u forward, w up) that
@@ -32,12 +33,6 @@ struct MastGeometryParams {
     double outer_mast_w = 1.1;  //!< outer mast centre w [m]
 };
 
-struct ForkliftDofValues {
-    double travel = 0; //!< x [m | m/s²]
-    double lift = 0;   //!< h [m | m/s²]
-    double tilt = 0;   //!< β [deg | deg/s²]
-};
-
 struct ForkliftParams {
     double operating_mass = 0; //!< truck with battery, without load (m_truck) [kg]
     double capacity = 0;       //!< rated capacity at the load centre [kg]
@@ -46,24 +41,19 @@ struct ForkliftParams {
     double m_inner_mast = 0;   //!< m_im [kg]
     double m_outer_mast = 0;   //!< m_om [kg]
     double eta_mast = 0.85;    //!< η_m, mast and chain efficiency [-]
-    ForkliftCylinderParams lift_cylinder;
+    ForkliftLiftCylinderParams lift_cylinder;
     ForkliftTiltCylinderParams tilt_cylinder;
     double u_f = 0; //!< fork face ahead of the tilt pivot [m]
     double z_p = 0; //!< tilt pivot above the ground [m]
     double h_L = 0; //!< load height (its centre at h + h_L/2) [m]
     MastGeometryParams mast;
-    double delta = 1.08;     //!< rotating-mass factor [-]
-    double f = 0.015;        //!< rolling resistance [-]
-    double eta_drive = 0.90; //!< driveline efficiency [-]
-    double c_dA = 0;         //!< drag area [m²]
-    double adhesion = 0.6;   //!< traction limit coefficient [-]
-    double v_lift_laden = 0; //!< rated lifting speed with rated load [m/s]
-    double v_lower = 0;      //!< rated lowering speed [m/s]
-    double v_travel = 0;     //!< rated travel speed [m/s]
-    double p_back_bar = 2.5; //!< pressure held while lowering [bar]
-    double p_max_bar = 0;    //!< relief pressure [bar], 0 = no check
-    ForkliftDofValues a_max; //!< acceleration limits, 0 = none
-    ForkliftDofValues default_pose;
+    parts::DriveParams drive{1.08, 0.90, 0}; //!< δ, η_d, c_dA
+    double f = 0.015;                        //!< rolling resistance [-]
+    double adhesion = 0.6;                   //!< traction limit coefficient [-]
+    double v_lift_laden = 0;                 //!< rated lifting speed with rated load [m/s]
+    double v_lower = 0;                      //!< rated lowering speed [m/s]
+    double v_travel = 0;                     //!< rated travel speed [m/s]
+    parts::HydraulicLimits hydraulics;
 };
 
 class Forklift final : public MachineBase<Forklift, ForkliftParams> {
@@ -94,6 +84,7 @@ public:
 
 protected:
     void validateExtra(Messages& out) const override;
+    std::vector<ActuatorPort> actuatorPorts() const override;
 
 private:
     const MachineType* type_;

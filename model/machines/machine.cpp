@@ -94,13 +94,11 @@ int Machine::findParameter(std::string_view key) const {
     return -1;
 }
 
-double Machine::dofParameter(std::string_view prefix, int dof) const {
-    const auto d = dofs();
-    if (dof < 0 || static_cast<std::size_t>(dof) >= d.size())
-        return 0;
-    const int i =
-        findParameter(std::string(prefix) + std::string(d[static_cast<std::size_t>(dof)].id));
-    return i < 0 ? 0.0 : number(static_cast<std::size_t>(i));
+std::vector<ActuatorPort> Machine::actuators() const {
+    std::vector<ActuatorPort> ports = actuatorPorts();
+    for (std::size_t i = 0; i < ports.size(); ++i)
+        ports[i].colour = static_cast<int>(i);
+    return ports;
 }
 
 void Machine::validate(Messages& out) const {

@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace lpg {
@@ -87,14 +88,25 @@ std::string_view categoryName(Category c);
 
 class Machine;
 
+//! A selector sub-entry of a machine type ("crawler") and the choice parameter value it sets.
+struct MachineVariant {
+    std::string_view name;  //!< shown in the working-task selector: "crawler"
+    std::string_view param; //!< key of the Choice parameter it sets ("undercarriage"), "" = none
+    std::string_view value; //!< the value it sets ("tracks")
+};
+
 //! Static description and factory of a machine type.
 struct MachineType {
     std::string_view id;   //!< "material_handler" (the "type" key of machine files)
     std::string_view name; //!< "Material handler"
     Category category = Category::Construction;
-    std::vector<std::string_view> variants; //!< selector sub-entries, e.g. "crawler", "wheeled"
-    std::string_view default_preset;        //!< preset chosen when the user picks this type
+    std::vector<MachineVariant> variants;           //!< selector sub-entries, e.g. crawler, wheeled
+    std::string_view default_preset;                //!< preset chosen when the user picks this type
     std::unique_ptr<Machine> (*create)() = nullptr; //!< a machine with all parameters zero
+    //! Words this type names differently from other machines (German: an excavator's bucket is
+    //! a Löffel, a wheel loader's a Schaufel): its labels that start with one of them get a
+    //! translation entry of their own, disambiguated by the type id.
+    std::vector<std::string_view> own_words = {};
 };
 
 //! Something a machine noticed while evaluating a block (a vanishing moment arm, a cylinder
@@ -159,10 +171,10 @@ public:
     int findDof(std::string_view id) const;
 
     //! Pose used when neither the plan nor a task sets a DOF [plan units]: the parameter
-    //! "default_pose.<dof id>", 0 if the machine has none.
-    virtual double defaultPose(int dof) const { return dofParameter("default_pose.", dof); }
+    //! "default_pose.<dof id>" that MachineBase declares for every DOF, 0 if unset.
+    double defaultPose(int dof) const { return dofValue(default_pose_, dof); }
     //! Acceleration limit of a DOF [plan units/s²], 0 = none: the parameter "a_max.<dof id>".
-    virtual double accelLimit(int dof) const { return dofParameter("a_max.", dof); }
+    double accelLimit(int dof) const { return dofValue(accel_limit_, dof); }
     //! Operating mass [kg] — the reference for scaling.
     virtual double operatingMass() const = 0;
 
@@ -176,13 +188,18 @@ public:
     virtual void setBoxes(std::size_t param, std::vector<Box> value) = 0;
     //! Index of a parameter by JSON path, or -1.
     int findParameter(std::string_view key) const;
-    //! The number parameter `prefix` + the DOF's id ("a_max.boom"), 0 if there is none.
-    double dofParameter(std::string_view prefix, int dof) const;
 
     //! Machine-specific checks of one task beyond the generic ones (parameter combinations,
     //! a load above the rated capacity …). `index` is 0-based; messages name task and field.
     virtual void validateTask(const Task& task, int index, Messages& out) const {
         (void)task, (void)index, (void)out;
+    }
+
+    //! Texts the machine's messages name beyond its parameters, tasks and channels (the
+    //! implements of a tractor's tables), as (translation context, English text), so that the
+    //! translation extractor lists them without knowing the machine.
+    virtual std::vector<std::pair<const char*, std::string_view>> messageTerms() const {
+        return {};
     }
 
     //! Checks every parameter against its range and the cross-parameter rules (rod < bore …).
@@ -192,6 +209,10 @@ public:
     // --- mechanics ---------------------------------------------------------------------
     //! The machine's channels, appended after the kinematic ones (model.md §8 order).
     virtual std::vector<ChannelSpec> channels() const = 0;
+    //! The machine's actuators in one form (chamber areas, the channels with their speed,
+    //! force or torque, pressure and powers), in the order of their channels; `colour` is set
+    //! to that position.
+    std::vector<ActuatorPort> actuators() const;
     //! The machine drawn at a state: `q` holds every DOF's value in SI units (rad, m, rad/s)
     //! in dofs() order, `payload_kg` the payload at the tool.
     virtual PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const = 0;
@@ -201,6 +222,19 @@ public:
 protected:
     //! Cross-parameter checks beyond the per-parameter ranges.
     virtual void validateExtra(Messages& out) const;
+    //! The actuator ports (actuators() numbers their colours).
+    virtual std::vector<ActuatorPort> actuatorPorts() const = 0;
+
+    //! Per DOF (dofs() order): "a_max.<id>" and "default_pose.<id>" [plan units].
+    std::vector<double> accel_limit_;
+    std::vector<double> default_pose_;
+
+private:
+    static double dofValue(const std::vector<double>& v, int dof) {
+        return dof >= 0 && static_cast<std::size_t>(dof) < v.size()
+                   ? v[static_cast<std::size_t>(dof)]
+                   : 0.0;
+    }
 };
 
 //! Every machine type LPG knows — the one list (machinetypes.cpp).

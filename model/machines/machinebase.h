@@ -5,6 +5,8 @@
 
 #include "machines/machine.h"
 
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,8 +21,13 @@ struct ParamBinding {
     std::vector<Box>& (*boxes)(P&) = nullptr;          //!< Boxes parameters
 };
 
+//! The parameters every DOF has, after the machine's own: "a_max.<id>" for each DOF, then
+//! "default_pose.<id>" for each (one set of ranges, units from the DOF's kind).
+std::vector<ParamSpec> dofParameterSpecs(std::span<const DofInfo> dofs);
+
 //! `Derived` provides `static const std::vector<ParamBinding<P>>& bindings()` and implements
-//! the rest of Machine (type, DOFs, tasks, mechanics).
+//! the rest of Machine (type, DOFs, tasks, mechanics). The DOF parameters of
+//! dofParameterSpecs() follow the bound ones; their values live in Machine.
 template <class Derived, class P>
 class MachineBase : public Machine {
 public:
@@ -31,20 +38,28 @@ public:
     }
 
     std::span<const ParamSpec> parameterSpecs() const override {
-        static const std::vector<ParamSpec> specs = [] {
+        static const std::vector<ParamSpec> specs = [this] {
             std::vector<ParamSpec> s;
             for (const auto& b : Derived::bindings())
                 s.push_back(b.spec);
+            for (ParamSpec& d : dofParameterSpecs(dofs()))
+                s.push_back(std::move(d));
             return s;
         }();
         return specs;
     }
 
     double number(std::size_t i) const override {
+        if (double* v = const_cast<MachineBase*>(this)->dofSlot(i))
+            return *v;
         const auto& b = Derived::bindings().at(i);
         return b.number ? b.number(const_cast<P&>(params)) : 0.0;
     }
     void setNumber(std::size_t i, double v) override {
+        if (double* slot = dofSlot(i)) {
+            *slot = v;
+            return;
+        }
         const auto& b = Derived::bindings().at(i);
         if (b.number)
             b.number(params) = v;
@@ -66,6 +81,21 @@ public:
         const auto& b = Derived::bindings().at(i);
         if (b.boxes)
             b.boxes(params) = std::move(v);
+    }
+
+private:
+    //! The storage of parameter i if it is a DOF parameter, else nullptr.
+    double* dofSlot(std::size_t i) {
+        const std::size_t bound = Derived::bindings().size();
+        if (i < bound)
+            return nullptr;
+        const std::size_t n = dofs().size();
+        const std::size_t g = i - bound;
+        if (g >= 2 * n)
+            throw std::out_of_range("parameter index");
+        accel_limit_.resize(n, 0.0);
+        default_pose_.resize(n, 0.0);
+        return g < n ? &accel_limit_[g] : &default_pose_[g - n];
     }
 };
 

@@ -8,14 +8,15 @@
 namespace lpg {
 
 const MachineType& materialHandlerType() {
-    static const MachineType type{"material_handler",
-                                  "Material handler",
-                                  Category::Construction,
-                                  {"crawler", "wheeled"},
-                                  "material_handler_35t",
-                                  []() -> std::unique_ptr<Machine> {
-                                      return std::make_unique<BoomArmCrane>(materialHandlerType());
-                                  }};
+    static const MachineType type{
+        "material_handler",
+        "Material handler",
+        Category::Construction,
+        {{"crawler", "undercarriage", "tracks"}, {"wheeled", "undercarriage", "wheels"}},
+        "material_handler_35t",
+        []() -> std::unique_ptr<Machine> {
+            return std::make_unique<BoomArmCrane>(materialHandlerType());
+        }};
     return type;
 }
 

@@ -48,6 +48,7 @@ std::string ParamSpec::rangeText() const {
 } // namespace lpg
 
 #include "machines/machinebase.h"
+#include "machines/parts/binding.h"
 
 namespace lpg::spec {
 
@@ -162,3 +163,29 @@ ParamSpec boxes(std::string_view key, std::string_view group, std::string_view l
 }
 
 } // namespace lpg::spec
+
+namespace lpg {
+
+std::vector<ParamSpec> dofParameterSpecs(std::span<const DofInfo> dofs) {
+    auto text = [](std::string t) { return parts::intern(std::move(t)); };
+    std::vector<ParamSpec> s;
+    for (const DofInfo& d : dofs)
+        s.push_back(spec::number(text("a_max." + std::string(d.id)), "Limits",
+                                 text(std::string(d.label) + " acceleration limit"), "a_max",
+                                 dofUnit(d.kind, 2), 0, 1e5, false, ScaleLaw::None,
+                                 "Acceleration limit of the joint for the motion profile (0 = no "
+                                 "limit)."));
+    for (const DofInfo& d : dofs) {
+        // Angles within a turn each way; positions and speeds wide (a long drive, a PTO).
+        const double range =
+            d.kind == DofKind::Angle ? 360 : (d.kind == DofKind::Length ? 1e6 : 1e5);
+        s.push_back(spec::number(text("default_pose." + std::string(d.id)), "Default pose", d.label,
+                                 d.symbol, dofUnit(d.kind, 0), -range, range, false,
+                                 d.kind == DofKind::Length ? ScaleLaw::Length : ScaleLaw::None,
+                                 "Value of the joint when neither initial_pose nor a task sets "
+                                 "it."));
+    }
+    return s;
+}
+
+} // namespace lpg

@@ -1,10 +1,15 @@
 #pragma once
 
 // Agricultural tractor (machines.md §3): travel with implement draft after ASABE D497 and
-// tractive efficiency, road/headland drive (S5), three-point hitch, PTO. Preset
+// tractive efficiency, road/headland drive (S5), three-point hitch, PTO. Parameters, tasks,
+// model data and checks: tractor.cpp; mechanics and drawing: tractormechanics.cpp. Preset
 // resources/machines/tractor_120kw.json.
 
 #include "machines/machinebase.h"
+#include "machines/parts/drive.h"
+#include "machines/parts/hitch.h"
+#include "machines/parts/hydraulics.h"
+#include "machines/parts/pto.h"
 
 #include <array>
 #include <optional>
@@ -54,13 +59,6 @@ struct PtoImplement {
 std::span<const PtoImplement> ptoImplements();
 const PtoImplement* findPtoImplement(std::string_view key);
 
-struct HitchParams {
-    double i_h = 4;     //!< hitch ratio: cylinder force / generalised force m_impl·g [-]
-    double n = 2;       //!< lift cylinders [-]
-    double bore_mm = 0; //!< [mm]
-    double rod_mm = 0;  //!< [mm], 0 = plunger (single-acting ram)
-};
-
 struct MountedImplementParams {
     std::string type = "moldboard_plough"; //!< Table 3.1 key of the tractor's own implement
     double width = 0;                      //!< working width W [m] (scales ∝ m, S7)
@@ -69,34 +67,18 @@ struct MountedImplementParams {
     double mass = 0;                       //!< [kg]
 };
 
-struct PtoParams {
-    double n_rated_rpm = 1000; //!< rated PTO speed n_n [rpm]
-    double J = 0;              //!< default driveline inertia at the PTO shaft [kg m²]
-};
-
-struct TractorDofValues {
-    double travel = 0; //!< x [m | m/s²]
-    double hitch = 0;  //!< z [m | m/s²]
-    double pto = 0;    //!< n [rpm | rpm/s²]
-};
-
 struct TractorParams {
     double operating_mass = 0; //!< ballasted tractor [kg]
     double P_rated_kW = 0;     //!< rated engine power [kW]
     DriveType drive_type = DriveType::MFWD;
-    double eta_drive = 0.96; //!< transmission efficiency η_d [-]
-    double delta = 1.10;     //!< rotating-mass factor δ [-]
-    double f_road = 0.02;    //!< rolling resistance on the road [-]
-    double f_field = 0.08;   //!< rolling resistance in the field (headland) [-]
-    double c_dA = 0;         //!< drag area [m²]
-    double adhesion = 0.6;   //!< traction limit coefficient: warn above it·m·g [-]
-    HitchParams hitch;
+    parts::DriveParams drive{1.10, 0.96, 0}; //!< δ, η_d (transmission), c_dA
+    double f_road = 0.02;                    //!< rolling resistance on the road [-]
+    double f_field = 0.08;                   //!< rolling resistance in the field (headland) [-]
+    double adhesion = 0.6; //!< traction limit coefficient: warn above it·m·g [-]
+    parts::HitchParams hitch;
     MountedImplementParams implement;
-    PtoParams pto;
-    double p_back_bar = 2.5;       //!< pressure held while lowering [bar]
-    double p_max_bar = 0;          //!< relief pressure, plan check limit [bar], 0 = none
-    TractorDofValues a_max;        //!< acceleration limits, 0 = none
-    TractorDofValues default_pose; //!< [m, m, rpm]
+    parts::PtoParams pto;
+    parts::HydraulicLimits hydraulics;
 };
 
 class Tractor final : public MachineBase<Tractor, TractorParams> {
@@ -112,6 +94,7 @@ public:
     double operatingMass() const override { return params.operating_mass; }
 
     void validateTask(const Task& task, int index, Messages& out) const override;
+    std::vector<std::pair<const char*, std::string_view>> messageTerms() const override;
 
     std::vector<ChannelSpec> channels() const override;
     std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
@@ -122,9 +105,7 @@ public:
     //! Per-task settings a plan's task resolves to (also used by validateTask).
     struct TaskSetting {
         enum Kind { None, Drive, Draft, Pto } kind = None;
-        double f = 0;     //!< rolling resistance (Drive) [-]
-        double sin_a = 0; //!< slope along +x
-        double cos_a = 1;
+        parts::DriveSettings drive; //!< rolling resistance (Drive) and grade
         double A = 0, B = 0, C = 0; //!< D497 coefficients [N per unit, per km/h, per (km/h)²]
         double draft_scale = 0;     //!< F_i·W·T (or F_i·N·T …) [unit count]
         double TE = 1;              //!< tractive efficiency [-]
@@ -143,6 +124,7 @@ public:
 
 protected:
     void validateExtra(Messages& out) const override;
+    std::vector<ActuatorPort> actuatorPorts() const override;
 
 private:
     const MachineType* type_;

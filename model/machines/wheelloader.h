@@ -2,21 +2,18 @@
 
 // Wheel loader (machines.md §2): travel x, lift arm θ1 at the frame pin A, bucket attitude ψ
 // with parallel lift (the tilt cylinder follows θ_rel = ψ − θ1); penetration into the pile
-// while digging, breakout while curling in the pile. Mechanics, parameters and drawing:
-// wheelloader.cpp; preset: resources/machines/wheel_loader_19t.json.
+// while digging, breakout while curling in the pile. Parameters, tasks and checks:
+// wheelloader.cpp; mechanics and drawing: wheelloadermechanics.cpp; preset:
+// resources/machines/wheel_loader_19t.json.
 
 #include "machines/machinebase.h"
-#include "machines/planarmechanics.h"
+#include "machines/parts/cylinder.h"
+#include "machines/parts/drive.h"
+#include "machines/parts/hydraulics.h"
 
 #include <vector>
 
 namespace lpg {
-
-struct WheelLoaderJoints {
-    double travel = 0; //!< x [m | m/s²]
-    double lift = 0;   //!< θ1 [deg | deg/s²]
-    double bucket = 0; //!< ψ [deg | deg/s²]
-};
 
 struct WheelLoaderParams {
     double operating_mass = 0;  //!< m₀ [kg]
@@ -26,27 +23,22 @@ struct WheelLoaderParams {
     double pin_height = 0;      //!< lift-arm pin A above ground [m]
     double m_arm = 0;           //!< lift arm, centre of mass at E/2 [kg]
     double m_bucket = 0;        //!< empty bucket m_k, with the payload at (E + T)/2 [kg]
-    PinCylinderParams lift_cylinder;
-    ConstantArmCylinderParams tilt_cylinder;
-    double p_back_bar = 2.5; //!< pressure held while a load lowers itself [bar]
-    double p_max_bar = 0;    //!< relief pressure [bar]
+    parts::PinCylinderParams lift_cylinder;
+    parts::ConstantArmCylinderParams tilt_cylinder;
+    parts::HydraulicLimits hydraulics;
     struct {
         double volume = 0;    //!< heaped capacity [m³]
         double width = 0;     //!< b [m]
         double rho_loose = 0; //!< loose density of the material [kg/m³]
     } bucket;
-    double K_p_gravel_kN_m2 = 0;    //!< penetration resistance, gravel [kN/m²]
-    double K_p_rock_kN_m2 = 0;      //!< penetration resistance, blasted rock [kN/m²]
-    double k_c_pile_kPa = 0;        //!< cutting resistance of the pile during breakout [kPa]
-    double h_bo = 0;                //!< chip thickness during breakout [m]
-    double f_pen = 0;               //!< fill fraction reached by penetration [-]
-    double adhesion = 0;            //!< traction limit / weight (plan check) [-]
-    double delta = 1;               //!< rotating-mass factor δ [-]
-    double f = 0;                   //!< rolling resistance [-]
-    double c_dA = 0;                //!< drag area [m²]
-    double eta_drive = 1;           //!< axles and final drives η_d [-]
-    WheelLoaderJoints a_max;        //!< acceleration limits [m/s², deg/s²], 0 = none
-    WheelLoaderJoints default_pose; //!< [m, deg]
+    double K_p_gravel_kN_m2 = 0; //!< penetration resistance, gravel [kN/m²]
+    double K_p_rock_kN_m2 = 0;   //!< penetration resistance, blasted rock [kN/m²]
+    double k_c_pile_kPa = 0;     //!< cutting resistance of the pile during breakout [kPa]
+    double h_bo = 0;             //!< chip thickness during breakout [m]
+    double f_pen = 0;            //!< fill fraction reached by penetration [-]
+    double adhesion = 0;         //!< traction limit / weight (plan check) [-]
+    parts::DriveParams drive;    //!< δ, η_d (axles and final drives), c_dA
+    double f = 0;                //!< rolling resistance [-]
 
     //! m_max = V·ρ_loose [kg].
     double maxPayload() const { return bucket.volume * bucket.rho_loose; }
@@ -74,6 +66,7 @@ public:
 
 protected:
     void validateExtra(Messages& out) const override;
+    std::vector<ActuatorPort> actuatorPorts() const override;
 
 private:
     const MachineType* type_;

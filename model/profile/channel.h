@@ -58,4 +58,34 @@ struct ChannelSpec {
     ChannelLimit limit;
 };
 
+//! What an actuator is, for the consumers of its port (powertrain, charts).
+enum class ActuatorKind {
+    Cylinder, //!< hydraulic cylinder(s): rod speed, force, pressure, chamber areas
+    Rotary,   //!< hydraulic motor on a joint (swing): joint speed and torque
+    Traction, //!< travel drive: travel speed and traction force
+    Pto       //!< power take-off shaft: shaft speed and torque
+};
+
+//! One actuator of a machine in the form every consumer reads the same way (the seam the
+//! powertrain of powertrain.md §1.1 uses; the GUI pairs actuators and joints by it). The
+//! per-sample state lives in the profile's channels, named here.
+struct ActuatorPort {
+    std::string id;    //!< actuator id, as ChannelSpec::actuator ("boom", "swing", "drive")
+    std::string label; //!< English label ("Boom")
+    ActuatorKind kind = ActuatorKind::Cylinder;
+    std::string dof;            //!< id of the DOF it moves ("travel" for the drive), "" = none
+    int colour = 0;             //!< colour index: its position among the machine's actuators
+    double A_p = 0;             //!< cylinder: piston-side area of all cylinders [m²]
+    double A_a = 0;             //!< cylinder: annulus area [m²]; 0 for a single-acting plunger
+    bool single_acting = false; //!< cylinder: a plunger (rod 0), one chamber of area A_p
+    double D_eff = 0; //!< rotary: displacement per radian of the joint [m³/rad], 0 = none
+    // Channels of the profile with the per-sample state ("" = the machine has none).
+    std::string speed;       //!< rod speed [m/s] | joint or shaft speed [rad/s] | travel [m/s]
+    std::string effort;      //!< force [N] | torque [N m]
+    std::string pressure;    //!< cylinder pressure at the loaded chamber [Pa]
+    std::string power;       //!< signed mechanical power [W]
+    std::string demand;      //!< demand [W]
+    std::string recoverable; //!< recoverable power [W]
+};
+
 } // namespace lpg

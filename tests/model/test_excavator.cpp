@@ -123,8 +123,10 @@ void TestExcavator::typeAndTasks() {
     QCOMPARE(std::string(t->name), std::string("Excavator"));
     QVERIFY(t->category == Category::Construction);
     QCOMPARE(t->variants.size(), std::size_t(2));
-    QCOMPARE(std::string(t->variants[0]), std::string("crawler"));
-    QCOMPARE(std::string(t->variants[1]), std::string("wheeled"));
+    QCOMPARE(std::string(t->variants[0].name), std::string("crawler"));
+    QCOMPARE(std::string(t->variants[1].name), std::string("wheeled"));
+    QCOMPARE(std::string(t->variants[1].param), std::string("undercarriage"));
+    QCOMPARE(std::string(t->variants[1].value), std::string("wheeled"));
     QCOMPARE(std::string(t->default_preset), std::string("excavator_20t"));
     const auto m = presets().find("excavator_20t");
     QVERIFY(m);

@@ -89,7 +89,9 @@ void TestTaskSelector::treeFollowsTheMachineTypes() {
     // Every machine type, one node per variant, each with the type's functions and labels.
     for (const MachineType* t : machineTypes()) {
         const auto prototype = t->create();
-        std::vector<std::string_view> variants = t->variants;
+        std::vector<std::string_view> variants;
+        for (const MachineVariant& mv : t->variants)
+            variants.push_back(mv.name);
         if (variants.empty())
             variants.push_back({});
         for (std::string_view v : variants) {

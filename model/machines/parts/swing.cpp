@@ -1,0 +1,78 @@
+#include "machines/parts/swing.h"
+
+#include "core/text.h"
+#include "machines/parts/taskparams.h"
+
+namespace lpg::parts {
+
+ParamSpec slewingFrictionSpec() {
+    return spec::number("mu", "Swing", "Slewing-ring friction", "μ", "", 0, 1, false,
+                        ScaleLaw::None,
+                        "Friction coefficient of the slewing ring (0 disables bearing friction; "
+                        "paper ref. 24).");
+}
+
+ParamSpec slewingDiameterSpec() {
+    return spec::number("D_L", "Swing", "Slewing-ring diameter", "D_L", "m", 0, 100, false,
+                        ScaleLaw::Length,
+                        "Raceway diameter of the slewing ring (needed when μ > 0).");
+}
+
+void checkSlewingRing(const Machine& m, Messages& out, const SlewingRingParams& r) {
+    if (r.mu > 0 && !(r.D_L > 0))
+        machineError(m, out, "D_L", translate("Machine", "\"D_L\" must be > 0 when \"mu\" > 0"));
+}
+
+namespace {
+
+ChannelSpec swingChannel(const char* name, const char* label, const char* unit, double scale,
+                         ChannelRole role) {
+    ChannelSpec c;
+    c.name = name;
+    c.label = label;
+    c.unit = unit;
+    c.scale = scale;
+    c.role = role;
+    c.actuator = "swing";
+    return c;
+}
+
+} // namespace
+
+void appendSwingChannels(std::vector<ChannelSpec>& out, double torque_limit_Nm,
+                         const std::string& limitParam) {
+    out.push_back(
+        swingChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia));
+    ChannelSpec torque =
+        swingChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque);
+    if (torque_limit_Nm > 0) {
+        torque.limit.upper = torque_limit_Nm;
+        torque.limit.absolute = true;
+        torque.limit.name = "the swing torque limit";
+        torque.limit.param = limitParam;
+    }
+    out.push_back(torque);
+    out.push_back(swingChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
+                               ChannelRole::Friction));
+    out.push_back(swingChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power));
+    out.push_back(swingChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand));
+    out.push_back(swingChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
+                               ChannelRole::Recoverable));
+}
+
+ActuatorPort swingPort(const DofInfo& swing, double D_eff) {
+    ActuatorPort a;
+    a.id = "swing";
+    a.label = "Swing";
+    a.kind = ActuatorKind::Rotary;
+    a.dof = std::string(swing.id);
+    a.D_eff = D_eff;
+    a.speed = std::string(swing.rate_name);
+    a.effort = "swing_torque_kNm";
+    a.power = "swing_power_kW";
+    a.demand = "swing_demand_kW";
+    a.recoverable = "swing_recoverable_kW";
+    return a;
+}
+
+} // namespace lpg::parts
