@@ -25,6 +25,8 @@ add_library(lpg_model STATIC
     machines/materialhandler.cpp
     machines/parameters.cpp machines/parameters.h
     machines/parts/binding.cpp machines/parts/binding.h
+    machines/parts/bucket.cpp machines/parts/bucket.h
+    machines/parts/channels.cpp machines/parts/channels.h
     machines/parts/cylinder.cpp machines/parts/cylinder.h
     machines/parts/drive.cpp machines/parts/drive.h
     machines/parts/events.cpp machines/parts/events.h

@@ -28,29 +28,17 @@ const std::vector<QColor>& ActuatorColours::seriesColours() {
 }
 
 ActuatorColours::ActuatorColours(const ChannelLayout& layout) {
-    std::vector<std::string> actuators;
-    std::vector<std::string> dofs;
-    for (const ChannelSpec& s : layout.specs) {
-        if (!s.actuator.empty() && !contains(actuators, s.actuator))
-            actuators.push_back(s.actuator);
-        if (s.role == ChannelRole::Position && !s.dof.empty() && !contains(dofs, s.dof))
-            dofs.push_back(s.dof);
+    // The actuators in the machine's order (their colour index), each paired with the DOF it
+    // moves; then the DOFs that no actuator moves.
+    for (const ActuatorPort& a : layout.actuators) {
+        keys_.push_back(a.id);
+        if (!a.dof.empty() && a.dof != a.id)
+            dofToActuator_.emplace_back(a.dof, a.id);
     }
-    keys_ = actuators;
-    std::vector<std::string> lonelyDofs;
-    for (const std::string& d : dofs)
-        if (!contains(actuators, d))
-            lonelyDofs.push_back(d);
-    std::vector<std::string> lonelyActuators;
-    for (const std::string& a : actuators)
-        if (!contains(dofs, a))
-            lonelyActuators.push_back(a);
-    for (std::size_t i = 0; i < lonelyDofs.size(); ++i) {
-        if (i < lonelyActuators.size())
-            dofToActuator_.emplace_back(lonelyDofs[i], lonelyActuators[i]);
-        else
-            keys_.push_back(lonelyDofs[i]);
-    }
+    for (const ChannelSpec& s : layout.specs)
+        if (s.role == ChannelRole::Position && !s.dof.empty() && !contains(keys_, s.dof) &&
+            actuatorOfDof(s.dof) == s.dof)
+            keys_.push_back(s.dof);
 }
 
 std::string ActuatorColours::actuatorOfDof(std::string_view dof) const {

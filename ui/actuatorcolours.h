@@ -20,8 +20,8 @@ namespace lpg::ui {
 class ActuatorColours {
 public:
     ActuatorColours() = default;
-    //! Keys in the order the layout declares them: the actuators of the machine channels, then
-    //! the DOFs (Position channels) whose id is not an actuator's.
+    //! Keys in the order of the machine's actuator ports (ChannelLayout::actuators), then the
+    //! DOFs (Position channels) that no actuator moves.
     explicit ActuatorColours(const ChannelLayout& layout);
 
     //! Colour of an actuator id (or of a DOF via actuatorOfDof()); the palette's text colour
@@ -30,9 +30,8 @@ public:
     //! Colour of the plan totals (the palette's text colour: black on light, white on dark).
     static QColor totalColour(const QPalette& palette);
 
-    //! The colour key of a DOF: its own id if an actuator has that id; otherwise the actuator
-    //! it is paired with (DOFs and actuators that match no id pair up in declaration order,
-    //! e.g. a travel DOF with a drive actuator); otherwise the DOF id itself.
+    //! The colour key of a DOF: the actuator whose port says it moves the DOF (the drive moves
+    //! travel); otherwise the DOF id itself.
     std::string actuatorOfDof(std::string_view dof) const;
 
     const std::vector<std::string>& keys() const { return keys_; }

@@ -2,6 +2,7 @@
 
 #include "core/messages.h"
 #include "core/text.h"
+#include "machines/parts/taskparams.h"
 
 #include <cmath>
 
@@ -11,34 +12,32 @@ namespace {
 
 using P = BoomArmParams;
 
+std::span<const parts::Keyword<ArmLayout>> armLayouts() {
+    static constexpr parts::Keyword<ArmLayout> k[] = {{"direct", ArmLayout::Direct},
+                                                      {"lever", ArmLayout::Lever}};
+    return k;
+}
+
+std::span<const parts::Keyword<Undercarriage>> undercarriages() {
+    static constexpr parts::Keyword<Undercarriage> k[] = {{"wheels", Undercarriage::Wheels},
+                                                          {"tracks", Undercarriage::Tracks}};
+    return k;
+}
+
 ParamBinding<P> layoutBinding() {
-    ParamBinding<P> b;
-    b.spec =
-        spec::choice("arm_cylinder.layout", "Cylinders", "Arm cylinder layout", {"direct", "lever"},
-                     "direct: arm pin beyond the boom tip (angle B'DC' = θ2, material handler); "
-                     "lever: arm pin on a lever behind the boom tip (angle 180° − θ2, forwarder).");
-    b.getChoice = [](const P& p) -> std::string {
-        return p.arm_cylinder.layout == ArmLayout::Direct ? "direct" : "lever";
-    };
-    b.setChoice = [](P& p, std::string_view v) {
-        p.arm_cylinder.layout = v == "lever" ? ArmLayout::Lever : ArmLayout::Direct;
-    };
-    return b;
+    return parts::choiceBinding<P, [](P& p) -> ArmLayout& { return p.arm_cylinder.layout; },
+                                armLayouts>(spec::choice(
+        "arm_cylinder.layout", "Cylinders", "Arm cylinder layout", {},
+        "direct: arm pin beyond the boom tip (angle B'DC' = θ2, material handler); lever: arm pin "
+        "on a lever behind the boom tip (angle 180° − θ2, forwarder)."));
 }
 
 ParamBinding<P> undercarriageBinding() {
-    ParamBinding<P> b;
-    b.spec =
-        spec::choice("undercarriage", "Drive", "Undercarriage", {"wheels", "tracks"},
-                     "Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own "
-                     "parameter, usually 1.05 for wheels and 1.10 for tracks).");
-    b.getChoice = [](const P& p) -> std::string {
-        return p.undercarriage == Undercarriage::Wheels ? "wheels" : "tracks";
-    };
-    b.setChoice = [](P& p, std::string_view v) {
-        p.undercarriage = v == "tracks" ? Undercarriage::Tracks : Undercarriage::Wheels;
-    };
-    return b;
+    return parts::choiceBinding<P, [](P& p) -> Undercarriage& { return p.undercarriage; },
+                                undercarriages>(spec::choice(
+        "undercarriage", "Drive", "Undercarriage", {},
+        "Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own parameter, "
+        "usually 1.05 for wheels and 1.10 for tracks)."));
 }
 
 ParamBinding<P> boxesBinding() {
@@ -162,15 +161,8 @@ std::span<const TaskKind> BoomArmCrane::taskKinds() const {
              "Arm lower",
              "Close the arm (θ2 decreases)."},
             {"rotate", {}, Swing, 0, false, {}, "Rotate", "Slew the upper carriage (ψ)."},
-            {"drive",
-             {},
-             Travel,
-             0,
-             true,
-             {grade, surface, rolling},
-             "Drive",
-             "Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r))."},
-            {"wait", {}, -1, 0, false, {}, "Wait", "Hold every joint for the duration."},
+            parts::driveTask(Travel, {grade, surface, rolling}),
+            parts::waitTask(),
         };
     }();
     return kinds;

@@ -52,30 +52,11 @@ struct BoomArmParams {
 };
 
 class BoomArmCrane final : public MachineBase<BoomArmCrane, BoomArmParams> {
-public:
-    explicit BoomArmCrane(const MachineType& type)
-        : type_(&type) {}
+    LPG_MACHINE_DECLARATIONS(BoomArmParams)
 
-    static const std::vector<ParamBinding<BoomArmParams>>& bindings();
-
-    const MachineType& type() const override { return *type_; }
-    std::span<const DofInfo> dofs() const override;
-    std::span<const TaskKind> taskKinds() const override;
     std::span<const ContextKey> contextKeys() const override;
-    double operatingMass() const override { return params.operating_mass; }
-
-    std::vector<ChannelSpec> channels() const override;
-    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
-    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
 
     enum Dof { Boom = 0, Arm = 1, Swing = 2, Travel = 3 };
-
-protected:
-    void validateExtra(Messages& out) const override;
-    std::vector<ActuatorPort> actuatorPorts() const override;
-
-private:
-    const MachineType* type_;
 };
 
 } // namespace lpg

@@ -8,6 +8,7 @@
 #include "core/numberformat.h"
 #include "core/simd.h"
 #include "core/text.h"
+#include "machines/parts/drawing.h"
 #include "machines/parts/events.h"
 #include "plan/plan.h"
 
@@ -64,6 +65,41 @@ struct KernelIn {
     double bAp, bAa, aAp, aAa; // cylinder areas [m²]
 };
 
+//! A cylinder's areas and their reciprocals (one division per block, not per sample).
+struct KernelAreas {
+    double Ap, Aa, invAp, invAa; // [m², 1/m²]
+};
+
+//! The eight channels of a cylinder between the pin S fixed to the proximal body and the pin M
+//! that turns with the joint (both relative to the joint), for joint torque τ and joint rate ω:
+//! l = |M − S|, moment arm r = (M × (M − S))/l, F = τ/r = τ·l/(M × (M − S)) from one division
+//! (d = 1/(l·cross)); a pin on the other (l = 0) or a vanishing cross product: no arm, no force.
+[[gnu::always_inline]] inline void pinCylinder(double Mx, double My, double Sx, double Sy,
+                                               double tau, double w, double pb,
+                                               const KernelAreas& A, double* const* out,
+                                               std::size_t first, std::size_t i, double* arm) {
+    const double ex = Mx - Sx;
+    const double ey = My - Sy;
+    const double l = std::sqrt(ex * ex + ey * ey);
+    const double cross = Mx * ey - My * ex;
+    const double lc = l * cross;
+    const double d = lc != 0 ? 1.0 / lc : 0.0;
+    const double r = cross * cross * d;
+    const bool ok = std::fabs(r) >= kMinArm;
+    const double F = ok ? tau * l * l * d : 0.0;
+    const double v = r * w;
+    const double P = tau * w;
+    arm[i] = r;
+    out[first + 0][i] = tau;
+    out[first + 1][i] = l;
+    out[first + 2][i] = v;
+    out[first + 3][i] = F;
+    out[first + 4][i] = F >= 0 ? F * A.invAp : -F * A.invAa;
+    out[first + 5][i] = P;
+    out[first + 6][i] = P >= 0 ? P : pb * (v > 0 ? A.Ap : A.Aa) * std::fabs(v);
+    out[first + 7][i] = P < 0 ? -P : 0.0;
+}
+
 template <bool rigid>
 [[gnu::always_inline]] inline void kernelBody(const KernelIn& k) {
     const std::size_t n = k.n;
@@ -76,8 +112,8 @@ template <bool rigid>
     const double Lb = k.Lb, La = k.La, rA = k.rA, mb = k.mb, ma = k.ma, mg = k.mg;
     const double lAB = k.lAB, xc = k.xc, yc = k.yc, lBD = k.lBD, lDC = k.lDC, mu = k.mu, DL = k.DL;
     const double boxI = k.boxI, boxM = k.boxM, boxMass = k.boxMass, pb = k.pb;
-    const double bAp = k.bAp, bAa = k.bAa, aAp = k.aAp, aAa = k.aAa;
-    const double bInvAp = 1 / bAp, bInvAa = 1 / bAa, aInvAp = 1 / aAp, aInvAa = 1 / aAa;
+    const KernelAreas boomAreas{k.bAp, k.bAa, 1 / k.bAp, 1 / k.bAa};
+    const KernelAreas armAreas{k.aAp, k.aAa, 1 / k.aAp, 1 / k.aAa};
     // Branch-free per-sample mechanics (vectorizes; selects instead of branches). The channels
     // are distinct arrays, so iterations are independent (ivdep).
     LPG_IVDEP
@@ -112,61 +148,12 @@ template <bool rigid>
             tauD += M12 * al1[i] + M22 * al2[i] + h * w1[i] * w1[i];
         }
 
-        // Boom cylinder (§4.3): C = (x_c, y_c), B = l_AB·u(θ1).
-        {
-            const double Bx = lAB * cb;
-            const double By = lAB * sb;
-            const double dx = Bx - xc;
-            const double dy = By - yc;
-            const double l = std::sqrt(dx * dx + dy * dy);
-            // r = cross/l and F = τ/r = τ·l/cross from one division, d = 1/(l·cross); B on C
-            // (l = 0) or a vanishing cross product: no moment arm, no force.
-            const double cross = Bx * dy - By * dx;
-            const double lc = l * cross;
-            const double d = lc != 0 ? 1.0 / lc : 0.0;
-            const double r = cross * cross * d;
-            const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauA * l * l * d : 0.0;
-            const double v = r * w1[i];
-            const double P = tauA * w1[i];
-            rBoom[i] = r;
-            out[BoomTorque][i] = tauA;
-            out[BoomLength][i] = l;
-            out[BoomSpeed][i] = v;
-            out[BoomForce][i] = F;
-            out[BoomPressure][i] = F >= 0 ? F * bInvAp : -F * bInvAa;
-            out[BoomPower][i] = P;
-            out[BoomDemand][i] = P >= 0 ? P : pb * (v > 0 ? bAp : bAa) * std::fabs(v);
-            out[BoomRecoverable][i] = P < 0 ? -P : 0.0;
-        }
-
-        // Arm cylinder: B' = −l_BD·u(θ1), C' = s·l_DC·u(φ), relative to D.
-        {
-            const double Bx = -lBD * cb;
-            const double By = -lBD * sb;
-            const double Cx = lDC * cp;
-            const double Cy = lDC * sp;
-            const double ex = Cx - Bx;
-            const double ey = Cy - By;
-            const double l = std::sqrt(ex * ex + ey * ey);
-            const double cross = Cx * ey - Cy * ex;
-            const double lc = l * cross;
-            const double d = lc != 0 ? 1.0 / lc : 0.0;
-            const double r = cross * cross * d;
-            const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauD * l * l * d : 0.0;
-            const double v = r * w2[i];
-            const double P = tauD * w2[i];
-            rArm[i] = r;
-            out[ArmTorque][i] = tauD;
-            out[ArmLength][i] = l;
-            out[ArmSpeed][i] = v;
-            out[ArmForce][i] = F;
-            out[ArmPressure][i] = F >= 0 ? F * aInvAp : -F * aInvAa;
-            out[ArmPower][i] = P;
-            out[ArmDemand][i] = P >= 0 ? P : pb * (v > 0 ? aAp : aAa) * std::fabs(v);
-            out[ArmRecoverable][i] = P < 0 ? -P : 0.0;
-        }
+        // Boom cylinder (§4.3): from C = (x_c, y_c) to B = l_AB·u(θ1), about A.
+        pinCylinder(lAB * cb, lAB * sb, xc, yc, tauA, w1[i], pb, boomAreas, out, BoomTorque, i,
+                    rBoom);
+        // Arm cylinder: from B' = −l_BD·u(θ1) to C' = s·l_DC·u(φ), about D.
+        pinCylinder(lDC * cp, lDC * sp, -lBD * cb, -lBD * sb, tauD, w2[i], pb, armAreas, out,
+                    ArmTorque, i, rArm);
 
         // Swing (§4.4).
         {
@@ -403,10 +390,7 @@ PoseDrawing BoomArmCrane::poseDrawing(std::span<const double> q, double payload_
     PoseDrawing d;
     d.tip = E;
     d.has_top = true;
-    auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,
-                   std::string label = {}) {
-        d.side.push_back({k, std::move(actuator), std::move(pts), size, std::move(label)});
-    };
+    const parts::Shapes add{d.side};
     add(ShapeKind::Ground, "", {{axisX - 0.9 * scale, ground}, {axisX + 1.6 * scale, ground}});
     // Undercarriage with wheels (or track rollers), then the slewing upper carriage.
     const double chassisTop = ground + 2 * wheelR + 0.06 * scale;
@@ -451,12 +435,8 @@ PoseDrawing BoomArmCrane::poseDrawing(std::span<const double> q, double payload_
     add(ShapeKind::Pin, "", {E}, 0, "E");
 
     // Top view, rotated by the swing angle ψ about the slew axis.
-    auto rot = [&](double x, double y) {
-        return Point2{x * std::cos(psi) - y * std::sin(psi), x * std::sin(psi) + y * std::cos(psi)};
-    };
-    auto topAdd = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0) {
-        d.top.push_back({k, std::move(actuator), std::move(pts), size, {}});
-    };
+    const parts::Rotation rot(psi);
+    const parts::Shapes topAdd{d.top};
     const double width = 0.3 * scale;
     topAdd(ShapeKind::Body, "drive",
            {{-0.4 * scale, -width},

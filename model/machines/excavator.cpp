@@ -12,6 +12,7 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "machines/machinetypes.h"
+#include "machines/parts/bucket.h"
 #include "machines/parts/taskparams.h"
 #include "plan/plan.h"
 
@@ -41,29 +42,23 @@ const MachineType& excavatorType() {
 
 namespace {
 
-ParamSpec len(std::string_view key, std::string_view group, std::string_view label,
-              std::string_view symbol, std::string_view help) {
-    return spec::length(key, group, label, symbol, help);
-}
-
 ParamSpec angleDeg(std::string_view key, std::string_view group, std::string_view label,
                    std::string_view symbol, std::string_view help) {
     return spec::number(key, group, label, symbol, "deg", -360, 360, false, ScaleLaw::None, help);
 }
 
+std::span<const Keyword<ExcavatorUndercarriage>> undercarriages() {
+    static constexpr Keyword<ExcavatorUndercarriage> k[] = {
+        {"crawler", ExcavatorUndercarriage::Crawler}, {"wheeled", ExcavatorUndercarriage::Wheeled}};
+    return k;
+}
+
 ParamBinding<P> undercarriageBinding() {
-    ParamBinding<P> b;
-    b.spec = spec::choice("undercarriage", "Drive", "Undercarriage", {"crawler", "wheeled"},
-                          "Crawler or wheeled; chooses the rolling resistance of drive tasks "
-                          "that do not name their own.");
-    b.getChoice = [](const P& p) -> std::string {
-        return p.undercarriage == ExcavatorUndercarriage::Crawler ? "crawler" : "wheeled";
-    };
-    b.setChoice = [](P& p, std::string_view v) {
-        p.undercarriage =
-            v == "wheeled" ? ExcavatorUndercarriage::Wheeled : ExcavatorUndercarriage::Crawler;
-    };
-    return b;
+    return choiceBinding<P, [](P& p) -> ExcavatorUndercarriage& { return p.undercarriage; },
+                         undercarriages>(
+        spec::choice("undercarriage", "Drive", "Undercarriage", {},
+                     "Crawler or wheeled; chooses the rolling resistance of drive tasks that do "
+                     "not name their own."));
 }
 
 } // namespace
@@ -71,37 +66,27 @@ ParamBinding<P> undercarriageBinding() {
 const std::vector<ParamBinding<P>>& Excavator::bindings() {
     static const std::vector<ParamBinding<P>> table = [] {
         std::vector<ParamBinding<P>> t = {
-            LPG_NUMBER(P, operating_mass,
-                       spec::mass("operating_mass", "Masses", "Operating mass", "m",
-                                  "Mass of the whole machine; the reference for scaling and the "
-                                  "mass the drive moves (plus the payload).")),
-            LPG_NUMBER(P, engine_power_kW,
-                       spec::number("engine_power_kW", "Drive", "Rated engine power", "P_eng", "kW",
-                                    0, 1e5, true, ScaleLaw::Mass,
-                                    "For comparison with the peak total demand (not used by the "
-                                    "mechanics).")),
+            LPG_NUMBER(P, operating_mass, operatingMassSpec("m")),
+            LPG_NUMBER(P, engine_power_kW, enginePowerSpec()),
             LPG_NUMBER(P, L_boom,
-                       len("L_boom", "Geometry", "Boom length", "L_b",
-                           "Boom chord from the foot pin A to the boom tip D.")),
+                       spec::length("L_boom", "Geometry", "Boom length", "L_b",
+                                    "Boom chord from the foot pin A to the boom tip D.")),
             LPG_NUMBER(P, L_arm,
-                       len("L_arm", "Geometry", "Arm length", "L_a",
-                           "Arm from the boom tip D to the bucket hinge E.")),
-            LPG_NUMBER(P, L_bucket,
-                       len("L_bucket", "Geometry", "Bucket length", "L_k",
-                           "Bucket hinge E to the cutting edge T.")),
+                       spec::length("L_arm", "Geometry", "Arm length", "L_a",
+                                    "Arm from the boom tip D to the bucket hinge E.")),
+            LPG_NUMBER(P, L_bucket, bucketLengthSpec()),
             LPG_NUMBER(P, m_boom,
                        spec::mass("m_boom", "Masses", "Boom mass", "m_b",
                                   "Uniform bar, centre of mass at D/2.")),
             LPG_NUMBER(P, m_arm,
                        spec::mass("m_arm", "Masses", "Arm mass", "m_a",
                                   "Uniform bar, centre of mass at (D + E)/2.")),
-            LPG_NUMBER(P, m_bucket,
-                       spec::mass("m_bucket", "Masses", "Bucket mass", "m_k",
-                                  "Empty bucket; with the soil a point mass at (E + T)/2.")),
-            LPG_NUMBER(P, pin_height,
-                       len("pin_A_height", "Geometry", "Boom foot pin above ground", "h_A",
-                           "Height of A above the ground; the ground is the default digging "
-                           "surface (y = −h_A).")),
+            LPG_NUMBER(P, m_bucket, bucketMassSpec()),
+            LPG_NUMBER(
+                P, pin_height,
+                spec::length("pin_A_height", "Geometry", "Boom foot pin above ground", "h_A",
+                             "Height of A above the ground; the ground is the default digging "
+                             "surface (y = −h_A).")),
             LPG_NUMBER(P, r_A,
                        spec::number("r_A", "Geometry", "Slew axis to boom foot", "r_A", "m", 0, 100,
                                     false, ScaleLaw::Length,
@@ -170,9 +155,7 @@ const std::vector<ParamBinding<P>>& Excavator::bindings() {
                                         "M_sw,max", "kNm", 0, 1e6, true, ScaleLaw::Inertia,
                                         "The plan check warns when |swing torque| exceeds it.")),
                 // Bucket and soil (S6).
-                LPG_NUMBER(P, bucket.width,
-                           len("bucket.width", "Bucket", "Bucket width", "b",
-                               "Cutting width of the bucket.")),
+                LPG_NUMBER(P, bucket.width, bucketWidthSpec()),
                 LPG_NUMBER(P, bucket.volume,
                            spec::number("bucket.volume", "Bucket", "Bucket capacity", "V_b", "m³",
                                         0, 1e4, true, ScaleLaw::Mass, "Heaped capacity (SAE).")),
@@ -319,15 +302,8 @@ std::span<const TaskKind> Excavator::taskKinds() const {
              "Pull the arm in through the soil (cutting force k_c·b·h below the surface, payload "
              "grows); run a bucket_curl at the same time."},
             {"rotate", {}, Swing, 0, false, {}, "Rotate", "Slew the upper structure (ψ)."},
-            {"drive",
-             {},
-             Travel,
-             0,
-             true,
-             {undercarriage, grade, rolling},
-             "Drive",
-             "Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r))."},
-            {"wait", {}, -1, 0, false, {}, "Wait", "Hold every joint for the duration."},
+            parts::driveTask(Travel, {undercarriage, grade, rolling}),
+            parts::waitTask(),
         };
     }();
     return kinds;

@@ -66,31 +66,11 @@ struct ExcavatorParams {
 };
 
 class Excavator final : public MachineBase<Excavator, ExcavatorParams> {
-public:
-    explicit Excavator(const MachineType& type)
-        : type_(&type) {}
-
-    static const std::vector<ParamBinding<ExcavatorParams>>& bindings();
-
-    const MachineType& type() const override { return *type_; }
-    std::span<const DofInfo> dofs() const override;
-    std::span<const TaskKind> taskKinds() const override;
-    double operatingMass() const override { return params.operating_mass; }
+    LPG_MACHINE_DECLARATIONS(ExcavatorParams)
 
     void validateTask(const Task& task, int index, Messages& out) const override;
 
-    std::vector<ChannelSpec> channels() const override;
-    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
-    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
-
     enum Dof { Boom = 0, Arm = 1, Bucket = 2, Swing = 3, Travel = 4 };
-
-protected:
-    void validateExtra(Messages& out) const override;
-    std::vector<ActuatorPort> actuatorPorts() const override;
-
-private:
-    const MachineType* type_;
 };
 
 } // namespace lpg

@@ -8,6 +8,9 @@
 
 #include "core/messages.h"
 #include "core/text.h"
+#include "machines/parts/bucket.h"
+#include "machines/parts/channels.h"
+#include "machines/parts/drawing.h"
 #include "machines/parts/events.h"
 #include "machines/parts/geometry.h"
 #include "machines/parts/payload.h"
@@ -85,15 +88,8 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
     p_back_ = p.hydraulics.p_back();
     m_max_ = p.maxPayload();
     rigidRequested_ = plan.dynamics == Dynamics::RigidBody;
-    tasks_.resize(plan.tasks.size());
-    const Machine& machine = *plan.machine.machine;
-    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
-        const Task& t = plan.tasks[i];
-        TaskSetting& s = tasks_[i];
-        const TaskKind* kind = machine.findTaskKind(t.name);
-        if (!kind)
-            continue;
-        if (kind->name == "dig") {
+    tasks_ = resolveTasks<TaskSetting>(plan, [&](const Task& t, const TaskKind& k, TaskSetting& s) {
+        if (k.name == "dig") {
             s.kind = TaskSetting::Dig;
             double kc = p.k_c.class4_kPa;
             if (const std::optional<double> c = taskNumber(t, "soil_class"))
@@ -105,18 +101,18 @@ ExcavatorEvaluator::ExcavatorEvaluator(const ExcavatorParams& p, const Plan& pla
             s.h = h ? *h : 0.17;
             const std::optional<double> y = taskNumber(t, "surface_y");
             s.surface_y = y ? *y : -p.pin_height;
-        } else if (kind->name == "bucket_dump") {
+        } else if (k.name == "bucket_dump") {
             s.kind = TaskSetting::Dump;
             s.q0 = t.value_ini.value_or(0) * kDeg;
             s.q1 = t.value_fin.value_or(0) * kDeg;
-        } else if (kind->name == "drive") {
+        } else if (k.name == "drive") {
             s.kind = TaskSetting::Drive;
             const Surface undercarriage[] = {{"crawler", p.f_crawler}, {"wheeled", p.f_wheeled}};
             s.drive = resolveDrive(
                 t, p.undercarriage == ExcavatorUndercarriage::Crawler ? p.f_crawler : p.f_wheeled,
                 "undercarriage", undercarriage);
         }
-    }
+    });
 }
 
 void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
@@ -135,9 +131,7 @@ void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
     const double bw = p.bucket.width;
     double* const* out = b.out.data();
     VanishedArm boomArm{"boom"}, armArm{"arm"};
-    const auto taskAt = [&](int dof, std::size_t i) -> int {
-        return b.dof_task.empty() ? -1 : b.dof_task[static_cast<std::size_t>(dof)][i];
-    };
+    const auto taskAt = [&](int dof, std::size_t i) { return governingTask(b, dof, i); };
     for (std::size_t i = 0; i < b.size; ++i) {
         // Kinematics (machines.md §1): absolute angles, points, tool-tip velocity.
         const double th1 = b.q[D::Boom][i], th2 = b.q[D::Arm][i], th3 = b.q[D::Bucket][i];
@@ -160,7 +154,7 @@ void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
                 : nullptr;
         const bool cutting = dig && Tp.y < dig->surface_y;
         const double Ft = cutting && speed > 0 ? dig->k_c * bw * dig->h : 0.0;
-        const Vec2 F = Ft > 0 ? (-Ft / speed) * vT : Vec2{};
+        const Vec2 F = resistance(Ft, vT, speed);
 
         // Payload: the plan's loads, growth while cutting (trapezoid in time, capped at m_max),
         // the dump's linear ramp to zero with the bucket's progress.
@@ -173,11 +167,7 @@ void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
         if (bucketTask >= 0 &&
             tasks_[static_cast<std::size_t>(bucketTask)].kind == TaskSetting::Dump) {
             const TaskSetting& s = tasks_[static_cast<std::size_t>(bucketTask)];
-            const double progress =
-                s.q1 != s.q0 ? std::clamp((th3 - s.q0) / (s.q1 - s.q0), 0.0, 1.0) : 1.0;
-            const double m0 = dump_.start(bucketTask, progress, payload_.mass);
-            payload_.mass = m0 * (1 - progress);
-            dump_.final_mass = 0;
+            dump_.dump(bucketTask, progressOf(th3, s.q0, s.q1), payload_.mass);
         } else {
             dump_.end(payload_.mass);
         }
@@ -241,10 +231,7 @@ void ExcavatorEvaluator::evaluate(const SampleBlock& b) const {
                             p.operating_mass + mp, v, b.qdd[D::Travel][i]);
         writeDrive(out, DriveFirst, i, Fd, v, p.drive.eta_drive);
 
-        out[CuttingForce][i] = Ft;
-        out[CuttingPower][i] = Ft * speed;
-        out[TipX][i] = Tp.x;
-        out[TipY][i] = Tp.y;
+        writeCuttingEdge(out, CuttingForce, i, Ft, speed, Tp);
     }
     boomArm.report(b);
     armArm.report(b);
@@ -264,18 +251,7 @@ std::vector<ChannelSpec> Excavator::channels() const {
                            params.bucket_cylinder.l_max, "bucket_cylinder");
     appendSwingChannels(c, params.swing_motor.torque_max_kNm * 1e3, "swing_motor.torque_max_kNm");
     appendDriveChannels(c);
-    auto other = [&](const char* name, const char* label, const char* unit, double scale) {
-        ChannelSpec s;
-        s.name = name;
-        s.label = label;
-        s.unit = unit;
-        s.scale = scale;
-        c.push_back(std::move(s));
-    };
-    other("cutting_force_kN", "Soil cutting force", "kN", 1e-3);
-    other("cutting_power_kW", "Soil cutting power", "kW", 1e-3);
-    other("tip_x_m", "Cutting edge x", "m", 1);
-    other("tip_y_m", "Cutting edge y", "m", 1);
+    appendCuttingEdgeChannels(c, "Soil cutting force", "Soil cutting power");
     return c;
 }
 
@@ -297,9 +273,7 @@ PoseDrawing Excavator::poseDrawing(std::span<const double> q, double payload_kg)
     // The geometry of the mechanics (machines.md §1), origin at the boom foot pin A; the parts
     // the parameters do not describe (tracks, cab, linkage) are drawn in proportion to L_boom.
     const ExcavatorParams& p = params;
-    auto at = [&](int d, double fallback) {
-        return q.size() > static_cast<std::size_t>(d) ? q[static_cast<std::size_t>(d)] : fallback;
-    };
+    const auto at = [&](int dof, double fallback) { return stateOf(q, dof, fallback); };
     const double th1 = at(Boom, 0.0);
     const double th2 = at(Arm, std::numbers::pi / 2);
     const double th3 = at(Bucket, std::numbers::pi);
@@ -335,13 +309,7 @@ PoseDrawing Excavator::poseDrawing(std::span<const double> q, double payload_kg)
     PoseDrawing d;
     d.tip = {T.x, T.y};
     d.has_top = true;
-    auto add = [&](ShapeKind k, const char* actuator, std::vector<Vec2> pts, double size = 0,
-                   const char* label = "") {
-        std::vector<Point2> out;
-        for (const Vec2& v : pts)
-            out.push_back({v.x, v.y});
-        d.side.push_back({k, actuator, std::move(out), size, label});
-    };
+    const Shapes add{d.side};
     add(ShapeKind::Ground, "", {{axisX - 0.9 * scale, ground}, {axisX + 2.0 * scale, ground}});
     // Undercarriage: tracks with rollers, or a chassis on wheels.
     const bool wheeled = p.undercarriage == ExcavatorUndercarriage::Wheeled;
@@ -400,13 +368,8 @@ PoseDrawing Excavator::poseDrawing(std::span<const double> q, double payload_kg)
     add(ShapeKind::Pin, "", {T}, 0, "T");
 
     // Top view: the undercarriage fixed, the upper structure and the front rotated by ψ_s.
-    auto rot = [&](double x, double y) {
-        return Point2{x * std::cos(psiS) - y * std::sin(psiS),
-                      x * std::sin(psiS) + y * std::cos(psiS)};
-    };
-    auto top = [&](ShapeKind k, const char* actuator, std::vector<Point2> pts, double size = 0) {
-        d.top.push_back({k, actuator, std::move(pts), size, {}});
-    };
+    const Rotation rot(psiS);
+    const Shapes top{d.top};
     const double halfW = 0.24 * scale;
     for (double side : {-1.0, 1.0})
         top(ShapeKind::Body, "drive",

@@ -7,6 +7,7 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "machines/machinetypes.h"
+#include "machines/parts/taskparams.h"
 #include "plan/plan.h"
 
 #include <algorithm>
@@ -146,14 +147,7 @@ std::span<const TaskKind> Forklift::taskKinds() const {
         const TaskParamSpec rolling = parts::rollingResistanceParam(
             "Rolling-resistance coefficient f; overrides the truck's.");
         return std::vector<TaskKind>{
-            {"drive",
-             {},
-             Travel,
-             0,
-             true,
-             {grade, rolling},
-             "Drive",
-             "Travel along x (forward or reverse); value_ini/value_fin may be omitted."},
+            parts::driveTask(Travel, {grade, rolling}),
             {"lift_raise",
              {},
              Lift,
@@ -186,7 +180,7 @@ std::span<const TaskKind> Forklift::taskKinds() const {
              {},
              "Tilt forward",
              "Tilt the mast forward (β decreases)."},
-            {"wait", {}, -1, 0, false, {}, "Wait", "Hold every DOF for the duration."},
+            parts::waitTask(),
         };
     }();
     return kinds;

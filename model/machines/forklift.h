@@ -57,22 +57,9 @@ struct ForkliftParams {
 };
 
 class Forklift final : public MachineBase<Forklift, ForkliftParams> {
-public:
-    explicit Forklift(const MachineType& type)
-        : type_(&type) {}
-
-    static const std::vector<ParamBinding<ForkliftParams>>& bindings();
-
-    const MachineType& type() const override { return *type_; }
-    std::span<const DofInfo> dofs() const override;
-    std::span<const TaskKind> taskKinds() const override;
-    double operatingMass() const override { return params.operating_mass; }
+    LPG_MACHINE_DECLARATIONS(ForkliftParams)
 
     void validateTask(const Task& task, int index, Messages& out) const override;
-
-    std::vector<ChannelSpec> channels() const override;
-    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
-    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
 
     enum Dof { Travel = 0, Lift = 1, Tilt = 2 };
 
@@ -81,13 +68,6 @@ public:
     static double tiltTorque(const ForkliftParams& p, double h, double beta, double load_kg);
     //! Q_h = (m_L + m_c)·g + m_im·g/2 [N].
     static double liftLoad(const ForkliftParams& p, double load_kg);
-
-protected:
-    void validateExtra(Messages& out) const override;
-    std::vector<ActuatorPort> actuatorPorts() const override;
-
-private:
-    const MachineType* type_;
 };
 
 } // namespace lpg

@@ -4,6 +4,7 @@
 
 #include "machines/forklift.h"
 
+#include "machines/parts/drawing.h"
 #include "machines/parts/geometry.h"
 #include "plan/plan.h"
 
@@ -162,10 +163,7 @@ PoseDrawing Forklift::poseDrawing(std::span<const double> q, double payload_kg) 
     const double frontX = -0.30 * s; // drive axle, just behind the mast
     PoseDrawing d;
     d.has_top = false;
-    auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,
-                   std::string label = {}) {
-        d.side.push_back({k, std::move(actuator), std::move(pts), size, std::move(label)});
-    };
+    const parts::Shapes add{d.side};
     add(ShapeKind::Ground, "", {{frontX - wheelbase - 1.2 * s, ground}, {3.0 * s, ground}});
     // Truck body, counterweight at the back, overhead guard.
     const double bodyTop = ground + 1.15 * s;

@@ -21,36 +21,27 @@ double dofToSI(DofKind kind) {
     return 1.0;
 }
 
-std::string_view dofUnit(DofKind kind, int derivative) {
-    static constexpr std::string_view angle[] = {"deg", "deg/s", "deg/s²"};
-    static constexpr std::string_view length[] = {"m", "m/s", "m/s²"};
-    static constexpr std::string_view speed[] = {"rpm", "rpm/s", "rpm/s²"};
+namespace {
+
+//! Unit of a DOF's value, rate and acceleration: as shown, and as spelled in CSV names.
+std::string_view dofUnitText(DofKind kind, int derivative, bool csv) {
+    static constexpr std::string_view units[3][2][3] = {
+        {{"deg", "deg/s", "deg/s²"}, {"deg", "deg_s", "deg_s2"}},
+        {{"m", "m/s", "m/s²"}, {"m", "m_s", "m_s2"}},
+        {{"rpm", "rpm/s", "rpm/s²"}, {"rpm", "rpm_s", "rpm_s2"}},
+    };
     const int d = derivative < 0 ? 0 : (derivative > 2 ? 2 : derivative);
-    switch (kind) {
-    case DofKind::Angle:
-        return angle[d];
-    case DofKind::Length:
-        return length[d];
-    case DofKind::Speed:
-        return speed[d];
-    }
-    return {};
+    return units[static_cast<int>(kind)][csv ? 1 : 0][d];
+}
+
+} // namespace
+
+std::string_view dofUnit(DofKind kind, int derivative) {
+    return dofUnitText(kind, derivative, false);
 }
 
 std::string_view dofCsvUnit(DofKind kind, int derivative) {
-    static constexpr std::string_view angle[] = {"deg", "deg_s", "deg_s2"};
-    static constexpr std::string_view length[] = {"m", "m_s", "m_s2"};
-    static constexpr std::string_view speed[] = {"rpm", "rpm_s", "rpm_s2"};
-    const int d = derivative < 0 ? 0 : (derivative > 2 ? 2 : derivative);
-    switch (kind) {
-    case DofKind::Angle:
-        return angle[d];
-    case DofKind::Length:
-        return length[d];
-    case DofKind::Speed:
-        return speed[d];
-    }
-    return {};
+    return dofUnitText(kind, derivative, true);
 }
 
 std::string_view categoryName(Category c) {

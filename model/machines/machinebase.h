@@ -31,7 +31,13 @@ std::vector<ParamSpec> dofParameterSpecs(std::span<const DofInfo> dofs);
 template <class Derived, class P>
 class MachineBase : public Machine {
 public:
-    P params; //!< the typed parameter values
+    explicit MachineBase(const MachineType& type)
+        : type_(&type) {}
+
+    P params; //!< the typed parameter values (every P has `operating_mass` [kg])
+
+    const MachineType& type() const override { return *type_; }
+    double operatingMass() const override { return params.operating_mass; }
 
     std::unique_ptr<Machine> clone() const override {
         return std::make_unique<Derived>(static_cast<const Derived&>(*this));
@@ -84,6 +90,8 @@ public:
     }
 
 private:
+    const MachineType* type_;
+
     //! The storage of parameter i if it is a DOF parameter, else nullptr.
     double* dofSlot(std::size_t i) {
         const std::size_t bound = Derived::bindings().size();
@@ -98,6 +106,24 @@ private:
         return g < n ? &accel_limit_[g] : &default_pose_[g - n];
     }
 };
+
+//! What every machine type class declares (its parameter table, DOFs, tasks, channels,
+//! mechanics, drawing, cross-parameter checks and actuator ports); write it first in the class.
+#define LPG_MACHINE_DECLARATIONS(P)                                                                \
+public:                                                                                            \
+    using MachineBase::MachineBase;                                                                \
+    static const std::vector<::lpg::ParamBinding<P>>& bindings();                                  \
+    std::span<const ::lpg::DofInfo> dofs() const override;                                         \
+    std::span<const ::lpg::TaskKind> taskKinds() const override;                                   \
+    std::vector<::lpg::ChannelSpec> channels() const override;                                     \
+    std::unique_ptr<::lpg::MachineEvaluator> prepare(const ::lpg::Plan& plan) const override;      \
+    ::lpg::PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;   \
+                                                                                                   \
+protected:                                                                                         \
+    void validateExtra(::lpg::Messages& out) const override;                                       \
+    std::vector<::lpg::ActuatorPort> actuatorPorts() const override;                               \
+                                                                                                   \
+public:
 
 //! Binds a Number parameter: LPG_NUMBER(Params, boom_cylinder.l_AB, specExpression).
 #define LPG_NUMBER(P, member, ...)                                                                 \

@@ -3,6 +3,7 @@
 #include "core/numberformat.h"
 
 #include <cmath>
+#include <limits>
 
 namespace lpg {
 
@@ -52,75 +53,6 @@ std::string ParamSpec::rangeText() const {
 
 namespace lpg::spec {
 
-ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
-                 std::string_view symbol, std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
-    s.symbol = symbol;
-    s.unit = "m";
-    s.min = 0;
-    s.min_open = true;
-    s.max = 1000;
-    s.scale = ScaleLaw::Length;
-    s.help = help;
-    return s;
-}
-
-ParamSpec coordinate(std::string_view key, std::string_view group, std::string_view label,
-                     std::string_view symbol, std::string_view help) {
-    ParamSpec s = length(key, group, label, symbol, help);
-    s.min = -1000;
-    s.min_open = false;
-    return s;
-}
-
-ParamSpec mass(std::string_view key, std::string_view group, std::string_view label,
-               std::string_view symbol, std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
-    s.symbol = symbol;
-    s.unit = "kg";
-    s.min = 0;
-    s.max = 1e7;
-    s.scale = ScaleLaw::Mass;
-    s.help = help;
-    return s;
-}
-
-ParamSpec count(std::string_view key, std::string_view group, std::string_view label,
-                std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
-    s.symbol = "n";
-    s.min = 1;
-    s.max = 16;
-    s.integer = true;
-    s.help = help;
-    return s;
-}
-
-ParamSpec diameter(std::string_view key, std::string_view group, std::string_view label,
-                   std::string_view symbol, std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
-    s.symbol = symbol;
-    s.unit = "mm";
-    s.min = 0;
-    s.min_open = true;
-    s.max = 2000;
-    s.scale = ScaleLaw::Bore;
-    s.help = help;
-    return s;
-}
-
 ParamSpec number(std::string_view key, std::string_view group, std::string_view label,
                  std::string_view symbol, std::string_view unit, double min, double max,
                  bool minOpen, ScaleLaw law, std::string_view help) {
@@ -138,27 +70,48 @@ ParamSpec number(std::string_view key, std::string_view group, std::string_view 
     return s;
 }
 
+ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
+                 std::string_view symbol, std::string_view help) {
+    return number(key, group, label, symbol, "m", 0, 1000, true, ScaleLaw::Length, help);
+}
+
+ParamSpec coordinate(std::string_view key, std::string_view group, std::string_view label,
+                     std::string_view symbol, std::string_view help) {
+    return number(key, group, label, symbol, "m", -1000, 1000, false, ScaleLaw::Length, help);
+}
+
+ParamSpec mass(std::string_view key, std::string_view group, std::string_view label,
+               std::string_view symbol, std::string_view help) {
+    return number(key, group, label, symbol, "kg", 0, 1e7, false, ScaleLaw::Mass, help);
+}
+
+ParamSpec count(std::string_view key, std::string_view group, std::string_view label,
+                std::string_view help) {
+    ParamSpec s = number(key, group, label, "n", "", 1, 16, false, ScaleLaw::None, help);
+    s.integer = true;
+    return s;
+}
+
+ParamSpec diameter(std::string_view key, std::string_view group, std::string_view label,
+                   std::string_view symbol, std::string_view help) {
+    return number(key, group, label, symbol, "mm", 0, 2000, true, ScaleLaw::Bore, help);
+}
+
 ParamSpec choice(std::string_view key, std::string_view group, std::string_view label,
                  std::vector<std::string_view> choices, std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    ParamSpec s = number(key, group, label, "", "", -inf, inf, false, ScaleLaw::None, help);
     s.type = ParamType::Choice;
     s.choices = std::move(choices);
-    s.help = help;
     return s;
 }
 
 ParamSpec boxes(std::string_view key, std::string_view group, std::string_view label,
                 std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // masses × k, sizes and offsets × k^(1/3)
+    ParamSpec s = number(key, group, label, "", "", -inf, inf, false, ScaleLaw::Mass, help);
     s.type = ParamType::Boxes;
-    s.scale = ScaleLaw::Mass; // masses × k, sizes and offsets × k^(1/3)
-    s.help = help;
     return s;
 }
 

@@ -66,11 +66,30 @@ std::span<const DraftImplement> draftImplements() {
     return table;
 }
 
-const DraftImplement* findDraftImplement(std::string_view key) {
-    for (const DraftImplement& d : draftImplements())
-        if (d.key == key)
-            return &d;
+namespace {
+
+//! The row of a model-data table with that key, or nullptr.
+template <class Row>
+const Row* findByKey(std::span<const Row> table, std::string_view key) {
+    for (const Row& r : table)
+        if (r.key == key)
+            return &r;
     return nullptr;
+}
+
+//! The keys of a model-data table (the choices of a task parameter).
+template <class Row>
+std::vector<std::string_view> keysOf(std::span<const Row> table) {
+    std::vector<std::string_view> k;
+    for (const Row& r : table)
+        k.push_back(r.key);
+    return k;
+}
+
+} // namespace
+
+const DraftImplement* findDraftImplement(std::string_view key) {
+    return findByKey(draftImplements(), key);
 }
 
 double tractiveEfficiency(DriveType drive, TractionSurface surface) {
@@ -94,10 +113,7 @@ std::span<const PtoImplement> ptoImplements() {
 }
 
 const PtoImplement* findPtoImplement(std::string_view key) {
-    for (const PtoImplement& p : ptoImplements())
-        if (p.key == key)
-            return &p;
-    return nullptr;
+    return findByKey(ptoImplements(), key);
 }
 
 double Tractor::coefficientA(const DraftImplement& imp, double width_m) {
@@ -121,17 +137,11 @@ std::string implementLabel(std::string_view label) {
 }
 
 std::vector<std::string_view> draftKeys() {
-    std::vector<std::string_view> k;
-    for (const DraftImplement& d : draftImplements())
-        k.push_back(d.key);
-    return k;
+    return keysOf(draftImplements());
 }
 
 std::vector<std::string_view> ptoKeys() {
-    std::vector<std::string_view> k;
-    for (const PtoImplement& p : ptoImplements())
-        k.push_back(p.key);
-    return k;
+    return keysOf(ptoImplements());
 }
 
 std::string_view driveTypeName(DriveType d) {
@@ -337,7 +347,7 @@ std::span<const TaskKind> Tractor::taskKinds() const {
              "PTO",
              "Run the PTO from value_ini to value_fin [rpm] with an implement; it stays coupled "
              "after the task."},
-            {"wait", {}, -1, 0, false, {}, "Wait", "Hold every DOF for the duration."},
+            parts::waitTask(),
         };
     }();
     return kinds;

@@ -82,23 +82,10 @@ struct TractorParams {
 };
 
 class Tractor final : public MachineBase<Tractor, TractorParams> {
-public:
-    explicit Tractor(const MachineType& type)
-        : type_(&type) {}
-
-    static const std::vector<ParamBinding<TractorParams>>& bindings();
-
-    const MachineType& type() const override { return *type_; }
-    std::span<const DofInfo> dofs() const override;
-    std::span<const TaskKind> taskKinds() const override;
-    double operatingMass() const override { return params.operating_mass; }
+    LPG_MACHINE_DECLARATIONS(TractorParams)
 
     void validateTask(const Task& task, int index, Messages& out) const override;
     std::vector<std::pair<const char*, std::string_view>> messageTerms() const override;
-
-    std::vector<ChannelSpec> channels() const override;
-    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
-    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
 
     enum Dof { Travel = 0, Hitch = 1, Pto = 2 };
 
@@ -121,13 +108,6 @@ public:
     TaskSetting resolveTask(const Task& task, int index, Messages* out) const;
     //! Table 3.1's A of an implement of width W [m] (the grain drill's size class).
     static double coefficientA(const DraftImplement& imp, double width_m);
-
-protected:
-    void validateExtra(Messages& out) const override;
-    std::vector<ActuatorPort> actuatorPorts() const override;
-
-private:
-    const MachineType* type_;
 };
 
 } // namespace lpg

@@ -6,6 +6,8 @@
 
 #include "core/numberformat.h"
 #include "core/text.h"
+#include "machines/parts/channels.h"
+#include "machines/parts/drawing.h"
 #include "machines/parts/events.h"
 #include "plan/plan.h"
 
@@ -169,14 +171,7 @@ std::vector<ChannelSpec> Tractor::channels() const {
     parts::appendCylinderChannels(c, "hitch", "Hitch", hitch);
     parts::appendPtoChannels(c);
     auto drive = [&](const char* name, const char* label, const char* unit, ChannelRole role) {
-        ChannelSpec s;
-        s.name = name;
-        s.label = label;
-        s.unit = unit;
-        s.scale = 1e-3;
-        s.role = role;
-        s.actuator = "drive";
-        c.push_back(std::move(s));
+        c.push_back(parts::channel(name, label, unit, 1e-3, role, "drive"));
     };
     drive("draft_force_kN", "Implement draft", "kN", ChannelRole::Other);
     drive("drive_force_kN", "Traction force", "kN", ChannelRole::Force);
@@ -210,10 +205,7 @@ PoseDrawing Tractor::poseDrawing(std::span<const double> q, double payload_kg) c
     const double hitchX = -1.15 * s; // lower-link ends behind the rear axle
     PoseDrawing d;
     d.has_top = false;
-    auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,
-                   std::string label = {}) {
-        d.side.push_back({k, std::move(actuator), std::move(pts), size, std::move(label)});
-    };
+    const parts::Shapes add{d.side};
     // Origin on the ground below the rear axle; x forward, y up.
     add(ShapeKind::Ground, "", {{-5.0 * s, 0}, {wheelbase + 1.8 * s, 0}});
     // Body: rear housing and cab over the rear axle, bonnet to the front.

@@ -11,6 +11,7 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "machines/machinetypes.h"
+#include "machines/parts/bucket.h"
 #include "machines/parts/taskparams.h"
 #include "plan/plan.h"
 
@@ -39,11 +40,6 @@ const MachineType& wheelLoaderType() {
 
 namespace {
 
-ParamSpec len(std::string_view key, std::string_view group, std::string_view label,
-              std::string_view symbol, std::string_view help) {
-    return spec::length(key, group, label, symbol, help);
-}
-
 ParamSpec ratio(std::string_view key, std::string_view group, std::string_view label,
                 std::string_view symbol, double max, std::string_view help) {
     return spec::number(key, group, label, symbol, "", 0, max, true, ScaleLaw::None, help);
@@ -54,31 +50,19 @@ ParamSpec ratio(std::string_view key, std::string_view group, std::string_view l
 const std::vector<ParamBinding<P>>& WheelLoader::bindings() {
     static const std::vector<ParamBinding<P>> table = [] {
         std::vector<ParamBinding<P>> t = {
-            LPG_NUMBER(
-                P, operating_mass,
-                spec::mass("operating_mass", "Masses", "Operating mass", "m₀",
-                           "Mass of the whole machine; the reference for scaling and the mass "
-                           "the drive moves (plus the payload).")),
-            LPG_NUMBER(P, engine_power_kW,
-                       spec::number("engine_power_kW", "Drive", "Rated engine power", "P_eng", "kW",
-                                    0, 1e5, true, ScaleLaw::Mass,
-                                    "For comparison with the peak total demand (not used by the "
-                                    "mechanics).")),
+            LPG_NUMBER(P, operating_mass, operatingMassSpec("m₀")),
+            LPG_NUMBER(P, engine_power_kW, enginePowerSpec()),
             LPG_NUMBER(P, L_arm,
-                       len("L_arm", "Geometry", "Lift arm length", "L",
-                           "Lift arm from the frame pin A to the bucket hinge E.")),
-            LPG_NUMBER(P, L_bucket,
-                       len("L_bucket", "Geometry", "Bucket length", "L_k",
-                           "Bucket hinge E to the cutting edge T.")),
+                       spec::length("L_arm", "Geometry", "Lift arm length", "L",
+                                    "Lift arm from the frame pin A to the bucket hinge E.")),
+            LPG_NUMBER(P, L_bucket, bucketLengthSpec()),
             LPG_NUMBER(P, pin_height,
-                       len("pin_A_height", "Geometry", "Lift-arm pin above ground", "h_A",
-                           "Height of A above the ground (drawing).")),
+                       spec::length("pin_A_height", "Geometry", "Lift-arm pin above ground", "h_A",
+                                    "Height of A above the ground (drawing).")),
             LPG_NUMBER(
                 P, m_arm,
                 spec::mass("m_arm", "Masses", "Lift arm mass", "m_arm", "Centre of mass at E/2.")),
-            LPG_NUMBER(P, m_bucket,
-                       spec::mass("m_bucket", "Masses", "Bucket mass", "m_k",
-                                  "Empty bucket; with the payload a point mass at (E + T)/2.")),
+            LPG_NUMBER(P, m_bucket, bucketMassSpec()),
         };
         parts::append(
             t, parts::pinCylinderBindings<P, &P::lift_cylinder>(
@@ -113,9 +97,7 @@ const std::vector<ParamBinding<P>>& WheelLoader::bindings() {
                            spec::number("bucket.volume", "Bucket", "Bucket capacity", "V", "m³", 0,
                                         1e4, true, ScaleLaw::Mass,
                                         "Heaped capacity; m_max = V·ρ_loose.")),
-                LPG_NUMBER(P, bucket.width,
-                           len("bucket.width", "Bucket", "Bucket width", "b",
-                               "Width of the bucket (penetration and breakout).")),
+                LPG_NUMBER(P, bucket.width, bucketWidthSpec()),
                 LPG_NUMBER(P, bucket.rho_loose,
                            spec::number("bucket.rho_loose", "Bucket", "Loose density", "ρ_loose",
                                         "kg/m³", 0, 1e5, true, ScaleLaw::None,
@@ -135,8 +117,8 @@ const std::vector<ParamBinding<P>>& WheelLoader::bindings() {
                                         "k_c,pile", "kPa", 0, 1e5, true, ScaleLaw::None,
                                         "F_t = k_c·b·h_bo while curling in the pile.")),
                 LPG_NUMBER(P, h_bo,
-                           len("h_bo", "Bucket", "Breakout chip thickness", "h_bo",
-                               "Chip thickness during breakout.")),
+                           spec::length("h_bo", "Bucket", "Breakout chip thickness", "h_bo",
+                                        "Chip thickness during breakout.")),
                 LPG_NUMBER(P, f_pen,
                            ratio("f_pen", "Bucket", "Fill by penetration", "f_pen", 1,
                                  "Fraction of m_max in the bucket after penetrating s_p.")),
@@ -213,14 +195,7 @@ std::span<const TaskKind> WheelLoader::taskKinds() const {
                                 10,     true,
                                 {},     "Breakout chip thickness (default: the machine's)."};
         return std::vector<TaskKind>{
-            {"drive",
-             {},
-             Travel,
-             0,
-             true,
-             {grade, surface, rolling},
-             "Drive",
-             "Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r))."},
+            parts::driveTask(Travel, {grade, surface, rolling}),
             {"dig",
              {},
              Travel,
@@ -248,7 +223,7 @@ std::span<const TaskKind> WheelLoader::taskKinds() const {
              {},
              "Bucket dump",
              "Tip the bucket (ψ decreases); the payload ramps to 0 with the progress."},
-            {"wait", {}, -1, 0, false, {}, "Wait", "Hold every joint for the duration."},
+            parts::waitTask(),
         };
     }();
     return kinds;

@@ -45,31 +45,11 @@ struct WheelLoaderParams {
 };
 
 class WheelLoader final : public MachineBase<WheelLoader, WheelLoaderParams> {
-public:
-    explicit WheelLoader(const MachineType& type)
-        : type_(&type) {}
-
-    static const std::vector<ParamBinding<WheelLoaderParams>>& bindings();
-
-    const MachineType& type() const override { return *type_; }
-    std::span<const DofInfo> dofs() const override;
-    std::span<const TaskKind> taskKinds() const override;
-    double operatingMass() const override { return params.operating_mass; }
+    LPG_MACHINE_DECLARATIONS(WheelLoaderParams)
 
     void validateTask(const Task& task, int index, Messages& out) const override;
 
-    std::vector<ChannelSpec> channels() const override;
-    std::unique_ptr<MachineEvaluator> prepare(const Plan& plan) const override;
-    PoseDrawing poseDrawing(std::span<const double> q, double payload_kg) const override;
-
     enum Dof { Travel = 0, Lift = 1, Bucket = 2 };
-
-protected:
-    void validateExtra(Messages& out) const override;
-    std::vector<ActuatorPort> actuatorPorts() const override;
-
-private:
-    const MachineType* type_;
 };
 
 } // namespace lpg

@@ -8,6 +8,9 @@
 
 #include "core/messages.h"
 #include "core/text.h"
+#include "machines/parts/bucket.h"
+#include "machines/parts/channels.h"
+#include "machines/parts/drawing.h"
 #include "machines/parts/events.h"
 #include "machines/parts/geometry.h"
 #include "machines/parts/payload.h"
@@ -51,10 +54,6 @@ struct TaskSetting {
     double h_bo = 0;       //!< breakout: [m]
 };
 
-double progressOf(double q, double q0, double q1) {
-    return q1 != q0 ? std::clamp((q - q0) / (q1 - q0), 0.0, 1.0) : 1.0;
-}
-
 class WheelLoaderEvaluator final : public MachineEvaluator {
 public:
     WheelLoaderEvaluator(const WheelLoaderParams& p, const Plan& plan);
@@ -84,19 +83,12 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
     p_back_ = p.hydraulics.p_back();
     m_max_ = p.maxPayload();
     rigidRequested_ = plan.dynamics == Dynamics::RigidBody;
-    tasks_.resize(plan.tasks.size());
-    const Machine& machine = *plan.machine.machine;
-    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
-        const Task& t = plan.tasks[i];
-        TaskSetting& s = tasks_[i];
-        const TaskKind* kind = machine.findTaskKind(t.name);
-        if (!kind)
-            continue;
-        if (kind->name == "drive" || kind->name == "dig") {
-            s.kind = kind->name == "dig" ? TaskSetting::Dig : TaskSetting::Drive;
+    tasks_ = resolveTasks<TaskSetting>(plan, [&](const Task& t, const TaskKind& k, TaskSetting& s) {
+        if (k.name == "drive" || k.name == "dig") {
+            s.kind = k.name == "dig" ? TaskSetting::Dig : TaskSetting::Drive;
             s.drive = resolveDrive(t, p.f, "surface", groundSurfaces());
         }
-        if (kind->name == "dig") {
+        if (k.name == "dig") {
             s.x0 = t.value_ini.value_or(0);
             s.x1 = t.value_fin.value_or(0);
             const std::optional<double> sp = taskNumber(t, "s_p");
@@ -108,9 +100,9 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
                 s.K_p = *kp * 1e3;
             const std::optional<double> fp = taskNumber(t, "f_pen");
             s.f_pen = fp ? *fp : p.f_pen;
-        } else if (kind->name == "bucket_curl" || kind->name == "bucket_dump") {
+        } else if (k.name == "bucket_curl" || k.name == "bucket_dump") {
             const std::optional<bool> inPile = taskBool(t, "in_pile");
-            if (kind->name == "bucket_dump")
+            if (k.name == "bucket_dump")
                 s.kind = TaskSetting::Dump;
             else if (inPile && *inPile)
                 s.kind = TaskSetting::Breakout;
@@ -121,7 +113,7 @@ WheelLoaderEvaluator::WheelLoaderEvaluator(const WheelLoaderParams& p, const Pla
             const std::optional<double> h = taskNumber(t, "h_bo");
             s.h_bo = h ? *h : p.h_bo;
         }
-    }
+    });
 }
 
 void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
@@ -136,9 +128,7 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
     const WheelLoaderParams& p = p_;
     const double L = p.L_arm, Lk = p.L_bucket, bw = p.bucket.width;
     double* const* out = b.out.data();
-    const auto taskAt = [&](int dof, std::size_t i) -> int {
-        return b.dof_task.empty() ? -1 : b.dof_task[static_cast<std::size_t>(dof)][i];
-    };
+    const auto taskAt = [&](int dof, std::size_t i) { return governingTask(b, dof, i); };
     VanishedArm liftArm{"lift"};
     for (std::size_t i = 0; i < b.size; ++i) {
         const double x = b.q[D::Travel][i], xd = b.qd[D::Travel][i], xdd = b.qdd[D::Travel][i];
@@ -173,11 +163,10 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
         double Ft = 0;
         if (bs && (bs->kind == TaskSetting::Breakout || bs->kind == TaskSetting::Dump)) {
             const double prog = progressOf(psi, bs->q0, bs->q1);
-            const double m0 = bucketRun_.start(bucketTask, prog, payload_.mass);
             if (bs->kind == TaskSetting::Dump) {
-                payload_.mass = m0 * (1 - prog);
-                bucketRun_.final_mass = 0;
+                bucketRun_.dump(bucketTask, prog, payload_.mass);
             } else {
+                const double m0 = bucketRun_.start(bucketTask, prog, payload_.mass);
                 const double full = std::max(m0, m_max_);
                 payload_.mass = m0 + (full - m0) * prog;
                 bucketRun_.final_mass = full;
@@ -197,7 +186,7 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
         const double speed = std::hypot(vT.x, vT.y);
         if (speed <= 0)
             Ft = 0;
-        const Vec2 F = Ft > 0 ? (-Ft / speed) * vT : Vec2{};
+        const Vec2 F = resistance(Ft, vT, speed);
 
         // Torques (machines.md §2) and the cylinders.
         const double c1 = std::cos(th1), cs = std::cos(psi);
@@ -222,10 +211,7 @@ void WheelLoaderEvaluator::evaluate(const SampleBlock& b) const {
         writeDrive(out, DriveFirst, i, Fd, xd, p.drive.eta_drive);
 
         out[PenetrationForce][i] = Fpen;
-        out[CuttingForce][i] = Ft;
-        out[CuttingPower][i] = Ft * speed;
-        out[TipX][i] = T.x;
-        out[TipY][i] = T.y;
+        writeCuttingEdge(out, CuttingForce, i, Ft, speed, T);
     }
     liftArm.report(b);
     checkAdhesion(b, out[DriveFirst], p.adhesion, p.operating_mass);
@@ -242,19 +228,8 @@ std::vector<ChannelSpec> WheelLoader::channels() const {
     appendCylinderChannels(c, "tilt", "Tilt", pmax, params.tilt_cylinder.l_min,
                            params.tilt_cylinder.l_max, "tilt_cylinder");
     appendDriveChannels(c);
-    auto other = [&](const char* name, const char* label, const char* unit, double scale) {
-        ChannelSpec s;
-        s.name = name;
-        s.label = label;
-        s.unit = unit;
-        s.scale = scale;
-        c.push_back(std::move(s));
-    };
-    other("penetration_force_kN", "Penetration force", "kN", 1e-3);
-    other("cutting_force_kN", "Breakout force", "kN", 1e-3);
-    other("cutting_power_kW", "Breakout power", "kW", 1e-3);
-    other("tip_x_m", "Cutting edge x", "m", 1);
-    other("tip_y_m", "Cutting edge y", "m", 1);
+    c.push_back(channel("penetration_force_kN", "Penetration force", "kN", 1e-3));
+    appendCuttingEdgeChannels(c, "Breakout force", "Breakout power");
     return c;
 }
 
@@ -275,9 +250,7 @@ PoseDrawing WheelLoader::poseDrawing(std::span<const double> q, double payload_k
     // The geometry of the mechanics (machines.md §2), origin at the lift-arm pin A; frames,
     // cab, wheels and the tilt linkage are drawn in proportion to the lift arm length.
     const WheelLoaderParams& p = params;
-    auto at = [&](int d, double fallback) {
-        return q.size() > static_cast<std::size_t>(d) ? q[static_cast<std::size_t>(d)] : fallback;
-    };
+    const auto at = [&](int dof, double fallback) { return stateOf(q, dof, fallback); };
     const double th1 = at(Lift, 0.0);
     const double psi = at(Bucket, 0.0);
     const Vec2 A{0, 0};
@@ -296,13 +269,7 @@ PoseDrawing WheelLoader::poseDrawing(std::span<const double> q, double payload_k
     PoseDrawing d;
     d.tip = {T.x, T.y};
     d.has_top = false;
-    auto add = [&](ShapeKind k, const char* actuator, std::vector<Vec2> pts, double size = 0,
-                   const char* label = "") {
-        std::vector<Point2> out;
-        for (const Vec2& v : pts)
-            out.push_back({v.x, v.y});
-        d.side.push_back({k, actuator, std::move(out), size, label});
-    };
+    const Shapes add{d.side};
     add(ShapeKind::Ground, "", {{rearAxle - 1.8 * s, ground}, {T.x + 1.5 * s, ground}});
     const double axleY = ground + r;
     // Rear frame (engine, counterweight) and front frame, joined at the articulation.

@@ -35,6 +35,7 @@ ChannelLayout channelLayout(const Machine& machine) {
     for (ChannelSpec& c : machine.channels())
         l.specs.push_back(std::move(c));
     l.machine_count = l.specs.size() - l.first_machine;
+    l.actuators = machine.actuators();
     for (std::size_t i = l.first_machine; i < l.specs.size(); ++i) {
         if (l.specs[i].role == ChannelRole::Demand)
             l.demands.push_back(i);

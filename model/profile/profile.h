@@ -26,6 +26,7 @@ struct ChannelLayout {
     std::size_t energy = SIZE_MAX;            //!< energy_demand_kWh
     std::vector<std::size_t> demands;         //!< channels with role Demand
     std::vector<std::size_t> recoverables;    //!< channels with role Recoverable
+    std::vector<ActuatorPort> actuators;      //!< the machine's actuators (Machine::actuators())
 
     int find(std::string_view name) const;
     bool hasTotals() const { return total_demand != SIZE_MAX; }

@@ -3,6 +3,7 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "machines/machine.h"
+#include "machines/parts/channels.h"
 #include "machines/parts/geometry.h"
 #include "machines/parts/taskparams.h"
 
@@ -127,22 +128,6 @@ ConstantArmCylinder::ConstantArmCylinder(const ConstantArmCylinderParams& p)
     , l_min(p.l_min)
     , q_lmin(p.q_at_l_min_deg * kDeg) {}
 
-namespace {
-
-ChannelSpec channel(std::string name, std::string label, std::string unit, double scale,
-                    ChannelRole role, const std::string& actuator) {
-    ChannelSpec c;
-    c.name = std::move(name);
-    c.label = std::move(label);
-    c.unit = std::move(unit);
-    c.scale = scale;
-    c.role = role;
-    c.actuator = actuator;
-    return c;
-}
-
-} // namespace
-
 void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,
                             const std::string& label, const CylinderChannels& what) {
     if (what.torque)
@@ -192,20 +177,12 @@ void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id
 ActuatorPort cylinderPort(const std::string& id, const std::string& label, std::string_view dof,
                           const CylinderBore& bore) {
     const CylinderAreas areas(bore);
-    ActuatorPort a;
-    a.id = id;
-    a.label = label;
-    a.kind = ActuatorKind::Cylinder;
-    a.dof = std::string(dof);
+    ActuatorPort a = actuatorPort(id, label, ActuatorKind::Cylinder, dof, id + "_cyl_speed_m_s",
+                                  id + "_cyl_force_kN");
+    a.pressure = id + "_cyl_pressure_bar";
     a.A_p = areas.A_piston;
     a.single_acting = bore.rod_mm == 0;
     a.A_a = a.single_acting ? 0.0 : areas.A_annulus;
-    a.speed = id + "_cyl_speed_m_s";
-    a.effort = id + "_cyl_force_kN";
-    a.pressure = id + "_cyl_pressure_bar";
-    a.power = id + "_power_kW";
-    a.demand = id + "_demand_kW";
-    a.recoverable = id + "_recoverable_kW";
     return a;
 }
 

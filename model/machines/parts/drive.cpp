@@ -2,6 +2,7 @@
 
 #include "core/numberformat.h"
 #include "core/text.h"
+#include "machines/parts/channels.h"
 #include "machines/parts/taskparams.h"
 
 #include <cmath>
@@ -80,27 +81,15 @@ DriveSettings resolveDrive(const Task& task, double f, std::string_view surfaceK
     return d;
 }
 
-namespace {
-
-ChannelSpec driveChannel(const char* name, const char* label, ChannelRole role) {
-    ChannelSpec c;
-    c.name = name;
-    c.label = label;
-    c.unit = role == ChannelRole::Force ? "kN" : "kW";
-    c.scale = 1e-3;
-    c.role = role;
-    c.actuator = "drive";
-    return c;
-}
-
-} // namespace
-
 void appendDriveChannels(std::vector<ChannelSpec>& out) {
-    out.push_back(driveChannel("drive_force_kN", "Traction force", ChannelRole::Force));
-    out.push_back(driveChannel("drive_power_kW", "Drive power", ChannelRole::Power));
-    out.push_back(driveChannel("drive_demand_kW", "Drive demand", ChannelRole::Demand));
     out.push_back(
-        driveChannel("drive_recoverable_kW", "Drive recoverable", ChannelRole::Recoverable));
+        channel("drive_force_kN", "Traction force", "kN", 1e-3, ChannelRole::Force, "drive"));
+    out.push_back(
+        channel("drive_power_kW", "Drive power", "kW", 1e-3, ChannelRole::Power, "drive"));
+    out.push_back(
+        channel("drive_demand_kW", "Drive demand", "kW", 1e-3, ChannelRole::Demand, "drive"));
+    out.push_back(channel("drive_recoverable_kW", "Drive recoverable", "kW", 1e-3,
+                          ChannelRole::Recoverable, "drive"));
 }
 
 void checkAdhesion(const SampleBlock& b, const double* force, double mu, double mass) {
@@ -119,16 +108,9 @@ void checkAdhesion(const SampleBlock& b, const double* force, double mu, double 
 }
 
 ActuatorPort drivePort(const DofInfo& travel, const std::string& power) {
-    ActuatorPort a;
-    a.id = "drive";
-    a.label = "Drive";
-    a.kind = ActuatorKind::Traction;
-    a.dof = std::string(travel.id);
-    a.speed = std::string(travel.rate_name);
-    a.effort = "drive_force_kN";
+    ActuatorPort a = actuatorPort("drive", "Drive", ActuatorKind::Traction, travel.id,
+                                  std::string(travel.rate_name), "drive_force_kN");
     a.power = power;
-    a.demand = "drive_demand_kW";
-    a.recoverable = "drive_recoverable_kW";
     return a;
 }
 

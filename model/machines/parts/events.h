@@ -39,6 +39,11 @@ void recordFirst(const SampleBlock& b, Severity severity, const char* code, cons
     b.events->push_back(std::move(e));
 }
 
+//! The task governing DOF `dof` at sample i of the block, -1 while it holds.
+inline int governingTask(const SampleBlock& b, int dof, std::size_t i) {
+    return b.dof_task.empty() ? -1 : b.dof_task[static_cast<std::size_t>(dof)][i];
+}
+
 //! A moment arm below this counts as vanished [m].
 constexpr double kMinArm = 1e-5;
 

@@ -3,8 +3,22 @@
 // Planar geometry and the physical constants every machine shares (model.md, machines.md S2):
 // vectors in the side view, unit vectors of a link, the moment of a force about a joint.
 
+#include "machines/pose.h"
+
 #include <cmath>
 #include <numbers>
+
+namespace lpg {
+inline Point2 operator+(Point2 a, Point2 b) {
+    return {a.x + b.x, a.y + b.y};
+}
+inline Point2 operator-(Point2 a, Point2 b) {
+    return {a.x - b.x, a.y - b.y};
+}
+inline Point2 operator*(double s, Point2 a) {
+    return {s * a.x, s * a.y};
+}
+} // namespace lpg
 
 namespace lpg::parts {
 
@@ -12,19 +26,10 @@ constexpr double kG = 9.81;     //!< gravity [m/s²] (model.md: g = 9.81)
 constexpr double kRhoAir = 1.2; //!< air density [kg/m³] (model.md §4.5)
 constexpr double kDeg = std::numbers::pi / 180;
 
-struct Vec2 {
-    double x = 0; //!< [m | m/s | N]
-    double y = 0;
-};
-inline Vec2 operator+(Vec2 a, Vec2 b) {
-    return {a.x + b.x, a.y + b.y};
-}
-inline Vec2 operator-(Vec2 a, Vec2 b) {
-    return {a.x - b.x, a.y - b.y};
-}
-inline Vec2 operator*(double s, Vec2 a) {
-    return {s * a.x, s * a.y};
-}
+//! A planar vector in the side view [m | m/s | N]: the pose drawing's point type, so that the
+//! mechanics and the drawing share one geometry.
+using Vec2 = Point2;
+
 //! z component of a × b.
 inline double cross(Vec2 a, Vec2 b) {
     return a.x * b.y - a.y * b.x;

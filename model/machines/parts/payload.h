@@ -4,6 +4,8 @@
 // to it, a dump ramps it to zero. Evaluators that use it carry it from block to block
 // (MachineEvaluator::sequential()).
 
+#include <algorithm>
+
 namespace lpg::parts {
 
 struct PayloadState {
@@ -41,6 +43,12 @@ struct TaskRun {
         progress = p;
         return from;
     }
+    //! A dump of task `t` at progress `p`: the payload ramps from the run's start to 0.
+    void dump(int t, double p, double& mass) {
+        const double m0 = start(t, p, mass);
+        mass = m0 * (1 - p);
+        final_mass = 0;
+    }
     //! No run governs this sample: a run that was active completes.
     void end(double& mass) {
         if (task >= 0)
@@ -48,5 +56,10 @@ struct TaskRun {
         task = -1;
     }
 };
+
+//! Progress of a joint from q0 to q1 at q, clamped to [0, 1]; 1 if q0 = q1.
+inline double progressOf(double q, double q0, double q1) {
+    return q1 != q0 ? std::clamp((q - q0) / (q1 - q0), 0.0, 1.0) : 1.0;
+}
 
 } // namespace lpg::parts

@@ -1,5 +1,7 @@
 #include "machines/parts/pto.h"
 
+#include "machines/parts/channels.h"
+
 namespace lpg::parts {
 
 ParamSpec ptoRatedSpeedSpec() {
@@ -12,41 +14,18 @@ ParamSpec ptoInertiaSpec() {
                         ScaleLaw::None, "Inertia at the PTO shaft when a pto task gives no J.");
 }
 
-namespace {
-
-ChannelSpec ptoChannel(const char* name, const char* label, const char* unit, ChannelRole role) {
-    ChannelSpec c;
-    c.name = name;
-    c.label = label;
-    c.unit = unit;
-    c.scale = 1e-3;
-    c.role = role;
-    c.actuator = "pto";
-    return c;
-}
-
-} // namespace
-
 void appendPtoChannels(std::vector<ChannelSpec>& out) {
-    out.push_back(ptoChannel("pto_torque_kNm", "PTO torque", "kNm", ChannelRole::Torque));
-    out.push_back(ptoChannel("pto_power_kW", "PTO power", "kW", ChannelRole::Power));
-    out.push_back(ptoChannel("pto_demand_kW", "PTO demand", "kW", ChannelRole::Demand));
-    out.push_back(
-        ptoChannel("pto_recoverable_kW", "PTO recoverable", "kW", ChannelRole::Recoverable));
+    out.push_back(channel("pto_torque_kNm", "PTO torque", "kNm", 1e-3, ChannelRole::Torque, "pto"));
+    out.push_back(channel("pto_power_kW", "PTO power", "kW", 1e-3, ChannelRole::Power, "pto"));
+    out.push_back(channel("pto_demand_kW", "PTO demand", "kW", 1e-3, ChannelRole::Demand, "pto"));
+    out.push_back(channel("pto_recoverable_kW", "PTO recoverable", "kW", 1e-3,
+                          ChannelRole::Recoverable, "pto"));
 }
 
 ActuatorPort ptoPort(const DofInfo& shaft) {
-    ActuatorPort a;
-    a.id = "pto";
-    a.label = "PTO";
-    a.kind = ActuatorKind::Pto;
-    a.dof = std::string(shaft.id);
-    a.speed = std::string(shaft.value_name); // the PTO's DOF is its speed
-    a.effort = "pto_torque_kNm";
-    a.power = "pto_power_kW";
-    a.demand = "pto_demand_kW";
-    a.recoverable = "pto_recoverable_kW";
-    return a;
+    // The PTO's DOF is its speed.
+    return actuatorPort("pto", "PTO", ActuatorKind::Pto, shaft.id, std::string(shaft.value_name),
+                        "pto_torque_kNm");
 }
 
 } // namespace lpg::parts

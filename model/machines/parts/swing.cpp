@@ -1,6 +1,7 @@
 #include "machines/parts/swing.h"
 
 #include "core/text.h"
+#include "machines/parts/channels.h"
 #include "machines/parts/taskparams.h"
 
 namespace lpg::parts {
@@ -23,28 +24,12 @@ void checkSlewingRing(const Machine& m, Messages& out, const SlewingRingParams& 
         machineError(m, out, "D_L", translate("Machine", "\"D_L\" must be > 0 when \"mu\" > 0"));
 }
 
-namespace {
-
-ChannelSpec swingChannel(const char* name, const char* label, const char* unit, double scale,
-                         ChannelRole role) {
-    ChannelSpec c;
-    c.name = name;
-    c.label = label;
-    c.unit = unit;
-    c.scale = scale;
-    c.role = role;
-    c.actuator = "swing";
-    return c;
-}
-
-} // namespace
-
 void appendSwingChannels(std::vector<ChannelSpec>& out, double torque_limit_Nm,
                          const std::string& limitParam) {
     out.push_back(
-        swingChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia));
+        channel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia, "swing"));
     ChannelSpec torque =
-        swingChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque);
+        channel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing");
     if (torque_limit_Nm > 0) {
         torque.limit.upper = torque_limit_Nm;
         torque.limit.absolute = true;
@@ -52,26 +37,20 @@ void appendSwingChannels(std::vector<ChannelSpec>& out, double torque_limit_Nm,
         torque.limit.param = limitParam;
     }
     out.push_back(torque);
-    out.push_back(swingChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
-                               ChannelRole::Friction));
-    out.push_back(swingChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power));
-    out.push_back(swingChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand));
-    out.push_back(swingChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                               ChannelRole::Recoverable));
+    out.push_back(channel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
+                          ChannelRole::Friction, "swing"));
+    out.push_back(
+        channel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
+    out.push_back(
+        channel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
+    out.push_back(channel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
+                          ChannelRole::Recoverable, "swing"));
 }
 
 ActuatorPort swingPort(const DofInfo& swing, double D_eff) {
-    ActuatorPort a;
-    a.id = "swing";
-    a.label = "Swing";
-    a.kind = ActuatorKind::Rotary;
-    a.dof = std::string(swing.id);
+    ActuatorPort a = actuatorPort("swing", "Swing", ActuatorKind::Rotary, swing.id,
+                                  std::string(swing.rate_name), "swing_torque_kNm");
     a.D_eff = D_eff;
-    a.speed = std::string(swing.rate_name);
-    a.effort = "swing_torque_kNm";
-    a.power = "swing_power_kW";
-    a.demand = "swing_demand_kW";
-    a.recoverable = "swing_recoverable_kW";
     return a;
 }
 

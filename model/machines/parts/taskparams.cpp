@@ -17,6 +17,17 @@ TaskParamSpec textParam(std::string_view key, std::vector<std::string_view> choi
     return TaskParamSpec{key, TaskParamType::String, "", 0, 0, false, std::move(choices), help};
 }
 
+TaskKind driveTask(int dof, std::vector<TaskParamSpec> params) {
+    return {"drive", {},
+            dof,     0,
+            true,    std::move(params),
+            "Drive", "Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r))."};
+}
+
+TaskKind waitTask() {
+    return {"wait", {}, -1, 0, false, {}, "Wait", "Hold every joint for the duration."};
+}
+
 std::optional<double> taskNumber(const Task& task, std::string_view key) {
     if (const TaskValue* v = task.findExtra(key); v && std::holds_alternative<double>(*v))
         return std::get<double>(*v);

@@ -5,6 +5,7 @@
 
 #include "core/messages.h"
 #include "machines/machine.h"
+#include "plan/plan.h"
 
 #include <optional>
 #include <string>
@@ -19,6 +20,22 @@ TaskParamSpec numberParam(std::string_view key, std::string_view unit, double mi
 //! A string key of a task with its allowed values.
 TaskParamSpec textParam(std::string_view key, std::vector<std::string_view> choices,
                         std::string_view help);
+
+//! One setting per task of the plan: `resolve(task, kind, setting)` fills it for the tasks whose
+//! kind the plan's machine knows (the others keep a default Setting).
+template <class Setting, class Resolve>
+std::vector<Setting> resolveTasks(const Plan& plan, Resolve resolve) {
+    std::vector<Setting> settings(plan.tasks.size());
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i)
+        if (const TaskKind* kind = plan.machine.machine->findTaskKind(plan.tasks[i].name))
+            resolve(plan.tasks[i], *kind, settings[i]);
+    return settings;
+}
+
+//! The task "drive" moving DOF `dof` (travel) with the given keys.
+TaskKind driveTask(int dof, std::vector<TaskParamSpec> params);
+//! The task "wait": every DOF holds.
+TaskKind waitTask();
 
 //! A number / string / bool of a task's extra params, if present with that type.
 std::optional<double> taskNumber(const Task& task, std::string_view key);
