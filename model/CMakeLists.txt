@@ -43,6 +43,11 @@ add_library(lpg_model STATIC
     machines/wheelloadermechanics.cpp
     motion/motionprofile.cpp motion/motionprofile.h
     plan/listingimport.cpp plan/listingimport.h
+    powertrain/components.cpp powertrain/components.h
+    powertrain/nrtc.cpp powertrain/nrtc.h
+    powertrain/powertrain.cpp powertrain/powertrain.h
+    powertrain/powertrainconfig.cpp powertrain/powertrainconfig.h
+    powertrain/powertrainjson.cpp powertrain/powertrainjson.h
     plan/plan.h
     plan/planjson.cpp plan/planjson.h
     plan/planvalidator.cpp plan/planvalidator.h

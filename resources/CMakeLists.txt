@@ -17,13 +17,22 @@ set(LPG_EXAMPLES
     examples/tractor_ploughing_pass.lpg.json
     examples/wheel_loader_v_cycle.lpg.json
 )
+set(LPG_POWERTRAINS
+    powertrains/excavator_default.json
+    powertrains/forest_forwarder_default.json
+    powertrains/forklift_default.json
+    powertrains/material_handler_default.json
+    powertrains/tractor_default.json
+    powertrains/wheel_loader_default.json
+)
 set(LPG_LISTINGS
     listings/paper_listing2.txt
     listings/paper_listing3.txt
 )
-foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_LISTINGS)
+foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_POWERTRAINS LPG_LISTINGS)
     configure_file(${f} ${LPG_BUILD_DATA_DIR}/${f} COPYONLY)
 endforeach()
 install(FILES ${LPG_PRESETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/machines)
 install(FILES ${LPG_EXAMPLES} DESTINATION ${LPG_INSTALL_DATA_DIR}/examples)
 install(FILES ${LPG_LISTINGS} DESTINATION ${LPG_INSTALL_DATA_DIR}/listings)
+install(FILES ${LPG_POWERTRAINS} DESTINATION ${LPG_INSTALL_DATA_DIR}/powertrains)

@@ -101,6 +101,37 @@ PresetCatalog loadPresets(Messages& messages) {
     return catalog;
 }
 
+pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages) {
+    pt::PowertrainDefaults defaults;
+    const std::string dir = dataDirectory();
+    if (dir.empty())
+        return defaults;
+    for (const std::string& path : listFiles(fs::path(dir) / "powertrains", ".json")) {
+        std::string error;
+        auto text = readFile(path, error);
+        if (!text) {
+            messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+            continue;
+        }
+        json::ParseResult r = json::parse(*text);
+        if (!r) {
+            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
+                          "io.syntax"});
+            continue;
+        }
+        const json::Value* id = r.value.find("id");
+        pt::PowertrainConfig check;
+        if (!id || !id->isString() || !pt::readPowertrain(r.value, check, messages, path)) {
+            if (!id || !id->isString())
+                messages.add({Severity::Error, path + ": " + translate("Files", "no \"id\""),
+                              -1, "", std::nullopt, "io.syntax"});
+            continue;
+        }
+        defaults.emplace(id->toString(), r.value);
+    }
+    return defaults;
+}
+
 LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
                          const PresetCatalog& presets) {
     LoadedPlan out;

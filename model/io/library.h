@@ -5,6 +5,7 @@
 #include "core/messages.h"
 #include "machines/machinejson.h"
 #include "plan/plan.h"
+#include "powertrain/powertrainjson.h"
 
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ std::string examplePlanPath(const std::string& id);
 
 //! Loads every preset in machines/*.json. Problems with a preset file are errors in `messages`.
 PresetCatalog loadPresets(Messages& messages);
+
+//! Loads the powertrain defaults in powertrains/*.json (powertrain.md §2.5), keyed by their "id"
+//! ("material_handler_default"). Problems with a file are errors in `messages`.
+pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages);
 
 struct LoadedPlan {
     Plan plan;

@@ -45,6 +45,9 @@ struct BoomArmParams {
     ArmCylinderParams arm_cylinder;
     std::vector<Box> boxes;           //!< rigid upper-carriage blocks (frame, counterweight …)
     parts::SlewingRingParams slewing; //!< μ, D_L
+    struct {
+        double D_eff_m3_per_rad = 0; //!< swing motor displacement per radian of ψ [m³/rad]
+    } swing_motor;
     parts::HydraulicLimits hydraulics;
     Undercarriage undercarriage = Undercarriage::Wheels;
     parts::DriveParams drive; //!< δ, η_drive, c_dA

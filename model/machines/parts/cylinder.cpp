@@ -175,7 +175,7 @@ void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id
 }
 
 ActuatorPort cylinderPort(const std::string& id, const std::string& label, std::string_view dof,
-                          const CylinderBore& bore) {
+                          const CylinderBore& bore, double p_back) {
     const CylinderAreas areas(bore);
     ActuatorPort a = actuatorPort(id, label, ActuatorKind::Cylinder, dof, id + "_cyl_speed_m_s",
                                   id + "_cyl_force_kN");
@@ -183,6 +183,7 @@ ActuatorPort cylinderPort(const std::string& id, const std::string& label, std::
     a.A_p = areas.A_piston;
     a.single_acting = bore.rod_mm == 0;
     a.A_a = a.single_acting ? 0.0 : areas.A_annulus;
+    a.p_back = p_back;
     return a;
 }
 

@@ -263,6 +263,6 @@ inline void writeCylinder(double* const* out, std::size_t first, std::size_t i,
 //! The port of cylinder actuator `id` moving DOF `dof` (its channels as appendCylinderChannels
 //! names them).
 ActuatorPort cylinderPort(const std::string& id, const std::string& label, std::string_view dof,
-                          const CylinderBore& bore);
+                          const CylinderBore& bore, double p_back);
 
 } // namespace lpg::parts

@@ -47,10 +47,11 @@ void appendSwingChannels(std::vector<ChannelSpec>& out, double torque_limit_Nm,
                           ChannelRole::Recoverable, "swing"));
 }
 
-ActuatorPort swingPort(const DofInfo& swing, double D_eff) {
+ActuatorPort swingPort(const DofInfo& swing, double D_eff, double p_back) {
     ActuatorPort a = actuatorPort("swing", "Swing", ActuatorKind::Rotary, swing.id,
                                   std::string(swing.rate_name), "swing_torque_kNm");
     a.D_eff = D_eff;
+    a.p_back = p_back;
     return a;
 }
 

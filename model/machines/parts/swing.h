@@ -78,6 +78,6 @@ inline void writeSwing(double* const* out, std::size_t first, std::size_t i, con
 
 //! The port of the swing moving DOF `swing`; D_eff is the motor's displacement per radian of
 //! the upper carriage [m³/rad] (0 = not given).
-ActuatorPort swingPort(const DofInfo& swing, double D_eff);
+ActuatorPort swingPort(const DofInfo& swing, double D_eff, double p_back);
 
 } // namespace lpg::parts
