@@ -5254,10 +5254,6 @@ Doppelklicken, Eingabetaste drücken oder in den Plan ziehen, um sie nach der au
         <translation>LPG — Lastprofil-Generator für mobile Arbeitsmaschinen.</translation>
     </message>
     <message>
-        <source>Plan to open: a *.lpg.json file or the id of a bundled example (default: material_handler_cycle).</source>
-        <translation>Zu öffnender Plan: eine *.lpg.json-Datei oder die ID eines mitgelieferten Beispiels (Standard: material_handler_cycle).</translation>
-    </message>
-    <message>
         <source>Machine Presets</source>
         <translation>Maschinenvorlagen</translation>
     </message>
@@ -5280,6 +5276,10 @@ Doppelklicken, Eingabetaste drücken oder in den Plan ziehen, um sie nach der au
     <message>
         <source>The %1 translation was not found in %2; LPG runs in English.</source>
         <translation>Die Übersetzung %1 wurde in %2 nicht gefunden; LPG läuft auf Englisch.</translation>
+    </message>
+    <message>
+        <source>Plan to open: a *.lpg.json file or the id of a bundled example (default: %1).</source>
+        <translation>Zu öffnender Plan: eine *.lpg.json-Datei oder die ID eines mitgelieferten Beispiels (Standard: %1).</translation>
     </message>
 </context>
 </TS>

@@ -39,6 +39,7 @@ enum Exit : int {
     kIoError = 3    // a file could not be read or written
 };
 
+// --help, in two parts around the id of the default example (io::defaultExampleId()).
 const char* kUsageText = R"(Usage: lpg-cli COMMAND [ARGUMENTS] [OPTIONS]
 
 LPG — Load Profile Generator for non-road mobile machinery (headless runner).
@@ -61,7 +62,8 @@ Commands:
   examples
         List the bundled example plans.
 
-PLAN is a *.lpg.json file or the id of a bundled example (e.g. material_handler_cycle).
+PLAN is a *.lpg.json file or the id of a bundled example (e.g. )";
+const char* kUsageTextAfterExample = R"().
 
 Options:
   --csv FILE      write the time series to FILE (written atomically; never partial)
@@ -100,7 +102,7 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
-            std::cout << kUsageText;
+            std::cout << kUsageText << io::defaultExampleId() << kUsageTextAfterExample;
             exitCode = kOk;
             return std::nullopt;
         }

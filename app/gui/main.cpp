@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     parser.addPositionalArgument(
         QStringLiteral("PLAN"),
         QApplication::translate("main", "Plan to open: a *.lpg.json file or the id of a bundled "
-                                        "example (default: material_handler_cycle)."),
+                                        "example (default: %1).")
+            .arg(QString::fromStdString(lpg::io::defaultExampleId())),
         QStringLiteral("[PLAN]"));
     parser.process(app);
 

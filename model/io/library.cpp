@@ -71,6 +71,10 @@ std::string examplePlanPath(const std::string& id) {
     return {};
 }
 
+std::string defaultExampleId() {
+    return "material_handler_cycle";
+}
+
 PresetCatalog loadPresets(Messages& messages) {
     PresetCatalog catalog;
     const std::string dir = dataDirectory();

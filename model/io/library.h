@@ -19,6 +19,9 @@ std::string dataDirectory();
 std::vector<std::string> examplePlanPaths();
 //! Path of an example by id ("material_handler_cycle"), or "" if there is none.
 std::string examplePlanPath(const std::string& id);
+//! Id of the example the desktop application opens when it is started without a plan (and the
+//! one the command-line help names).
+std::string defaultExampleId();
 
 //! Loads every preset in machines/*.json. Problems with a preset file are errors in `messages`.
 PresetCatalog loadPresets(Messages& messages);

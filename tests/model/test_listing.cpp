@@ -140,6 +140,7 @@ private slots:
     void examplesRoundTrip();
     void examplesAreCanonical_data();
     void examplesAreCanonical();
+    void defaultExampleIsBundled();
 };
 
 void TestListing::importEqualsExample_data() {
@@ -315,6 +316,19 @@ void TestListing::examplesAreCanonical() {
     const io::LoadedPlan l = io::loadPlanFile(path, presets());
     QVERIFY(l.ok());
     QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
+}
+
+// The plan the desktop application opens when started without one (and the help texts name) is
+// a bundled example: the material handler's cycle, 9 tasks on the 35 t preset.
+void TestListing::defaultExampleIsBundled() {
+    const std::string id = io::defaultExampleId();
+    QCOMPARE(id, std::string("material_handler_cycle"));
+    const std::string path = io::examplePlanPath(id);
+    QVERIFY2(!path.empty(), "the default example is not in the data directory's examples/");
+    const io::LoadedPlan l = io::loadPlanFile(path, presets());
+    QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
+    QCOMPARE(l.plan.machine.preset, std::string("material_handler_35t"));
+    QCOMPARE(l.plan.tasks.size(), std::size_t(9));
 }
 
 QTEST_APPLESS_MAIN(TestListing)
