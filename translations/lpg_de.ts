@@ -4066,6 +4066,149 @@
     </message>
 </context>
 <context>
+    <name>lpg::ui::DocumentFiles</name>
+    <message>
+        <source>LPG plans (*.lpg.json);;JSON files (*.json);;All files (*)</source>
+        <translation>LPG-Pläne (*.lpg.json);;JSON-Dateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source> (example)</source>
+        <translation> (Beispiel)</translation>
+    </message>
+    <message>
+        <source>… and more</source>
+        <translation>… und weitere</translation>
+    </message>
+    <message>
+        <source>Could not open %1:
+
+%2</source>
+        <translation>%1 konnte nicht geöffnet werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>%1 (example)</source>
+        <translation>%1 (Beispiel)</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>The example plan %1 was not found: LPG&apos;s data directory (share/lpg) is missing; set LPG_DATA_DIR.</source>
+        <translation>Der Beispielplan %1 wurde nicht gefunden: Das Datenverzeichnis von LPG (share/lpg) fehlt; setzen Sie LPG_DATA_DIR.</translation>
+    </message>
+    <message>
+        <source>Could not save %1:
+
+%2</source>
+        <translation>%1 konnte nicht gespeichert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Could not import %1:
+
+%2</source>
+        <translation>%1 konnte nicht importiert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The plan %1 has unsaved changes. Save them?</source>
+        <translation>Der Plan %1 hat ungespeicherte Änderungen. Möchten Sie sie speichern?</translation>
+    </message>
+    <message>
+        <source>New plan</source>
+        <translation>Neuer Plan</translation>
+    </message>
+    <message>
+        <source>Open Plan</source>
+        <translation>Plan öffnen</translation>
+    </message>
+    <message>
+        <source>Save Plan</source>
+        <translation>Plan speichern</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>Save Plan As</source>
+        <translation>Plan speichern unter</translation>
+    </message>
+    <message>
+        <source>Import Paper Listing</source>
+        <translation>Listing aus dem Paper importieren</translation>
+    </message>
+    <message>
+        <source>Paper listings (task_list = [...]) (*.txt *.py);;All files (*)</source>
+        <translation>Listings aus dem Paper (task_list = [...]) (*.txt *.py);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>No machine presets were found.</source>
+        <translation>Es wurden keine Maschinenvorlagen gefunden.</translation>
+    </message>
+    <message>
+        <source>The listing gives only the tasks. Machine to run them on:</source>
+        <translation>Das Listing enthält nur die Aufgaben. Maschine, die sie ausführen soll:</translation>
+    </message>
+    <message>
+        <source>(no recent plans)</source>
+        <translation>(keine zuletzt geöffneten Pläne)</translation>
+    </message>
+    <message>
+        <source>Clear List</source>
+        <translation>Liste leeren</translation>
+    </message>
+    <message>
+        <source>(no examples found)</source>
+        <translation>(keine Beispiele gefunden)</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Plan</source>
+        <translation>Ungespeicherten Plan wiederherstellen</translation>
+    </message>
+    <message>
+        <source>LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were autosaved at %2.
+
+Restore them?</source>
+        <translation>LPG wurde beim letzten Mal nicht ordnungsgemäß beendet. Der Plan %1 hatte ungespeicherte Änderungen; sie wurden am %2 automatisch gesichert.
+
+Möchten Sie sie wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>(untitled)</source>
+        <translation>(unbenannt)</translation>
+    </message>
+    <message>
+        <source>Restored the autosaved plan %1</source>
+        <translation>Automatisch gesicherten Plan %1 wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>The autosave could not be read:
+
+%1</source>
+        <translation>Die automatische Sicherung konnte nicht gelesen werden:
+
+%1</translation>
+    </message>
+</context>
+<context>
     <name>lpg::ui::DocumentationWindow</name>
     <message>
         <source>&lt;h3&gt;LPG %1&lt;/h3&gt;&lt;p&gt;Load Profile Generator for non-road mobile machinery: from a plan of working tasks to the joint motions and the force, pressure and power at every actuator over time.&lt;/p&gt;&lt;p&gt;The method follows:&lt;br&gt;S. Kapustyan, P. Tetey, T. Grube, J. Linssen: &lt;i&gt;Development of a Load Profile Generator for Non-road Mobile Machinery&lt;/i&gt;. Forschungszentrum Jülich GmbH, Institute of Climate and Energy Systems (ICE-2), and Technische Hochschule Mittelhessen, CCCE.&lt;/p&gt;&lt;p&gt;Every equation as implemented, with the paper&apos;s equation numbers and the corrections of the paper: Help → Model Documentation.&lt;/p&gt;&lt;p&gt;Licence: MIT. Built with Qt %2 and Eigen.&lt;/p&gt;</source>
@@ -4235,10 +4378,6 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
 <context>
     <name>lpg::ui::MainWindow</name>
     <message>
-        <source>LPG plans (*.lpg.json);;JSON files (*.json);;All files (*)</source>
-        <translation>LPG-Pläne (*.lpg.json);;JSON-Dateien (*.json);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Working Tasks</source>
         <translation>Arbeitsaufgaben</translation>
     </message>
@@ -4367,172 +4506,8 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <translation>Spielzeit %1 · %2 Arbeitsspiel(e) · %3 Abtastwerte, Schrittweite %4 · %5</translation>
     </message>
     <message>
-        <source>… and more</source>
-        <translation>… und weitere</translation>
-    </message>
-    <message>
-        <source>Could not open %1:
-
-%2</source>
-        <translation>%1 konnte nicht geöffnet werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>%1 (example)</source>
-        <translation>%1 (Beispiel)</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>%1 geöffnet</translation>
-    </message>
-    <message>
-        <source>The example plan %1 was not found: LPG&apos;s data directory (share/lpg) is missing; set LPG_DATA_DIR.</source>
-        <translation>Der Beispielplan %1 wurde nicht gefunden: Das Datenverzeichnis von LPG (share/lpg) fehlt; setzen Sie LPG_DATA_DIR.</translation>
-    </message>
-    <message>
-        <source>Could not save %1:
-
-%2</source>
-        <translation>%1 konnte nicht gespeichert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <source>Could not import %1:
-
-%2</source>
-        <translation>%1 konnte nicht importiert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Could not export %1:
-
-%2</source>
-        <translation>%1 konnte nicht exportiert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Exported %1 and %2</source>
-        <translation>%1 und %2 exportiert</translation>
-    </message>
-    <message>
-        <source>Unsaved Changes</source>
-        <translation>Ungespeicherte Änderungen</translation>
-    </message>
-    <message>
-        <source>The plan %1 has unsaved changes. Save them?</source>
-        <translation>Der Plan %1 hat ungespeicherte Änderungen. Möchten Sie sie speichern?</translation>
-    </message>
-    <message>
-        <source>New plan</source>
-        <translation>Neuer Plan</translation>
-    </message>
-    <message>
-        <source>Open Plan</source>
-        <translation>Plan öffnen</translation>
-    </message>
-    <message>
-        <source>Save Plan</source>
-        <translation>Plan speichern</translation>
-    </message>
-    <message>
-        <source> (example)</source>
-        <translation> (Beispiel)</translation>
-    </message>
-    <message>
-        <source>Untitled</source>
-        <translation>Unbenannt</translation>
-    </message>
-    <message>
-        <source>Save Plan As</source>
-        <translation>Plan speichern unter</translation>
-    </message>
-    <message>
-        <source>Import Paper Listing</source>
-        <translation>Listing aus dem Paper importieren</translation>
-    </message>
-    <message>
-        <source>Paper listings (task_list = [...]) (*.txt *.py);;All files (*)</source>
-        <translation>Listings aus dem Paper (task_list = [...]) (*.txt *.py);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>%1 — %2</source>
-        <translation>%1 — %2</translation>
-    </message>
-    <message>
-        <source>No machine presets were found.</source>
-        <translation>Es wurden keine Maschinenvorlagen gefunden.</translation>
-    </message>
-    <message>
-        <source>The listing gives only the tasks. Machine to run them on:</source>
-        <translation>Das Listing enthält nur die Aufgaben. Maschine, die sie ausführen soll:</translation>
-    </message>
-    <message>
-        <source>CSV, comma-separated, decimal point (*.csv)</source>
-        <translation>CSV, kommagetrennt, Dezimalpunkt (*.csv)</translation>
-    </message>
-    <message>
-        <source>CSV for German spreadsheets, semicolon, decimal comma (*.csv)</source>
-        <translation>CSV für deutsche Tabellenkalkulation, Semikolon, Dezimalkomma (*.csv)</translation>
-    </message>
-    <message>
-        <source>Export CSV Report</source>
-        <translation>CSV-Bericht exportieren</translation>
-    </message>
-    <message>
-        <source>Wrote %1 (%2 rows)</source>
-        <translation>%1 geschrieben (%2 Zeilen)</translation>
-    </message>
-    <message>
-        <source>(no recent plans)</source>
-        <translation>(keine zuletzt geöffneten Pläne)</translation>
-    </message>
-    <message>
-        <source>Clear List</source>
-        <translation>Liste leeren</translation>
-    </message>
-    <message>
-        <source>(no examples found)</source>
-        <translation>(keine Beispiele gefunden)</translation>
-    </message>
-    <message>
         <source>About LPG</source>
         <translation>Über LPG</translation>
-    </message>
-    <message>
-        <source>Restore Unsaved Plan</source>
-        <translation>Ungespeicherten Plan wiederherstellen</translation>
-    </message>
-    <message>
-        <source>LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were autosaved at %2.
-
-Restore them?</source>
-        <translation>LPG wurde beim letzten Mal nicht ordnungsgemäß beendet. Der Plan %1 hatte ungespeicherte Änderungen; sie wurden am %2 automatisch gesichert.
-
-Möchten Sie sie wiederherstellen?</translation>
-    </message>
-    <message>
-        <source>(untitled)</source>
-        <translation>(unbenannt)</translation>
-    </message>
-    <message>
-        <source>Restored the autosaved plan %1</source>
-        <translation>Automatisch gesicherten Plan %1 wiederhergestellt</translation>
-    </message>
-    <message>
-        <source>The autosave could not be read:
-
-%1</source>
-        <translation>Die automatische Sicherung konnte nicht gelesen werden:
-
-%1</translation>
     </message>
     <message>
         <source>&amp;Model Documentation</source>
@@ -4569,14 +4544,6 @@ Möchten Sie sie wiederherstellen?</translation>
     <message>
         <source>Surface, grade, implement, soil … of the selected task</source>
         <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
-    </message>
-    <message>
-        <source>Writing %1 …</source>
-        <translation>%1 wird geschrieben …</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
     </message>
 </context>
 <context>
@@ -5026,6 +4993,45 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     <message>
         <source>Top view</source>
         <translation>Draufsicht</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::ReportExporter</name>
+    <message>
+        <source>Could not export %1:
+
+%2</source>
+        <translation>%1 konnte nicht exportiert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Writing %1 …</source>
+        <translation>%1 wird geschrieben …</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Export CSV Report</source>
+        <translation>CSV-Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>Exported %1 and %2</source>
+        <translation>%1 und %2 exportiert</translation>
+    </message>
+    <message>
+        <source>CSV, comma-separated, decimal point (*.csv)</source>
+        <translation>CSV, kommagetrennt, Dezimalpunkt (*.csv)</translation>
+    </message>
+    <message>
+        <source>CSV for German spreadsheets, semicolon, decimal comma (*.csv)</source>
+        <translation>CSV für deutsche Tabellenkalkulation, Semikolon, Dezimalkomma (*.csv)</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 rows)</source>
+        <translation>%1 geschrieben (%2 Zeilen)</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@ add_library(lpg_ui STATIC
     checkmessagemodel.cpp checkmessagemodel.h
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
+    documentfiles.cpp documentfiles.h
     inserttaskscommand.cpp inserttaskscommand.h
     helpwindows.cpp helpwindows.h
     language.cpp language.h
@@ -31,6 +32,7 @@ add_library(lpg_ui STATIC
     preferences.cpp preferences.h
     removetaskscommand.cpp removetaskscommand.h
     reportexport.cpp reportexport.h
+    reportexporter.cpp reportexporter.h
     setmachinecommand.cpp setmachinecommand.h
     setsettingscommand.cpp setsettingscommand.h
     settaskcommand.cpp settaskcommand.h

@@ -32,7 +32,7 @@ public:
     //! The file the autosaved plan belonged to ("" if it was never saved) and when it was written.
     QString recoveredFilePath() const;
     QString recoveredTime() const;
-    //! The display name of the autosaved plan ("forest_forwarder_cycle (example)").
+    //! The display name of the autosaved plan (an example's: "<id> (example)").
     QString recoveredName() const;
 
     //! Marks this session as running (removes the clean-exit marker) and starts the timer;

@@ -1,8 +1,8 @@
 #include "mainwindow.h"
 
-#include "autosave.h"
 #include "charts/chartpanel.h"
 #include "checkpanel.h"
+#include "documentfiles.h"
 #include "helpwindows.h"
 #include "machineeditor.h"
 #include "plandocument.h"
@@ -11,7 +11,7 @@
 #include "plantablemodel.h"
 #include "poseview.h"
 #include "preferences.h"
-#include "reportexport.h"
+#include "reportexporter.h"
 #include "setsettingscommand.h"
 #include "summarypanel.h"
 #include "taskparameterspanel.h"
@@ -19,7 +19,6 @@
 #include "units.h"
 
 #include "core/messages.h"
-#include "io/library.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -27,66 +26,26 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
-#include <QEventLoop>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QInputDialog>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
-#include <QTimer>
 #include <QUndoView>
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 namespace lpg::ui {
-
-namespace {
-
-constexpr char kDefaultExample[] = "material_handler_cycle";
-constexpr char kPlanSuffix[] = ".lpg.json";
-
-QString planFilter() {
-    return MainWindow::tr("LPG plans (*.lpg.json);;JSON files (*.json);;All files (*)");
-}
-
-//! "material_handler_cycle" for ".../material_handler_cycle.lpg.json".
-QString planStem(const QString& path) {
-    QString name = QFileInfo(path).fileName();
-    if (name.endsWith(QLatin1StringView(kPlanSuffix)))
-        name.chop(static_cast<int>(sizeof(kPlanSuffix)) - 1);
-    else if (name.endsWith(QLatin1StringView(".json")))
-        name.chop(5);
-    return name;
-}
-
-bool isExampleFile(const QString& path) {
-    const QString dir = QString::fromStdString(io::dataDirectory());
-    if (dir.isEmpty())
-        return false;
-    const QString examples = QFileInfo(dir + QStringLiteral("/examples")).canonicalFilePath();
-    return !examples.isEmpty() && QFileInfo(path).canonicalPath() == examples;
-}
-
-QString startDirectory() {
-    const QString last = preferences::lastDirectory.get();
-    return last.isEmpty() || !QFileInfo(last).isDir() ? QDir::homePath() : last;
-}
-
-} // namespace
 
 MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* parent)
     : QMainWindow(parent)
     , document_(new PlanDocument(std::move(presets), this))
-    , planEditor_(new PlanEditor(document_, this)) {
+    , planEditor_(new PlanEditor(document_, this))
+    , files_(new DocumentFiles(document_, this))
+    , reportExporter_(new ReportExporter(document_, this)) {
     setObjectName(QStringLiteral("MainWindow"));
     // The plan on top, the charts under it; the splitter keeps the plan visible.
     chartPanel_ = new ChartPanel(document_, this);
@@ -112,6 +71,8 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
     connect(document_, &PlanDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(document_, &PlanDocument::computationStarted, this, &MainWindow::updateStatus);
     connect(document_, &PlanDocument::computationChanged, this, &MainWindow::updateStatus);
+    connect(files_, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
+    connect(reportExporter_, &ReportExporter::statusMessage, statusBar(), &QStatusBar::showMessage);
     connect(planEditor_, &PlanEditor::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 4000); });
     connect(taskSelector_, &TaskSelector::statusMessage, this,
@@ -186,19 +147,20 @@ void MainWindow::createDocks() {
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* newAction = file->addAction(tr("&New"), this, &MainWindow::newPlan);
+    QAction* newAction = file->addAction(tr("&New"), files_, &DocumentFiles::newPlan);
     newAction->setShortcut(QKeySequence::New);
     newAction->setToolTip(tr("A new, empty plan on the current machine"));
-    file->addAction(tr("&Open…"), this, &MainWindow::open)->setShortcut(QKeySequence::Open);
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
-    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::updateRecentMenu);
-    examplesMenu_ = file->addMenu(tr("&Examples"));
-    updateExamplesMenu();
+    file->addAction(tr("&Open…"), files_, &DocumentFiles::open)->setShortcut(QKeySequence::Open);
+    QMenu* recent = file->addMenu(tr("Open &Recent"));
+    connect(recent, &QMenu::aboutToShow, files_,
+            [this, recent] { files_->fillRecentMenu(recent); });
+    files_->fillExamplesMenu(file->addMenu(tr("&Examples")));
     file->addSeparator();
-    file->addAction(tr("&Save"), this, &MainWindow::save)->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save &As…"), this, &MainWindow::saveAs)->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("&Save"), files_, &DocumentFiles::save)->setShortcut(QKeySequence::Save);
+    file->addAction(tr("Save &As…"), files_, &DocumentFiles::saveAs)
+        ->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
-    file->addAction(tr("&Import Paper Listing…"), this, &MainWindow::importListing);
+    file->addAction(tr("&Import Paper Listing…"), files_, &DocumentFiles::importListing);
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addAction(chartPanel_->exportImageAction());
@@ -436,313 +398,49 @@ void MainWindow::updateStatus() {
                                 .arg(formatQuantity(s.dt, QStringLiteral("s")), counts));
 }
 
-QString MainWindow::messagesText(const Messages& messages, int limit) {
-    QStringList lines;
-    int shown = 0;
-    for (const Message& m : messages.items()) {
-        if (m.severity != Severity::Error && m.severity != Severity::Warning)
-            continue;
-        if (shown++ == limit) {
-            lines << tr("… and more");
-            break;
-        }
-        lines << QStringLiteral("• %1").arg(QString::fromStdString(m.text));
-    }
-    return lines.join(QLatin1Char('\n'));
-}
-
-void MainWindow::showError(const QString& title, const QString& text) {
-    QMessageBox::warning(this, title, text);
-}
-
-QString MainWindow::examplePath(const QString& id) {
-    return QString::fromStdString(io::examplePlanPath(id.toStdString()));
-}
-
 bool MainWindow::loadFile(const QString& path, QString& error) {
-    io::LoadedPlan loaded = io::loadPlanFile(path.toStdString(), document_->presets());
-    if (!loaded.ok()) {
-        error = tr("Could not open %1:\n\n%2")
-                    .arg(QDir::toNativeSeparators(path), messagesText(loaded.messages));
-        return false;
-    }
-    if (isExampleFile(path)) {
-        document_->reset(std::move(loaded.plan), {}, tr("%1 (example)").arg(planStem(path)));
-    } else {
-        document_->reset(std::move(loaded.plan), QFileInfo(path).absoluteFilePath());
-        addRecentFile(path);
-    }
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
-    return true;
+    return files_->loadFile(path, error);
 }
 
 bool MainWindow::loadDefaultPlan(QString& error) {
-    const QString path = examplePath(QString::fromLatin1(kDefaultExample));
-    if (path.isEmpty()) {
-        error = tr("The example plan %1 was not found: LPG's data directory (share/lpg) is "
-                   "missing; set LPG_DATA_DIR.")
-                    .arg(QString::fromLatin1(kDefaultExample));
-        return false;
-    }
-    return loadFile(path, error);
+    return files_->loadDefaultPlan(error);
 }
 
 bool MainWindow::saveFile(const QString& path, QString& error) {
-    std::string why;
-    if (!io::savePlanFile(path.toStdString(), document_->plan(), why)) {
-        error = tr("Could not save %1:\n\n%2")
-                    .arg(QDir::toNativeSeparators(path), QString::fromStdString(why));
-        return false;
-    }
-    document_->setSaved(QFileInfo(path).absoluteFilePath());
-    addRecentFile(path);
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
-    return true;
+    return files_->saveFile(path, error);
 }
 
 bool MainWindow::importListingFile(const QString& path, const QString& presetId, QString& error) {
-    io::LoadedPlan loaded =
-        io::importListingFile(path.toStdString(), presetId.toStdString(), document_->presets());
-    if (!loaded.ok()) {
-        error = tr("Could not import %1:\n\n%2")
-                    .arg(QDir::toNativeSeparators(path), messagesText(loaded.messages));
-        return false;
-    }
-    document_->reset(std::move(loaded.plan), {}, QFileInfo(path).completeBaseName());
-    document_->undoStack()->resetClean(); // imported, not yet saved as a plan
-    updateTitle();
-    return true;
+    return files_->importListingFile(path, presetId, error);
 }
 
 bool MainWindow::exportCsv(const QString& path, bool germanFormat, QString& error) {
-    ReportOptions options;
-    options.timeSeriesPath = path;
-    options.summaryPath = summaryPathFor(path);
-    options.format = germanFormat ? io::CsvFormat::german() : io::CsvFormat();
-    QString why;
-    const auto fail = [&] {
-        error = tr("Could not export %1:\n\n%2").arg(QDir::toNativeSeparators(path), why);
-        return false;
-    };
-    const auto computation = document_->waitForComputation() ? document_->computation() : nullptr;
-    if (!computation || !computation->ok())
-        return exportReports(*document_, options, why) || fail(); // says why
-    // The files are written on a worker thread; a progress dialog with Cancel appears when that
-    // takes more than a moment (an 8-hour plan is about 900 MB of CSV).
-    const Plan plan = document_->plan();
-    std::atomic<std::size_t> rows{0};
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    bool written = false;
-    std::thread worker([&] {
-        written = writeReports(*computation, plan, options, why, [&](std::size_t r, std::size_t) {
-            rows = r;
-            return !cancel.load();
-        });
-        done = true;
-    });
-    const std::size_t total = computation->profile.size;
-    QProgressDialog progress(tr("Writing %1 …").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
-                             1000, this);
-    progress.setWindowTitle(tr("Export CSV Report"));
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(progressDelay_);
-    progress.setValue(0);
-    QEventLoop loop;
-    QTimer poll;
-    poll.setInterval(30);
-    connect(&poll, &QTimer::timeout, &loop, [&] {
-        if (progress.wasCanceled())
-            cancel = true;
-        if (total > 0 && !done)
-            progress.setValue(
-                static_cast<int>(1000.0 * static_cast<double>(rows) / static_cast<double>(total)));
-        if (done)
-            loop.quit();
-    });
-    poll.start();
-    loop.exec();
-    worker.join();
-    progress.reset();
-    if (!written)
-        return fail();
-    statusBar()->showMessage(
-        tr("Exported %1 and %2")
-            .arg(QDir::toNativeSeparators(path), QDir::toNativeSeparators(options.summaryPath)),
-        6000);
-    return true;
+    return reportExporter_->exportCsv(path, germanFormat, error);
 }
 
-bool MainWindow::maybeSave() {
-    if (document_->undoStack()->isClean())
-        return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved Changes"),
-        tr("The plan %1 has unsaved changes. Save them?").arg(document_->displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Save)
-        return save();
-    return answer == QMessageBox::Discard;
+void MainWindow::setProgressDelay(int milliseconds) {
+    reportExporter_->setProgressDelay(milliseconds);
 }
 
-void MainWindow::newPlan() {
-    if (!maybeSave())
-        return;
-    Plan plan;
-    plan.name = tr("New plan").toStdString();
-    plan.machine = document_->machineRef(); // stay on the machine the user works with
-    document_->reset(std::move(plan), {});
+QString MainWindow::examplePath(const QString& id) {
+    return DocumentFiles::examplePath(id);
 }
 
-void MainWindow::open() {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open Plan"), startDirectory(), planFilter());
-    if (!path.isEmpty())
-        openFile(path);
+bool MainWindow::startAutosave(const QString& directory, int intervalMs) {
+    return files_->startAutosave(directory, intervalMs);
+}
+
+Autosave* MainWindow::autosave() const {
+    return files_->autosave();
 }
 
 bool MainWindow::openFile(const QString& path) {
-    if (!maybeSave())
-        return false;
-    QString error;
-    if (!loadFile(path, error)) {
-        showError(tr("Open Plan"), error);
-        return false;
-    }
-    return true;
-}
-
-bool MainWindow::save() {
-    if (document_->filePath().isEmpty())
-        return saveAs();
-    QString error;
-    if (!saveFile(document_->filePath(), error)) {
-        showError(tr("Save Plan"), error);
-        return false;
-    }
-    return true;
-}
-
-bool MainWindow::saveAs() {
-    QString suggestion = document_->filePath();
-    if (suggestion.isEmpty()) {
-        QString stem = planStem(document_->displayName());
-        stem.remove(tr(" (example)"));
-        if (stem.isEmpty() || stem == tr("Untitled"))
-            stem = QStringLiteral("plan");
-        suggestion = QDir(startDirectory()).filePath(stem + QLatin1StringView(kPlanSuffix));
-    }
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Plan As"), suggestion, planFilter());
-    if (path.isEmpty())
-        return false;
-    if (!path.endsWith(QLatin1StringView(".json")))
-        path += QLatin1StringView(kPlanSuffix);
-    QString error;
-    if (!saveFile(path, error)) {
-        showError(tr("Save Plan"), error);
-        return false;
-    }
-    return true;
-}
-
-void MainWindow::importListing() {
-    if (!maybeSave())
-        return;
-    QString dir = startDirectory();
-    const QString listings =
-        QString::fromStdString(io::dataDirectory()) + QStringLiteral("/listings");
-    if (preferences::lastDirectory.get().isEmpty() && QFileInfo(listings).isDir())
-        dir = listings;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import Paper Listing"), dir,
-        tr("Paper listings (task_list = [...]) (*.txt *.py);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    QStringList items;
-    QStringList ids;
-    int current = 0;
-    for (const std::string& id : document_->presets().ids()) {
-        const auto m = document_->presets().find(id);
-        if (document_->machineRef().preset == id)
-            current = static_cast<int>(ids.size());
-        ids << QString::fromStdString(id);
-        items << tr("%1 — %2").arg(QString::fromStdString(id), QString::fromStdString(m->name));
-    }
-    if (ids.isEmpty()) {
-        showError(tr("Import Paper Listing"), tr("No machine presets were found."));
-        return;
-    }
-    bool ok = false;
-    const QString choice =
-        QInputDialog::getItem(this, tr("Import Paper Listing"),
-                              tr("The listing gives only the tasks. Machine to run them on:"),
-                              items, current, false, &ok);
-    if (!ok)
-        return;
-    QString error;
-    if (!importListingFile(path, ids[static_cast<int>(items.indexOf(choice))], error))
-        showError(tr("Import Paper Listing"), error);
+    return files_->openFile(path);
 }
 
 void MainWindow::exportCsvReport() {
-    const QString plain = tr("CSV, comma-separated, decimal point (*.csv)");
-    const QString german = tr("CSV for German spreadsheets, semicolon, decimal comma (*.csv)");
-    QString selected = preferences::germanCsv.get() ? german : plain;
-    QString stem = planStem(document_->displayName());
-    stem.remove(tr(" (example)"));
-    const QString suggestion = QDir(startDirectory()).filePath(stem + QStringLiteral(".csv"));
-    QString path = QFileDialog::getSaveFileName(this, tr("Export CSV Report"), suggestion,
-                                                plain + QStringLiteral(";;") + german, &selected);
-    if (path.isEmpty())
-        return;
-    if (!path.endsWith(QLatin1StringView(".csv"), Qt::CaseInsensitive))
-        path += QStringLiteral(".csv");
-    const bool germanFormat = selected == german;
-    preferences::germanCsv.set(germanFormat);
-    preferences::lastDirectory.set(QFileInfo(path).absolutePath());
-    QString error;
-    if (!exportCsv(path, germanFormat, error)) {
-        showError(tr("Export CSV Report"), error);
-        return;
-    }
-    const auto c = document_->computation();
-    statusBar()->showMessage(tr("Wrote %1 (%2 rows)")
-                                 .arg(QDir::toNativeSeparators(path))
-                                 .arg(c ? static_cast<qulonglong>(c->profile.size) : 0),
-                             6000);
-}
-
-void MainWindow::updateRecentMenu() {
-    recentMenu_->clear();
-    const QStringList files = preferences::recentFiles.get();
-    for (const QString& f : files) {
-        QAction* a =
-            recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); });
-        a->setToolTip(QDir::toNativeSeparators(f));
-        a->setStatusTip(QDir::toNativeSeparators(f));
-    }
-    if (files.isEmpty()) {
-        recentMenu_->addAction(tr("(no recent plans)"))->setEnabled(false);
-        return;
-    }
-    recentMenu_->addSeparator();
-    recentMenu_->addAction(tr("Clear List"), this, [] { preferences::recentFiles.clear(); });
-}
-
-void MainWindow::updateExamplesMenu() {
-    examplesMenu_->clear();
-    for (const std::string& p : io::examplePlanPaths()) {
-        const QString path = QString::fromStdString(p);
-        const io::LoadedPlan loaded = io::loadPlanFile(p, document_->presets());
-        const QString name = loaded.ok() && !loaded.plan.name.empty()
-                                 ? QString::fromStdString(loaded.plan.name)
-                                 : planStem(path);
-        QAction* a = examplesMenu_->addAction(name, this, [this, path] { openFile(path); });
-        a->setStatusTip(planStem(path));
-        a->setToolTip(planStem(path));
-    }
-    if (examplesMenu_->isEmpty())
-        examplesMenu_->addAction(tr("(no examples found)"))->setEnabled(false);
+    reportExporter_->exportWithDialog(QDir(DocumentFiles::startDirectory())
+                                          .filePath(files_->fileStem() + QStringLiteral(".csv")));
 }
 
 void MainWindow::about() {
@@ -750,51 +448,13 @@ void MainWindow::about() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!maybeSave()) {
+    if (!files_->maybeSave()) {
         event->ignore();
         return;
     }
     saveSettings();
-    if (autosave_)
-        autosave_->markCleanExit();
+    files_->markCleanExit();
     event->accept();
-}
-
-bool MainWindow::startAutosave(const QString& directory, int intervalMs) {
-    delete autosave_;
-    autosave_ = new Autosave(document_, directory, this);
-    bool restored = false;
-    if (autosave_->recoveryAvailable()) {
-        const QString file = autosave_->recoveredFilePath();
-        const QString name =
-            file.isEmpty() ? autosave_->recoveredName() : QDir::toNativeSeparators(file);
-        const auto answer = QMessageBox::question(
-            this, tr("Restore Unsaved Plan"),
-            tr("LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were "
-               "autosaved at %2.\n\nRestore them?")
-                .arg(name.isEmpty() ? tr("(untitled)") : name, autosave_->recoveredTime()),
-            QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
-        if (answer == QMessageBox::Yes) {
-            io::LoadedPlan loaded =
-                io::loadPlanFile(autosave_->autosavePath().toStdString(), document_->presets());
-            if (loaded.ok()) {
-                // The restored plan belongs to its file (Save writes there) but is not saved.
-                document_->reset(std::move(loaded.plan), file, autosave_->recoveredName());
-                document_->undoStack()->resetClean();
-                updateTitle();
-                statusBar()->showMessage(tr("Restored the autosaved plan %1").arg(name), 6000);
-                restored = true;
-            } else {
-                QMessageBox::warning(
-                    this, tr("Restore Unsaved Plan"),
-                    tr("The autosave could not be read:\n\n%1").arg(messagesText(loaded.messages)));
-            }
-        }
-        if (!restored)
-            autosave_->discard();
-    }
-    autosave_->start(intervalMs);
-    return restored;
 }
 
 } // namespace lpg::ui

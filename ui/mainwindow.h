@@ -4,9 +4,9 @@
 // selector, the machine editor, the pose view, the plan check, the summary and the undo history
 // in docks; the File, Edit, View and Help menus.
 //
-// Two layers: loadFile/saveFile/importListingFile/exportCsv do the work and report problems
-// as text (tests call them); open/save/saveAs/importListing/exportCsvReport are the menu
-// actions that ask the user and show the problems in dialogs.
+// The files (open, save, import, recent files, examples, the unsaved-changes prompt, autosave)
+// are DocumentFiles', the CSV report export is ReportExporter's; the window puts their actions
+// into its menus and passes on the calls below (tests make them).
 
 #include "machines/machinejson.h"
 
@@ -17,23 +17,20 @@
 class QAction;
 class QDockWidget;
 class QLabel;
-class QMenu;
 class QSplitter;
-
-namespace lpg {
-class Messages;
-}
 
 namespace lpg::ui {
 
 class Autosave;
 class ChartPanel;
 class CheckPanel;
+class DocumentFiles;
 class DocumentationWindow;
 class MachineEditor;
 class PlanDocument;
 class PlanEditor;
 class PoseView;
+class ReportExporter;
 class SummaryPanel;
 class TaskParametersPanel;
 class TaskSelector;
@@ -61,40 +58,40 @@ public:
     QDockWidget* taskParametersDock() const { return taskParametersDock_; }
     TaskParametersPanel* taskParametersPanel() const { return taskParameters_; }
 
+    DocumentFiles* files() const { return files_; }
+    ReportExporter* reportExporter() const { return reportExporter_; }
+
     // --- work without dialogs (false + a message naming the file and the problem) ---------
     //! Reads a plan; on failure the current document stays as it is. An example (a file in
     //! the data directory's examples/) opens as an untitled copy, so Save never overwrites it.
     bool loadFile(const QString& path, QString& error);
-    //! The bundled default example (material_handler_cycle).
+    //! The bundled default example (io::defaultExampleId()).
     bool loadDefaultPlan(QString& error);
     bool saveFile(const QString& path, QString& error);
     bool importListingFile(const QString& path, const QString& presetId, QString& error);
+    //! The time series to `path`, the summary next to it (summaryPathFor), behind a progress
+    //! dialog with Cancel.
     bool exportCsv(const QString& path, bool germanFormat, QString& error);
     //! How long an export runs before its progress dialog appears (tests set 0).
-    void setProgressDelay(int milliseconds) { progressDelay_ = milliseconds; }
+    void setProgressDelay(int milliseconds);
 
-    //! Path of the example plan an id names ("material_handler_cycle"), or "".
+    //! Path of the example plan an id names (its file name without .lpg.json), or "".
     static QString examplePath(const QString& id);
 
-    // --- autosave and recovery --------------------------------------------------------------
+    // --- autosave and recovery (DocumentFiles::startAutosave) -------------------------------
     //! Starts autosaving unsaved changes every `intervalMs` to `directory` (default: the
     //! user's state directory). If the last session did not exit cleanly and left an autosave,
     //! first asks whether to restore it. Returns true if the autosave was restored.
     bool startAutosave(const QString& directory = {}, int intervalMs = 30000);
     //! Null until startAutosave().
-    Autosave* autosave() const { return autosave_; }
+    Autosave* autosave() const;
     //! Null until Help → Model Documentation was shown.
     DocumentationWindow* documentationWindow() const { return documentation_; }
 
 public slots:
-    // --- menu actions (ask, and show errors in dialogs) ------------------------------------
-    void newPlan();
-    void open();
     //! Opens a file after asking about unsaved changes; shows errors in a dialog.
     bool openFile(const QString& path);
-    bool save();
-    bool saveAs();
-    void importListing();
+    //! File → Export CSV Report…: asks for the file and the format.
     void exportCsvReport();
     void about();
     //! Edit → Plan Settings…: name, Δt, default ramp, cycle repeats, dynamics, initial pose.
@@ -116,15 +113,11 @@ private:
     void saveSettings();
     void updateTitle();
     void updateStatus();
-    void updateRecentMenu();
-    void updateExamplesMenu();
-    //! Save / Discard / Cancel when the plan has unsaved changes. True = go on.
-    bool maybeSave();
-    void showError(const QString& title, const QString& text);
-    static QString messagesText(const Messages& messages, int limit = 25);
 
     PlanDocument* document_;
     PlanEditor* planEditor_;
+    DocumentFiles* files_;
+    ReportExporter* reportExporter_;
     TaskSelector* taskSelector_ = nullptr;
     MachineEditor* machineEditor_ = nullptr;
     CheckPanel* checkPanel_ = nullptr;
@@ -138,13 +131,9 @@ private:
     QDockWidget* machineDock_ = nullptr;
     QDockWidget* checkDock_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
-    int progressDelay_ = 400; //!< [ms]
     QDockWidget* taskParametersDock_ = nullptr;
     TaskParametersPanel* taskParameters_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QMenu* examplesMenu_ = nullptr;
     QLabel* statusSummary_ = nullptr;
-    Autosave* autosave_ = nullptr;
     DocumentationWindow* documentation_ = nullptr;
     bool layoutRestored_ = false; //!< the user's dock layout came from the settings
     bool shown_ = false;

@@ -32,7 +32,7 @@ QString formatQuantity(double value, const QString& unit, int significant = 6);
 QString taskKindLabel(const TaskKind& kind);
 //! A display text the core defines as data (context "Channel", "MachineParameter",
 //! "MachineParameterGroup"), translated for the machine it belongs to: where machines name a
-//! thing differently ("Bucket": Löffel of an excavator, Schaufel of a wheel loader) the .ts has
+//! thing differently (the German word for "Bucket" depends on the machine type) the .ts has
 //! an entry disambiguated by the machine type id, else the common entry applies.
 QString machineText(const char* context, std::string_view text, const Machine* machine);
 QString taskKindHelp(const TaskKind& kind);
