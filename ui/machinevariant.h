@@ -1,6 +1,6 @@
 #pragma once
 
-// Machine-type variants of the working-task selector (machines.md §5: "Excavator (crawler |
+// Machine-type variants of the working-task selector (machines.md §5: "<type> (crawler |
 // wheeled)") mapped onto the machine's parameters generically: a variant selects the value of
 // the choice parameter that offers it — by its own word or a known synonym (crawler → tracks,
 // wheeled → wheels). No machine type is named here.
