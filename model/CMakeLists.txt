@@ -35,6 +35,7 @@ add_library(lpg_model STATIC
     profile/compute.cpp profile/compute.h
     profile/decimate.cpp profile/decimate.h
     profile/profile.cpp profile/profile.h
+    profile/profilequery.cpp profile/profilequery.h
     profile/summary.cpp profile/summary.h
     schedule/scheduler.cpp schedule/scheduler.h
 )
