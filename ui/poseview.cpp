@@ -6,6 +6,7 @@
 
 #include "machines/machine.h"
 #include "profile/compute.h"
+#include "profile/profilequery.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -157,46 +158,24 @@ QWidget* PoseView::canvas() const {
 }
 
 double PoseView::planEnd() const {
-    if (!computation_ || computation_->profile.size == 0)
-        return 0;
-    return static_cast<double>(computation_->profile.size - 1) * computation_->profile.dt;
+    return computation_ ? profileEnd(computation_->profile) : 0;
 }
 
 std::size_t PoseView::sampleAt(double t) const {
-    if (!computation_ || computation_->profile.size == 0)
-        return 0;
-    const Profile& p = computation_->profile;
-    return static_cast<std::size_t>(
-        std::clamp(std::round(t / p.dt), 0.0, static_cast<double>(p.size - 1)));
+    return computation_ ? nearestSample(computation_->profile, t) : 0;
 }
 
 double PoseView::sampleTime() const {
-    if (!computation_)
-        return 0;
-    return static_cast<double>(sampleAt(time_)) * computation_->profile.dt;
+    return computation_ ? lpg::sampleTime(computation_->profile, sampleAt(time_)) : 0;
 }
 
-std::vector<double> PoseView::stateAt(std::size_t k, double& payload) const {
-    // The machine's DOFs in its order, each from the profile's Position column of that DOF.
+PoseState PoseView::stateAt(std::size_t k) const {
     const Machine* m = document_->machine();
-    std::vector<double> q;
-    payload = 0;
     if (!m)
-        return q;
-    const auto dofs = m->dofs();
-    q.assign(dofs.size(), 0.0);
+        return {};
     if (!computation_)
-        return q;
-    const Profile& p = computation_->profile;
-    for (std::size_t d = 0; d < dofs.size(); ++d) {
-        q[d] = m->defaultPose(static_cast<int>(d)) * dofToSI(dofs[d].kind);
-        for (std::size_t c = 0; c < p.layout.specs.size(); ++c)
-            if (p.layout.specs[c].role == ChannelRole::Position &&
-                p.layout.specs[c].dof == dofs[d].id)
-                q[d] = p.columns[c][static_cast<Eigen::Index>(k)];
-    }
-    payload = p.columns[p.layout.payload][static_cast<Eigen::Index>(k)];
-    return q;
+        return {std::vector<double>(m->dofs().size(), 0.0), 0};
+    return poseState(computation_->profile, *m, k);
 }
 
 void PoseView::computationChanged() {
@@ -223,9 +202,8 @@ void PoseView::updateBounds() {
     for (int i = 0; i <= samples; ++i) {
         const std::size_t k =
             n > 1 ? static_cast<std::size_t>((n - 1) * static_cast<double>(i) / samples) : 0;
-        double payload = 0;
-        const std::vector<double> q = stateAt(k, payload);
-        const PoseDrawing d = m->poseDrawing(q, payload);
+        const PoseState state = stateAt(k);
+        const PoseDrawing d = m->poseDrawing(state.q, state.payload_kg);
         sideBounds_ = unite(sideBounds_, boundsOf(d.side));
         topBounds_ = unite(topBounds_, boundsOf(d.top));
     }
@@ -240,9 +218,8 @@ void PoseView::updateDrawing() {
     const Machine* m = document_->machine();
     drawing_ = PoseDrawing();
     if (m) {
-        double payload = 0;
-        const std::vector<double> q = stateAt(sampleAt(time_), payload);
-        drawing_ = m->poseDrawing(q, payload);
+        const PoseState state = stateAt(sampleAt(time_));
+        drawing_ = m->poseDrawing(state.q, state.payload_kg);
         // A pose outside the sampled ones still fits.
         sideBounds_ = unite(sideBounds_, boundsOf(drawing_.side));
         topBounds_ = unite(topBounds_, boundsOf(drawing_.top));
@@ -326,28 +303,26 @@ QStringList PoseView::stateText() const {
         return lines;
     const Profile& p = computation_->profile;
     const std::size_t k = sampleAt(time_);
-    for (const DofInfo& d : m->dofs())
-        for (std::size_t c = 0; c < p.layout.specs.size(); ++c) {
-            const ChannelSpec& s = p.layout.specs[c];
-            if (s.role != ChannelRole::Position || s.dof != d.id)
-                continue;
-            // Rounded to what a reader of the pose can see (0.01°, 1 mm, 0.1 rpm): the tail
-            // of a ramp is not "1.9e-06°".
-            const double step = d.kind == DofKind::Length  ? 1e-3
-                                : d.kind == DofKind::Angle ? 1e-2
-                                                           : 1e-1;
-            const double value = p.columns[c][static_cast<Eigen::Index>(k)] * s.scale;
-            lines << tr("%1 %2 = %3")
-                         .arg(machineText("Channel", s.label, document_->machine()),
-                              toQString(d.symbol),
-                              formatQuantity(std::round(value / step) * step + 0.0,
-                                             unitText(s.unit), 6));
-        }
+    for (const DofInfo& d : m->dofs()) {
+        const int c = positionChannel(p.layout, d.id);
+        if (c < 0)
+            continue;
+        const ChannelSpec& s = p.layout.specs[static_cast<std::size_t>(c)];
+        // Rounded to what a reader of the pose can see (0.01°, 1 mm, 0.1 rpm): the tail of a
+        // ramp is not "1.9e-06°".
+        const double step = d.kind == DofKind::Length  ? 1e-3
+                            : d.kind == DofKind::Angle ? 1e-2
+                                                       : 1e-1;
+        const double value = displayValue(p, static_cast<std::size_t>(c), k);
+        lines << tr("%1 %2 = %3")
+                     .arg(machineText("Channel", s.label, document_->machine()),
+                          toQString(d.symbol),
+                          formatQuantity(std::round(value / step) * step + 0.0, unitText(s.unit),
+                                         6));
+    }
     const ChannelSpec& ps = p.layout.specs[p.layout.payload];
     lines << tr("Payload %1")
-                 .arg(formatQuantity(p.columns[p.layout.payload][static_cast<Eigen::Index>(k)] *
-                                         ps.scale,
-                                     unitText(ps.unit), 4));
+                 .arg(formatQuantity(displayValue(p, p.layout.payload, k), unitText(ps.unit), 4));
     return lines;
 }
 

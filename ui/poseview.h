@@ -26,7 +26,8 @@ class QToolButton;
 
 namespace lpg {
 struct Computation;
-}
+struct PoseState;
+} // namespace lpg
 
 namespace lpg::ui {
 
@@ -79,7 +80,8 @@ private:
     void updateDrawing();
     //! Side and top bounds over the whole plan, so the scale stays put while it plays.
     void updateBounds();
-    std::vector<double> stateAt(std::size_t k, double& payload) const;
+    //! The machine's state at sample k (profilequery.h); every DOF at 0 without a profile.
+    PoseState stateAt(std::size_t k) const;
     std::size_t sampleAt(double t) const;
     double planEnd() const;
     void tick();
