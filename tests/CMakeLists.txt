@@ -50,6 +50,7 @@ target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSIO
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
         autosave
+        chartlayout
         chartpanel
         german
         machineeditor
@@ -62,6 +63,7 @@ if(LPG_BUILD_GUI)
         taskclipboard
         taskparameters
         taskselector
+        timewindow
     )
     foreach(t IN LISTS LPG_UI_TESTS)
         lpg_add_test(test_ui_${t} ui/test_${t}.cpp LIBS lpg::ui)

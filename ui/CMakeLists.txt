@@ -6,8 +6,18 @@ add_library(lpg_ui STATIC
     autosave.cpp autosave.h
     actuatorsummarymodel.cpp actuatorsummarymodel.h
     boxtablemodel.cpp boxtablemodel.h
+    charts/chartbackend.h
+    charts/chartdata.cpp charts/chartdata.h
+    charts/chartexport.cpp charts/chartexport.h
+    charts/charthost.h
+    charts/chartlayout.cpp charts/chartlayout.h
+    charts/chartmouse.cpp charts/chartmouse.h
+    charts/chartoverlay.cpp charts/chartoverlay.h
     charts/chartpanel.cpp charts/chartpanel.h
-    charts/chartview.cpp charts/chartview.h
+    charts/chartstack.cpp charts/chartstack.h
+    charts/qtchartsbackend.cpp
+    charts/seriesvisibility.cpp charts/seriesvisibility.h
+    charts/timewindow.cpp charts/timewindow.h
     checkmessagemodel.cpp checkmessagemodel.h
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
@@ -48,7 +58,8 @@ add_library(lpg::ui ALIAS lpg_ui)
 target_include_directories(lpg_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(lpg_ui PUBLIC cxx_std_20)
 target_link_libraries(lpg_ui PUBLIC lpg::io Qt6::Widgets Qt6::Concurrent)
-# Qt Charts only for ui/charts/ (the one seam to Qt Graphs); Qt Svg for the SVG chart export.
+# Qt Charts only for ui/charts/qtchartsbackend.cpp (the one seam to Qt Graphs); Qt Svg for the
+# SVG chart export.
 target_link_libraries(lpg_ui PRIVATE Qt6::Charts Qt6::Svg)
 target_compile_definitions(lpg_ui PRIVATE LPG_VERSION="${PROJECT_VERSION}")
 lpg_set_warnings(lpg_ui)

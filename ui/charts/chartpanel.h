@@ -4,12 +4,17 @@
 // positions, joint velocities (accelerations on demand), actuator forces / pressures / torques
 // and the power demand with its total and the recoverable power (dashed).
 //
-// Qt Charts is used only in ui/charts/ (Qt Graphs will replace it; this is the one seam): the
-// rest of the application sees times, series names and images. The charts draw a min/max
-// decimated view (lpg::decimateMinMax) of the full-resolution profile, recomputed for the
-// visible window and the plot width on every computation, zoom and resize; readouts, energies
-// and the CSV of the visible range read the full-resolution columns. Nothing here computes
-// physics: values are the profile's, scaled by ChannelSpec::scale for display.
+// The panel coordinates; the parts are in ui/charts/: ChartLayout (pure: which series in
+// which chart, pens, axis ranges and ticks, chart geometry), TimeWindow (pure: the shared time
+// window and the cursors), ChartStack (the charts on screen), ChartData (the decimated
+// points), ChartOverlay (task windows, cursors and readout painted over the plot), ChartMouse
+// (the gestures), ChartExport (PNG, SVG, CSV) and the chart backend (chartbackend.h), the one
+// seam to Qt Charts (Qt Graphs will replace it): the rest of the application sees times,
+// series names and images. The charts draw a min/max decimated view (lpg::decimateMinMax) of
+// the full-resolution profile, recomputed for the visible window and the plot width on every
+// computation, zoom and resize; readouts, energies and the CSV of the visible range read the
+// full-resolution columns (profilequery.h). Nothing here computes physics: values are the
+// profile's, scaled by ChannelSpec::scale for display.
 //
 // Mouse: drag = rubber-band zoom (time only in horizontal-zoom mode), wheel = zoom time about
 // the mouse, middle or Ctrl+drag = pan, double-click = reset zoom, click = move the cursor
@@ -17,6 +22,12 @@
 // click = menu. Every chart shares the time window; legend entries toggle their series.
 
 #include "actuatorcolours.h"
+#include "charts/chartbackend.h"
+#include "charts/chartlayout.h"
+#include "charts/chartstack.h"
+#include "charts/timewindow.h"
+
+#include "profile/profilequery.h"
 
 #include <QList>
 #include <QWidget>
@@ -28,10 +39,8 @@
 #include <vector>
 
 class QAction;
-class QActionGroup;
 class QComboBox;
 class QLabel;
-class QMenu;
 class QPainter;
 class QScrollArea;
 class QToolBar;
@@ -43,33 +52,32 @@ struct Computation;
 
 namespace lpg::ui {
 
-class ChartView;
 class PlanDocument;
 
-class ChartPanel : public QWidget {
+class ChartPanel : public QWidget, private ChartHost {
     Q_OBJECT
 
 public:
     //! What the load chart shows.
-    enum class LoadQuantity { Force, Pressure, Torque };
+    using LoadQuantity = lpg::ui::LoadQuantity;
     //! The kinds of chart, top to bottom.
-    enum class ChartKind { Position, Velocity, Acceleration, Load, Power };
+    using ChartKind = lpg::ui::ChartKind;
 
     explicit ChartPanel(PlanDocument* document, QWidget* parent = nullptr);
     ~ChartPanel() override;
 
     // --- time window (shared by every chart) ------------------------------------------------
-    double viewStart() const { return view0_; } //!< [s]
-    double viewEnd() const { return view1_; }   //!< [s]
+    double viewStart() const { return window_.start(); } //!< [s]
+    double viewEnd() const { return window_.end(); }     //!< [s]
     //! End of the computed plan [s] (0 without a profile).
-    double planEnd() const;
+    double planEnd() const { return window_.planEnd(); }
     //! Shows [t0, t1] in every chart (clamped to the plan); the y axes fit the window.
     void setTimeRange(double t0, double t1);
     void resetZoom();
-    bool isZoomed() const { return zoomed_; }
+    bool isZoomed() const { return window_.isZoomed(); }
     //! Rubber band and wheel change only the time axis (the y axes keep fitting the data).
     void setHorizontalZoomOnly(bool on);
-    bool horizontalZoomOnly() const;
+    bool horizontalZoomOnly() const override { return window_.horizontalOnly(); }
     //! Zooms the time axis by `factor` (< 1 = in) about time `t` [s].
     void zoomTime(double t, double factor);
 
@@ -81,15 +89,15 @@ public:
 
     // --- cursors ----------------------------------------------------------------------------
     //! The cursor [s]: the pose view shows this time; clicks and the plan check move it.
-    double cursorTime() const { return cursor_; }
+    double cursorTime() const { return window_.cursor(); }
     void setCursorTime(double t);
     //! Moves the cursor and, if it is outside the window, pans the window to show it.
     void showTime(double t);
     //! The second cursor [s] for Δt and the energies between the two; none by default.
-    std::optional<double> secondCursorTime() const { return second_; }
+    std::optional<double> secondCursorTime() const { return window_.second(); }
     void setSecondCursorTime(std::optional<double> t);
     //! The time under the mouse, while it is over a chart.
-    std::optional<double> hoverTime() const { return hover_; }
+    std::optional<double> hoverTime() const { return window_.hover(); }
     //! The cursor line: "12.3 s", or with a second cursor Δt and the energy demand of every
     //! actuator and in total between the two (trapezoid on the full-resolution profile).
     QString cursorText() const;
@@ -138,7 +146,7 @@ public:
     //! The widget showing a chart (for mouse events in tests).
     QWidget* chartWidget(int chart) const;
     //! The plot rectangle of a chart in its widget's coordinates.
-    QRectF plotArea(int chart) const;
+    QRectF plotArea(int chart) const override;
     const ActuatorColours& colours() const { return colours_; }
     //! Time the last computation took to reach the charts on the GUI thread (decimation,
     //! series, axes; without painting) [ms].
@@ -176,82 +184,41 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    friend class ChartView;
-    struct Slot;
-    struct SeriesDef;
-
     void computationChanged();
     //! (Re)creates the charts if the layout or the chart selection changed.
     void rebuild();
-    void clearCharts();
-    std::vector<std::pair<ChartKind, std::vector<SeriesDef>>> chartDefinitions() const;
     //! Decimates every visible series for the window and the plot width; fits the y axes.
     void refreshData();
-    void refreshChart(Slot& s);
-    void refreshCharts(const std::vector<Slot*>& charts);
-    //! The axis ranges of a chart for the window and the data gathered by refreshCharts.
-    struct Ranges {
-        std::pair<double, double> x;
-        std::pair<double, double> y[2];
-        double xStep = 1;
-        double yStep[2] = {1, 1};
-        bool dense = false; //!< many samples per pixel
-    };
-    Ranges chartRanges(Slot& s, std::size_t samples);
-    //! Axes (fitted to the data or as zoomed) and pens for the sample density.
-    void applyRanges(Slot& s, const Ranges& r);
-    void layoutChart(Slot& s, QSizeF size, bool last);
-    void layoutCharts();
-    QFont labelFont() const;
-    QFont titleFont() const;
-    //! The axis titles above the plot: the left one at the left, the right one at the right.
-    void paintTitles(const Slot& s, QPainter* painter, double width) const;
-    void applyPalette();
-    void applyVisibility(Slot& s);
-    //! Pens for a dense (decimated) or a sparse window: see refreshChart().
-    void applyPens(Slot& s);
-    //! Shown as far as the user's legend choice (or the default) goes.
-    bool userVisible(const Slot& s, std::size_t i) const;
-    //! Shown: the user's choice and that of the series it follows (a demand, the dashed group).
-    bool effectiveVisible(const Slot& s, std::size_t i) const;
     void updateCursorLabel();
     //! "No charts: …" while there is nothing to chart.
     void updatePlaceholder();
-    void repaintOverlays();
-    //! Task windows per task, sorted by start (rebuilt with the computation).
-    void buildTaskWindows();
-
-    // Called by ChartView.
-    void paintOverlay(int chart, QPainter* painter, bool interactive);
-    void viewResized(int chart);
-    void mouseHover(int chart, QPointF pos);
-    void mouseLeft();
-    void mouseClicked(int chart, QPointF pos, Qt::KeyboardModifiers modifiers);
-    void rubberBand(int chart, QRectF rect);
-    void panPixels(int chart, double dx);
-    void wheel(int chart, QPointF pos, double steps);
-    void contextMenu(int chart, QPointF pos, QPoint globalPos);
-    void stepCursor(int direction, bool large);
+    //! The window changed: new data for every chart, and the signal.
+    void windowChanged();
     double timeAt(int chart, double x) const;
-    double xAt(int chart, double t) const;
-    std::size_t sampleAt(double t) const;
+
+    // ChartHost: the chart backends report here.
+    void paintOverlay(int chart, QPainter* painter) override;
+    void chartPainted(int chart) override;
+    void chartResized(int chart) override;
+    void legendClicked(int chart, int series) override;
+    void mouseHover(int chart, QPointF pos) override;
+    void mouseLeft() override;
+    void mouseClicked(int chart, QPointF pos, Qt::KeyboardModifiers modifiers) override;
+    void rubberBand(int chart, QRectF rect) override;
+    void panPixels(int chart, double dx) override;
+    void wheel(int chart, QPointF pos, double steps) override;
+    void doubleClicked(int chart) override;
+    void contextMenu(int chart, QPointF pos, QPoint globalPos) override;
+    void stepCursor(int direction, bool large) override;
+    void zoomAboutCursor(double factor) override;
 
     PlanDocument* document_;
     std::shared_ptr<const Computation> computation_;
     ActuatorColours colours_;
-    std::string signature_; //!< channel names + chart selection the charts were built for
-    std::vector<std::unique_ptr<Slot>> slots_;
-    //! Visibility the user chose with the legend, by "<chart kind>/<channel>".
-    std::vector<std::pair<std::string, bool>> userVisibility_;
-    std::vector<std::vector<std::pair<double, double>>> taskWindows_;
+    std::string signature_;   //!< channel names + chart selection the charts were built for
+    TaskWindows taskWindows_; //!< rebuilt with the computation
+    TimeWindow window_;
 
-    double view0_ = 0;
-    double view1_ = 1;
-    bool zoomed_ = false;
-    double cursor_ = 0;
-    std::optional<double> second_;
-    std::optional<double> hover_;
-    int hoverChart_ = -1;
     QList<int> highlighted_;
     LoadQuantity load_ = LoadQuantity::Force;
     bool showAccel_ = false;
@@ -271,6 +238,7 @@ private:
     QAction* exportImage_;
     QAction* copyCsv_;
     QAction* clearSecond_;
+    std::unique_ptr<ChartStack> charts_; //!< the charts in stack_
 };
 
 } // namespace lpg::ui
