@@ -110,34 +110,8 @@ void PlanDocument::setMachineRef(MachineRef ref) {
     emit machineChanged();
 }
 
-PlanSettings PlanSettings::of(const Plan& plan) {
-    return {plan.name,          plan.sample_interval_s, plan.default_ramp,
-            plan.cycle_repeats, plan.dynamics,          plan.initial_pose};
-}
-
-void PlanSettings::applyTo(Plan& plan) const {
-    plan.name = name;
-    plan.sample_interval_s = sample_interval_s;
-    plan.default_ramp = default_ramp;
-    plan.cycle_repeats = cycle_repeats;
-    plan.dynamics = dynamics;
-    plan.initial_pose = initial_pose;
-}
-
-bool PlanSettings::operator==(const PlanSettings& o) const {
-    if (initial_pose.size() != o.initial_pose.size())
-        return false;
-    for (std::size_t i = 0; i < initial_pose.size(); ++i)
-        if (initial_pose[i].dof != o.initial_pose[i].dof ||
-            initial_pose[i].value != o.initial_pose[i].value)
-            return false;
-    return name == o.name && sample_interval_s == o.sample_interval_s &&
-           default_ramp == o.default_ramp && cycle_repeats == o.cycle_repeats &&
-           dynamics == o.dynamics;
-}
-
 void PlanDocument::setSettings(const PlanSettings& settings) {
-    settings.applyTo(plan_);
+    plan_.settings() = settings;
     planChanged();
     emit settingsChanged();
 }

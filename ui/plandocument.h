@@ -24,20 +24,6 @@
 
 namespace lpg::ui {
 
-//! The plan-wide settings of the plan file (model.md §2.1), edited together.
-struct PlanSettings {
-    std::string name;
-    double sample_interval_s = 0.01; //!< [s]
-    double default_ramp = 0.25;      //!< [-]
-    int cycle_repeats = 1;
-    Dynamics dynamics = Dynamics::QuasiStatic;
-    std::vector<PoseValue> initial_pose; //!< [deg | m]
-
-    static PlanSettings of(const Plan& plan);
-    void applyTo(Plan& plan) const;
-    bool operator==(const PlanSettings&) const;
-};
-
 class PlanDocument : public QObject {
     Q_OBJECT
 

@@ -22,7 +22,7 @@ namespace lpg::ui {
 PlanSettingsDialog::PlanSettingsDialog(PlanDocument* document, QWidget* parent)
     : QDialog(parent)
     , document_(document)
-    , original_(PlanSettings::of(document->plan()))
+    , original_(document->plan().settings())
     , name_(new QLineEdit(this))
     , dt_(new QuantitySpinBox(this))
     , ramp_(new QuantitySpinBox(this))

@@ -9,7 +9,7 @@ SetSettingsCommand::SetSettingsCommand(PlanDocument* document, PlanSettings sett
     : QUndoCommand(QCoreApplication::translate("SetSettingsCommand", "Change the plan settings"),
                    parent)
     , document_(document)
-    , old_(PlanSettings::of(document->plan()))
+    , old_(document->plan().settings())
     , new_(std::move(settings)) {
     setObsolete(old_ == new_);
 }

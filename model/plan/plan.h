@@ -54,18 +54,30 @@ enum class Dynamics {
 struct PoseValue {
     std::string dof;  //!< DOF id ("boom")
     double value = 0; //!< [deg | m]
+
+    bool operator==(const PoseValue&) const = default;
 };
 
-struct Plan {
+//! The plan-wide settings of a plan file (model.md §2.1), edited together (Edit → Plan
+//! Settings…): everything but the machine and the task list. A Plan is its settings plus those,
+//! so `plan.default_ramp` is the setting itself and `plan.settings()` all of them at once.
+struct PlanSettings {
     std::string name;                //!< title shown in the GUI and reports
-    MachineRef machine;              //!< the machine the plan runs on
     double sample_interval_s = 0.01; //!< Δt of the output grid [s], 1e-4 … 1
     double default_ramp = 0.25;      //!< ramp fraction used for unreachable tasks [-]
     int cycle_repeats = 1;           //!< how many times the whole task list runs [-]
     Dynamics dynamics = Dynamics::QuasiStatic;
     std::vector<PoseValue> initial_pose; //!< joint values at t = 0 [deg | m]
-    std::vector<Task> tasks;             //!< task_list
 
+    bool operator==(const PlanSettings&) const = default;
+};
+
+struct Plan : PlanSettings {
+    MachineRef machine;      //!< the machine the plan runs on
+    std::vector<Task> tasks; //!< task_list
+
+    PlanSettings& settings() { return *this; }
+    const PlanSettings& settings() const { return *this; }
     const PoseValue* findInitialPose(std::string_view dof) const;
 };
 

@@ -368,7 +368,7 @@ void TestMainWindow::exportCsvMatchesCli() {
 // A long export runs on a worker thread behind a progress dialog; Cancel leaves no file.
 void TestMainWindow::exportShowsProgressAndCancels() {
     auto w = newWindow();
-    PlanSettings s = PlanSettings::of(w->document()->plan());
+    PlanSettings s = w->document()->plan().settings();
     s.cycle_repeats = 232; // 2 hours, 721 000 rows
     w->document()->undoStack()->push(new SetSettingsCommand(w->document(), s));
     QVERIFY(w->document()->waitForComputation());

@@ -67,7 +67,9 @@ void TestPlanSettings::showsThePlan() {
 void TestPlanSettings::editIsOneUndoableCommand() {
     PlanDocument doc(test::presets());
     QVERIFY(test::loadExample(doc, "material_handler_cycle"));
-    const PlanSettings before = PlanSettings::of(doc.plan());
+    const PlanSettings before = doc.plan().settings();
+    const auto machine = doc.plan().machine.machine;
+    const std::size_t tasks = doc.plan().tasks.size();
     const double cycle = doc.computation()->schedule.cycle_time_s;
     PlanSettingsDialog d(&doc);
     d.nameEdit()->setText(QStringLiteral("Three cycles"));
@@ -88,6 +90,9 @@ void TestPlanSettings::editIsOneUndoableCommand() {
     QCOMPARE(p.dynamics, Dynamics::RigidBody);
     QVERIFY(p.findInitialPose("swing"));
     QCOMPARE(p.findInitialPose("swing")->value, 10.0);
+    // The settings are the plan minus its machine and task list: those stay.
+    QCOMPARE(p.machine.machine, machine);
+    QCOMPARE(p.tasks.size(), tasks);
     // The computation follows: three cycles on the 0.02-s grid.
     const Schedule& s = doc.computation()->schedule;
     QCOMPARE(s.cycles, 3);
@@ -95,7 +100,7 @@ void TestPlanSettings::editIsOneUndoableCommand() {
     QCOMPARE(s.samples, static_cast<std::size_t>(std::ceil(3 * cycle / 0.02 - 1e-9)) + 1);
     // Undo brings every field back; redo repeats it.
     doc.undoStack()->undo();
-    QVERIFY(PlanSettings::of(doc.plan()) == before);
+    QVERIFY(doc.plan().settings() == before);
     doc.undoStack()->redo();
     QCOMPARE(doc.plan().cycle_repeats, 3);
 }
@@ -103,7 +108,7 @@ void TestPlanSettings::editIsOneUndoableCommand() {
 void TestPlanSettings::unchangedIsNoCommand() {
     PlanDocument doc(test::presets());
     QVERIFY(test::loadExample(doc, "forest_forwarder_cycle"));
-    const PlanSettings before = PlanSettings::of(doc.plan());
+    const PlanSettings before = doc.plan().settings();
     PlanSettingsDialog d(&doc);
     // Opening and closing never rounds or adds anything (the initial pose keeps its entries).
     QVERIFY(d.settings() == before);
