@@ -235,15 +235,9 @@ QVariant PlanTableModel::editData(int row, Column c) const {
     case Column::Task:
         return QString::fromStdString(t.name);
     case Column::Start:
-        switch (t.start) {
-        case StartMode::Append:
-            return QStringLiteral("append");
-        case StartMode::Simultaneous:
-            return QStringLiteral("simultan");
-        case StartMode::Absolute:
+        if (t.start == StartMode::Absolute)
             return t.time_ini_s;
-        }
-        return {};
+        return toQString(startKeyword(t.start));
     case Column::Duration:
         return opt(t.duration_s);
     case Column::From:
@@ -523,12 +517,12 @@ bool PlanTableModel::setData(const QModelIndex& index, const QVariant& value, in
         break;
     }
     case Column::Start: {
-        const QString s =
-            value.typeId() == QMetaType::QString ? value.toString().trimmed() : QString();
-        if (s == QLatin1StringView("append")) {
-            t.start = StartMode::Append;
-        } else if (s == QLatin1StringView("simultan") || s == QLatin1StringView("simultaneous")) {
-            t.start = StartMode::Simultaneous;
+        const std::optional<StartMode> mode =
+            value.typeId() == QMetaType::QString
+                ? startModeOf(value.toString().trimmed().toStdString())
+                : std::nullopt;
+        if (mode) {
+            t.start = *mode;
         } else {
             const auto v = toOptionalNumber(value, ok);
             if (!ok || !v)

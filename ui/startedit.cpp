@@ -1,6 +1,9 @@
 #include "startedit.h"
 
 #include "quantityspinbox.h"
+#include "units.h"
+
+#include "plan/plan.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -21,8 +24,8 @@ StartEdit::StartEdit(QWidget* parent)
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
-    mode_->addItem(tr("append"), QStringLiteral("append"));
-    mode_->addItem(tr("simultaneous"), QStringLiteral("simultan"));
+    mode_->addItem(tr("append"), toQString(startKeyword(StartMode::Append)));
+    mode_->addItem(tr("simultaneous"), toQString(startKeyword(StartMode::Simultaneous)));
     mode_->addItem(tr("at time"), QString());
     mode_->setToolTip(tr("append: after all earlier tasks; simultaneous: with the previous "
                          "task; at time: at a fixed time within the cycle"));
@@ -53,19 +56,21 @@ QSize StartEdit::sizeHint() const {
 QVariant StartEdit::value() const {
     switch (mode_->currentIndex()) {
     case Append:
-        return QStringLiteral("append");
+        return toQString(startKeyword(StartMode::Append));
     case Simultaneous:
-        return QStringLiteral("simultan");
+        return toQString(startKeyword(StartMode::Simultaneous));
     default:
         return time_->value();
     }
 }
 
 void StartEdit::setValue(const QVariant& value) {
-    const QString s = value.typeId() == QMetaType::QString ? value.toString() : QString();
-    if (s == QLatin1StringView("append")) {
+    const std::optional<StartMode> mode = value.typeId() == QMetaType::QString
+                                              ? startModeOf(value.toString().toStdString())
+                                              : std::nullopt;
+    if (mode == StartMode::Append) {
         mode_->setCurrentIndex(Append);
-    } else if (s == QLatin1StringView("simultan")) {
+    } else if (mode == StartMode::Simultaneous) {
         mode_->setCurrentIndex(Simultaneous);
     } else {
         mode_->setCurrentIndex(Absolute);

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -19,6 +20,33 @@ enum class StartMode {
     Simultaneous, //!< "simultan": together with the previous task('s first copy)
     Absolute      //!< a number: seconds from the start of the cycle
 };
+
+//! The keywords of "time_ini" (model.md §1). Plan files, the plan table and the spreadsheet
+//! format write the first keyword of a mode and read all of them.
+struct StartKeyword {
+    std::string_view keyword;
+    StartMode mode;
+};
+inline constexpr StartKeyword kStartKeywords[] = {{"append", StartMode::Append},
+                                                  {"simultan", StartMode::Simultaneous},
+                                                  {"simultaneous", StartMode::Simultaneous}};
+
+//! The keyword written for `mode` ("append", "simultan"); empty for StartMode::Absolute (a
+//! number is written instead).
+constexpr std::string_view startKeyword(StartMode mode) {
+    for (const StartKeyword& k : kStartKeywords)
+        if (k.mode == mode)
+            return k.keyword;
+    return {};
+}
+
+//! The start mode a keyword stands for; nullopt for anything else (e.g. a number).
+constexpr std::optional<StartMode> startModeOf(std::string_view keyword) {
+    for (const StartKeyword& k : kStartKeywords)
+        if (k.keyword == keyword)
+            return k.mode;
+    return std::nullopt;
+}
 
 //! Value of a machine-specific or context parameter.
 using TaskValue = std::variant<double, std::string, bool>;

@@ -135,11 +135,8 @@ Task taskFromJson(const json::Value& value, int index, Messages& messages) {
             if (v.isNumber()) {
                 t.start = StartMode::Absolute;
                 t.time_ini_s = v.toNumber();
-            } else if (v.isString() && v.toString() == "append") {
-                t.start = StartMode::Append;
-            } else if (v.isString() &&
-                       (v.toString() == "simultan" || v.toString() == "simultaneous")) {
-                t.start = StartMode::Simultaneous;
+            } else if (const auto mode = v.isString() ? startModeOf(v.toString()) : std::nullopt) {
+                t.start = *mode;
             } else {
                 err(k,
                     substitute(translate("Plan",
@@ -339,17 +336,10 @@ json::Value taskToJson(const Task& t) {
     if (t.repeats != 1)
         o.set("task_repeats", json::Value(static_cast<double>(t.repeats)));
     json::Value p{json::Object{}};
-    switch (t.start) {
-    case StartMode::Append:
-        p.set("time_ini", json::Value("append"));
-        break;
-    case StartMode::Simultaneous:
-        p.set("time_ini", json::Value("simultan"));
-        break;
-    case StartMode::Absolute:
+    if (t.start == StartMode::Absolute)
         p.set("time_ini", json::Value(t.time_ini_s));
-        break;
-    }
+    else
+        p.set("time_ini", json::Value(std::string(startKeyword(t.start))));
     auto num = [&](std::string_view key, const std::optional<double>& v) {
         if (v)
             p.set(key, json::Value(*v));
