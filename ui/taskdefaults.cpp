@@ -2,6 +2,9 @@
 
 #include "plandocument.h"
 
+#include "motion/motionprofile.h"
+#include "schedule/scheduler.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,22 +80,24 @@ double jointValueBefore(const PlanDocument& document, int dof, int row) {
         }
         return value;
     }
-    // No schedule (the plan has errors): follow the plan's own numbers.
+    // No schedule (the plan has errors, or it is being computed): follow the plan's own
+    // numbers — the last value_fin before `row`, else the scheduler's initial value with the
+    // set durations.
     for (int i = std::min(row, document.taskCount()) - 1; i >= 0; --i) {
         const Task& t = plan.tasks[static_cast<std::size_t>(i)];
         if (dofOf(document, t) == dof && t.value_fin)
             return *t.value_fin;
     }
-    if (machine && dof >= 0 && dof < static_cast<int>(machine->dofs().size())) {
-        const std::string_view id = machine->dofs()[static_cast<std::size_t>(dof)].id;
-        if (const PoseValue* p = plan.findInitialPose(id))
-            return p->value;
-        for (const Task& t : plan.tasks)
-            if (dofOf(document, t) == dof && t.value_ini)
-                return *t.value_ini;
-        return machine->defaultPose(dof);
+    if (!machine || dof < 0 || dof >= static_cast<int>(machine->dofs().size()))
+        return 0;
+    std::vector<int> taskDof(plan.tasks.size());
+    std::vector<double> duration(plan.tasks.size());
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        taskDof[i] = dofOf(document, plan.tasks[i]);
+        duration[i] = plan.tasks[i].duration_s.value_or(0);
     }
-    return 0;
+    return initialDofValues(plan, taskDof,
+                            taskStartTimes(plan, duration))[static_cast<std::size_t>(dof)];
 }
 
 Task defaultTask(const PlanDocument& document, const TaskKind& kind, int row) {
@@ -125,7 +130,6 @@ Task defaultTask(const PlanDocument& document, const TaskKind& kind, int row) {
     }
     t.velocity_max = velocity;
 
-    constexpr double kRamp = 0.25; // the plan default; the ramp itself stays derived
     double distance = typ.step;
     if (kind.values_optional) {
         // e.g. drive: no positions; the distance follows from v·D·(1 − r).
@@ -141,7 +145,9 @@ Task defaultTask(const PlanDocument& document, const TaskKind& kind, int row) {
     }
     t.value_ini = from;
     t.value_fin = to;
-    const double duration = distance / (velocity * (1 - kRamp));
+    // A duration that covers the move with the plan's default ramp (the ramp itself stays
+    // derived).
+    const double duration = motionDuration(distance, velocity, document.plan().default_ramp);
     t.duration_s = std::max(1.0, std::ceil(duration * 10 - 1e-9) / 10);
     return t;
 }

@@ -15,7 +15,8 @@ class PlanDocument;
 double appendTimeBefore(const PlanDocument& document, int row);
 
 //! Value of DOF `dof` when tasks 0 … row−1 have run [plan unit]. From the schedule's timeline
-//! where it is current, else from the plan (last value_fin, initial_pose, default pose).
+//! where it is current, else from the plan: the last value_fin before `row`, else the joint's
+//! initial value (initialDofValues(), the scheduler's rule, with the set durations).
 double jointValueBefore(const PlanDocument& document, int dof, int row);
 
 //! A task of `kind` for insertion at `row`: start "append", value_ini where the joint is, a

@@ -62,6 +62,10 @@ double MotionProfile::position(double tau) const {
     return p;
 }
 
+double motionDuration(double distance, double velocity, double ramp) {
+    return std::fabs(distance) / (velocity * (1 - ramp));
+}
+
 MotionResult planMotion(const MotionRequest& req) {
     MotionResult res;
     const double D = req.duration_s;
@@ -87,7 +91,7 @@ MotionResult planMotion(const MotionRequest& req) {
             res.rule = MotionRule::AsSet;
         } else if (cover < absS) {
             res.rule = MotionRule::Extended;
-            Deff = absS / (v * (1 - r));
+            Deff = motionDuration(S, v, r);
             res.adjustments.push_back({MotionAdjustment::Field::Duration, D, Deff});
         } else {
             res.rule = MotionRule::SlowedDown;
@@ -106,7 +110,7 @@ MotionResult planMotion(const MotionRequest& req) {
         } else {
             res.rule = MotionRule::Unreachable;
             r = req.default_ramp;
-            Deff = absS / (v * (1 - r));
+            Deff = motionDuration(S, v, r);
             res.adjustments.push_back({MotionAdjustment::Field::Ramp, nan, r});
             res.adjustments.push_back({MotionAdjustment::Field::Duration, D, Deff});
         }

@@ -70,6 +70,10 @@ struct MotionResult {
 //! a_max). The request must be valid (D > 0, v > 0, r in (0, 0.5] when given).
 MotionResult planMotion(const MotionRequest& request);
 
+//! The duration a move of `distance` takes at peak speed `velocity` with ramp fraction `ramp`
+//! of the duration for each ramp: D = |S|/(v·(1−r)) (paper Eq. 2) [s]. Velocity > 0, ramp < 1.
+double motionDuration(double distance, double velocity, double ramp);
+
 //! A drive task without value_ini/value_fin: distance v·D·(1−r), no adjustment.
 MotionResult planDistanceFromSpeed(double duration_s, double velocity, double ramp);
 

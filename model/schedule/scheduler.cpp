@@ -79,7 +79,7 @@ struct MessageBuilder {
                                      "%1 %2 at %3 %4 cannot be covered in %5 s: \"ramp %\" set "
                                      "to default_ramp %6 and duration extended to %7 s"),
                            {num(absS), u, num(v), vu, num(D), num(m.ramp_used),
-                            num(absS / (v * (1 - m.ramp_used)))}),
+                            num(motionDuration(absS, v, m.ramp_used))}),
                 "motion.unreachable", start);
             break;
         case MotionRule::DerivedRamp:
@@ -363,6 +363,61 @@ ActiveTasks Schedule::activeTasks() const {
     return out;
 }
 
+// --- start times and initial values ---------------------------------------------------------
+
+std::vector<double> taskStartTimes(const Plan& plan, std::span<const double> copyDuration) {
+    std::vector<double> start(plan.tasks.size());
+    double latestEnd = 0;
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        const Task& t = plan.tasks[i];
+        switch (t.start) {
+        case StartMode::Append:
+            start[i] = latestEnd;
+            break;
+        case StartMode::Simultaneous:
+            start[i] = i == 0 ? 0.0 : start[i - 1];
+            break;
+        case StartMode::Absolute:
+            start[i] = t.time_ini_s;
+            break;
+        }
+        const double D = i < copyDuration.size() ? copyDuration[i] : 0.0;
+        latestEnd = std::max(latestEnd, start[i] + D * t.repeats);
+    }
+    return start;
+}
+
+std::vector<double> initialDofValues(const Plan& plan, std::span<const int> taskDof,
+                                     std::span<const double> taskStart) {
+    const Machine* machine = plan.machine.machine.get();
+    if (!machine)
+        return {};
+    const auto dofs = machine->dofs();
+    // The first task in time on each DOF.
+    std::vector<int> first(dofs.size(), -1);
+    const std::size_t n = std::min({plan.tasks.size(), taskDof.size(), taskStart.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+        const int d = taskDof[i];
+        if (d < 0 || d >= static_cast<int>(dofs.size()))
+            continue;
+        int& f = first[static_cast<std::size_t>(d)];
+        if (f < 0 || taskStart[i] < taskStart[static_cast<std::size_t>(f)])
+            f = static_cast<int>(i);
+    }
+    std::vector<double> initial(dofs.size());
+    for (std::size_t d = 0; d < dofs.size(); ++d) {
+        if (const PoseValue* p = plan.findInitialPose(dofs[d].id)) {
+            initial[d] = p->value;
+            continue;
+        }
+        initial[d] = machine->defaultPose(static_cast<int>(d));
+        if (first[d] >= 0)
+            if (const Task& t = plan.tasks[static_cast<std::size_t>(first[d])]; t.value_ini)
+                initial[d] = *t.value_ini;
+    }
+    return initial;
+}
+
 // --- schedulePlan ---------------------------------------------------------------------------
 
 Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
@@ -380,8 +435,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
 
     // 1. Motion profile and start of every task in cycle 0.
     s.tasks.resize(plan.tasks.size());
-    double latestEnd = 0;
-    std::size_t copiesPerCycle = 0;
+    std::vector<double> copyDuration(plan.tasks.size());
+    std::vector<int> taskDof(plan.tasks.size());
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
         const Task& t = plan.tasks[i];
         ScheduledTask& st = s.tasks[i];
@@ -406,25 +461,22 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
             st.motion = planMotion(req);
         }
         st.duration_s = st.motion.profile.duration_s;
-        double start = 0;
-        switch (t.start) {
-        case StartMode::Append:
-            start = latestEnd;
-            break;
-        case StartMode::Simultaneous:
-            start = i == 0 ? 0.0 : s.tasks[i - 1].first_start_s;
-            break;
-        case StartMode::Absolute:
-            start = t.time_ini_s;
-            break;
-        }
-        st.first_start_s = start;
-        st.last_end_s = start + st.duration_s * t.repeats;
+        copyDuration[i] = st.duration_s;
+        taskDof[i] = st.dof;
+    }
+    const std::vector<double> starts = taskStartTimes(plan, copyDuration);
+    double latestEnd = 0;
+    std::size_t copiesPerCycle = 0;
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        const Task& t = plan.tasks[i];
+        ScheduledTask& st = s.tasks[i];
+        st.first_start_s = starts[i];
+        st.last_end_s = starts[i] + st.duration_s * t.repeats;
         latestEnd = std::max(latestEnd, st.last_end_s);
         copiesPerCycle += static_cast<std::size_t>(t.repeats);
         if (st.dof >= 0)
             msg.motion(static_cast<int>(i), t, dofs[static_cast<std::size_t>(st.dof)], st.motion,
-                       start);
+                       starts[i]);
     }
     s.cycle_time_s = latestEnd;
     s.end_time_s = latestEnd * s.cycles;
@@ -499,25 +551,14 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
     }
 
     // 4. Timelines over all cycles, with initial values and jump warnings.
+    const std::vector<double> initial = initialDofValues(plan, taskDof, starts);
     s.timelines.resize(dofs.size());
     for (std::size_t d = 0; d < dofs.size(); ++d) {
         DofTimeline& tl = s.timelines[d];
         tl.dof = static_cast<int>(d);
         tl.to_si = dofToSI(dofs[d].kind);
         const auto& list = cycle0[d];
-        if (const PoseValue* p = plan.findInitialPose(dofs[d].id)) {
-            tl.initial = p->value;
-        } else {
-            // model.md §3: value_ini of the first task (in time) that moves the joint; a drive
-            // without end values has none, and then the machine's default pose applies.
-            tl.initial = machine.defaultPose(static_cast<int>(d));
-            if (!list.empty()) {
-                const Task& t = plan.tasks[static_cast<std::size_t>(
-                    s.instances[static_cast<std::size_t>(list.front())].task)];
-                if (t.value_ini)
-                    tl.initial = *t.value_ini;
-            }
-        }
+        tl.initial = initial[d];
         tl.segments.reserve(list.size() * static_cast<std::size_t>(s.cycles));
         double current = tl.initial;
         std::set<int> warned;

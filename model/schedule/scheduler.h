@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,21 @@ struct ScheduleOptions {
 
 //! Schedules a validated plan (validatePlan() without errors). Never throws.
 Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options = {});
+
+//! Start of the first copy of every task in cycle 0 [s] (model.md §1): "append" when every
+//! earlier task has ended (the latest end so far), "simultan" with the previous task's first
+//! copy (0 for the first task), a number at that time. `copyDuration[i]` is the duration of one
+//! copy of task i [s] (the scheduler passes the effective ones).
+std::vector<double> taskStartTimes(const Plan& plan, std::span<const double> copyDuration);
+
+//! The value of every DOF of the plan's machine before its first motion [plan unit] (model.md
+//! §3): its initial_pose entry; else value_ini of the task that moves it first in time (the
+//! earliest start, on a tie the earlier in the list); else — no task moves it, or that task
+//! has no value_ini (a drive without end values) — the machine's default pose. `taskDof[i]` is
+//! the DOF task i moves (-1 for none), `taskStart[i]` its start (taskStartTimes()). The
+//! scheduler's timelines start here, and so does a task the GUI inserts before any other.
+std::vector<double> initialDofValues(const Plan& plan, std::span<const int> taskDof,
+                                     std::span<const double> taskStart);
 
 //! Number of grid samples for an end time: ⌈T_end/Δt⌉ + 1.
 std::size_t sampleCount(double endTime, double dt);

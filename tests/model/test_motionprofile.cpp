@@ -17,6 +17,7 @@ private slots:
     void workedExamples();
     void derivedRampCases();
     void holdAndDistanceFromSpeed();
+    void durationForADistance();
     void accelLimit();
     void accelLimitTriangle();
     void randomSweep();
@@ -112,6 +113,19 @@ void TestMotionProfile::holdAndDistanceFromSpeed() {
     QCOMPARE(r.profile.distance, 2.0 * 10.0 * 0.8);
     QVERIFY(r.adjustments.empty());
     QCOMPARE(r.profile.velocity, 2.0);
+}
+
+// D = |S|/(v·(1 − r)) (paper Eq. 2): the duration a move needs with a given ramp.
+void TestMotionProfile::durationForADistance() {
+    QCOMPARE(motionDuration(50.0, 18.0, 0.45), 50.0 / 9.9); // the rotate of Eq. 2: 5.0505 s
+    QCOMPARE(motionDuration(-25.0, 8.0, 0.25), 25.0 / 6.0); // direction does not matter
+    QCOMPARE(motionDuration(30.0, 20.0, 0.5), 3.0);
+    QCOMPARE(motionDuration(0.0, 5.0, 0.25), 0.0);
+    // A profile of that duration covers the distance with exactly that ramp.
+    MotionRequest req{motionDuration(20.0, 10.0, 0.1), 20.0, 10.0, 0.1, 0.25, 0.0};
+    const MotionResult r = planMotion(req);
+    QCOMPARE(int(r.rule), int(MotionRule::AsSet));
+    QCOMPARE(r.profile.duration_s, 20.0 / 9.0);
 }
 
 void TestMotionProfile::accelLimit() {

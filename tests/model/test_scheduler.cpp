@@ -140,6 +140,7 @@ private slots:
     void overlapError();
     void initialValues_data();
     void initialValues();
+    void initialValuesOutOfTimeOrder();
     void payloadTimeline();
     void grid_data();
     void grid();
@@ -447,6 +448,48 @@ void TestScheduler::initialValues() {
     SCHEDULE(r, planText(tasks.toStdString(), extra.toStdString(), machine.toStdString()));
     QCOMPARE(r.s.timelines[static_cast<std::size_t>(dof)].initial, initial);
     QCOMPARE(texts(r.s.messages, "schedule.jump"), jumps);
+}
+
+// The rule of the timelines as a function (the GUI uses it for a task inserted first): start
+// times by the start modes, then per joint the value_ini of the first task in time — not in
+// the list — or the default pose when that task has none.
+void TestScheduler::initialValuesOutOfTimeOrder() {
+    const std::string tasks =
+        R"({"task": "boom_lift", "params": {"time_ini": 10, "duration": 5, "value_ini": 40, "value_fin": 65, "velocity_max": 8}},
+           {"task": "boom_lower", "params": {"time_ini": 0, "duration": 5, "value_ini": 62, "value_fin": 40, "velocity_max": 8}},
+           {"task": "arm_lift", "params": {"duration": 4, "value_ini": 100, "value_fin": 110, "velocity_max": 5}},
+           {"task": "rotate", "params": {"time_ini": "simultan", "duration": 5, "value_ini": 10, "value_fin": 40, "velocity_max": 8}},
+           {"task": "drive", "params": {"time_ini": 0, "duration": 4, "velocity_max": 1}},
+           {"task": "drive", "params": {"duration": 5, "value_ini": 30, "value_fin": 35, "velocity_max": 2}})";
+    const std::string machine =
+        R"({"preset": "forest_forwarder_crane", "overrides": {"default_pose": {"travel": 5}}})";
+    SCHEDULE(r, planText(tasks, "", machine));
+    const Plan& plan = r.plan;
+    // Starts: 10 and 0 as given; "append" after the latest end so far, max(10 + 5, 0 + 5) = 15;
+    // "simultan" with it, 15; 0 as given; "append" after max(15, 5, 15 + 4, 15 + 5, 0 + 4) = 20.
+    const std::vector<double> durations{5, 5, 4, 5, 4, 5};
+    const std::vector<double> starts = taskStartTimes(plan, durations);
+    QCOMPARE(starts, (std::vector<double>{10, 0, 15, 15, 0, 20}));
+    const std::vector<int> dofs{kBoom, kBoom, kArm, kSwing, kTravel, kTravel};
+    // Boom: task 2 (t = 0) before task 1 (t = 10), so 62, not 40. Arm and swing: their only
+    // task. Travel: the first drive in time (t = 0) has no value_ini, so the default pose 5 —
+    // not the 30 of the later drive.
+    const std::vector<double> expected{62, 100, 10, 5};
+    QCOMPARE(initialDofValues(plan, dofs, starts), expected);
+    // The scheduler's timelines start there (its durations are the set ones: no rule applies).
+    for (std::size_t d = 0; d < expected.size(); ++d)
+        QCOMPARE(r.s.timelines[d].initial, expected[d]);
+    // On a tie the earlier task in the list wins: all at t = 0 gives the boom 40, and the travel
+    // still the default (its first task has no value_ini).
+    QCOMPARE(initialDofValues(plan, dofs, std::vector<double>(6, 0.0)),
+             (std::vector<double>{40, 100, 10, 5}));
+    // initial_pose beats every task.
+    Plan posed = plan;
+    posed.initial_pose = {{"boom", 50}, {"travel", 2}};
+    QCOMPARE(initialDofValues(posed, dofs, starts), (std::vector<double>{50, 100, 10, 2}));
+    // A DOF no task moves: the default pose (forwarder boom 65, arm 120, swing 0).
+    QCOMPARE(initialDofValues(plan, std::vector<int>(6, -1), starts),
+             (std::vector<double>{65, 120, 0, 5}));
 }
 
 // load sets the payload from the task's start on until a later task sets it again; initial 0.

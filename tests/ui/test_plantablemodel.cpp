@@ -8,6 +8,7 @@
 #include "quantityspinbox.h"
 #include "startedit.h"
 #include "taskclipboard.h"
+#include "taskdefaults.h"
 #include "uitestsupport.h"
 
 #include "io/library.h"
@@ -48,6 +49,7 @@ private slots:
     void statusAndTints();
     void delegates();
     void addTaskContinuesThePlan();
+    void newTaskBeforeTasksOutOfTimeOrder();
     void rowOperations();
     void shortcuts();
     void copyPaste();
@@ -322,6 +324,36 @@ void TestPlanTableModel::addTaskContinuesThePlan() {
         if (msg.severity == Severity::Warning)
             QVERIFY2(msg.task != 4 && msg.task != last, msg.text.c_str());
     QVERIFY(!editor_->addTask(QStringLiteral("dig"))); // not a function of this machine
+}
+
+// A task inserted first starts where the joint starts: the scheduler's initial value (the
+// value_ini of the first task in time, here the second in the list), with or without a current
+// computation; its duration covers the typical step with the plan's default ramp.
+void TestPlanTableModel::newTaskBeforeTasksOutOfTimeOrder() {
+    const std::string text = R"({"format": "lpg-plan", "version": 1, "name": "out of order",
+        "machine": {"preset": "material_handler_35t"}, "default_ramp": 0.5, "task_list": [
+        {"task": "boom_lift", "params": {"time_ini": 10, "duration": 5, "value_ini": 30, "value_fin": 40, "velocity_max": 3}},
+        {"task": "boom_lift", "params": {"time_ini": 0, "duration": 5, "value_ini": 20, "value_fin": 30, "velocity_max": 3}}]})";
+    io::LoadedPlan loaded = io::parsePlanText(text, "test", *test::presets());
+    QVERIFY(loaded.ok());
+    doc_->reset(std::move(loaded.plan), {});
+    const TaskKind* lift = doc_->machine()->findTaskKind("boom_lift");
+    QVERIFY(lift);
+    // Boom lift from 20° by the typical 20° at the plan's 3°/s: 20/(3·(1 − 0.5)) = 13.33 s,
+    // rounded up to 13.4 s (with a ramp of 0.25 it would be 8.9 s).
+    auto check = [&] {
+        const Task t = defaultTask(*doc_, *lift, 0);
+        QCOMPARE(*t.value_ini, 20.0);
+        QCOMPARE(*t.value_fin, 40.0);
+        QCOMPARE(*t.velocity_max, 3.0);
+        QCOMPARE(*t.duration_s, 13.4);
+    };
+    QVERIFY(!doc_->isComputationCurrent()); // from the plan's own numbers
+    check();
+    QVERIFY(doc_->waitForComputation()); // from the schedule
+    QVERIFY(doc_->computation()->ok());
+    QCOMPARE(doc_->computation()->schedule.timelines[0].initial, 20.0);
+    check();
 }
 
 void TestPlanTableModel::rowOperations() {
