@@ -31,6 +31,7 @@ add_library(lpg_model STATIC
     plan/plan.h
     plan/planjson.cpp plan/planjson.h
     plan/planvalidator.cpp plan/planvalidator.h
+    plan/tasktsv.cpp plan/tasktsv.h
     profile/channel.h
     profile/compute.cpp profile/compute.h
     profile/decimate.cpp profile/decimate.h

@@ -22,6 +22,7 @@ set(LPG_MODEL_TESTS
     scheduler
     validation
     listing
+    tasktsv
     mechanics
     energy
     scaling

@@ -1,8 +1,9 @@
 #pragma once
 
 // Tasks on the clipboard and in drag-and-drop: as TSV (to and from a spreadsheet: one row per
-// task, header-less, the editable columns of the plan table, numbers in the C locale) and as
-// JSON (an array of task objects exactly as in a plan's task_list).
+// task, header-less, the editable columns of the plan table; the format is
+// model/plan/tasktsv.h) and as JSON (an array of task objects exactly as in a plan's
+// task_list). Here: the Qt side — MIME types, QString, task names by their translated labels.
 
 #include "machines/machine.h"
 #include "plan/plan.h"
