@@ -37,6 +37,7 @@ add_library(lpg_model STATIC
     profile/decimate.cpp profile/decimate.h
     profile/profile.cpp profile/profile.h
     profile/summary.cpp profile/summary.h
+    profile/summaryfields.cpp profile/summaryfields.h
     schedule/scheduler.cpp schedule/scheduler.h
 )
 add_library(lpg::model ALIAS lpg_model)

@@ -32,31 +32,33 @@ int ActuatorSummaryModel::columnCount(const QModelIndex& parent) const {
 }
 
 std::optional<double> ActuatorSummaryModel::value(const ActuatorSummary& a, Column c) const {
-    // SI → display units only.
+    if (const ActuatorSummaryField* f = field(c))
+        return f->display(a);
+    return std::nullopt;
+}
+
+const ActuatorSummaryField* ActuatorSummaryModel::field(Column c) {
+    namespace f = summaryfield;
     switch (c) {
     case Column::PeakDemand:
-        return a.peak_demand.value / 1e3;
+        return &f::kPeakDemand;
     case Column::PeakTime:
-        return a.peak_demand.time_s;
+        return &f::kPeakDemandTime;
     case Column::MeanDemand:
-        return a.mean_demand_W / 1e3;
+        return &f::kMeanDemand;
     case Column::Energy:
-        return a.energy_demand_J / 1e3;
+        return &f::kActuatorEnergyKJ;
     case Column::Recoverable:
-        return a.energy_recoverable_J / 1e3;
+        return &f::kActuatorRecoverableKJ;
     case Column::PeakForce:
-        if (a.peak_force)
-            return a.peak_force->value / 1e3;
-        return std::nullopt;
+        return &f::kPeakForce;
     case Column::PeakPressure:
-        if (a.peak_pressure)
-            return a.peak_pressure->value / 1e5;
-        return std::nullopt;
+        return &f::kPeakPressure;
     case Column::Actuator:
     case Column::Count:
         break;
     }
-    return std::nullopt;
+    return nullptr;
 }
 
 QVariant ActuatorSummaryModel::data(const QModelIndex& index, int role) const {

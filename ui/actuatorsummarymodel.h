@@ -4,6 +4,7 @@
 // demand and recoverable energy, peak force and peak pressure (with units in the headers).
 
 #include "profile/compute.h"
+#include "profile/summaryfields.h"
 
 #include <QAbstractTableModel>
 
@@ -43,6 +44,8 @@ private:
     void refresh();
     //! The value in display units (kW, s, kJ, kN, bar), or nullopt for "not applicable".
     std::optional<double> value(const ActuatorSummary& a, Column c) const;
+    //! The summary figure a column shows; null for the actuator's name.
+    static const ActuatorSummaryField* field(Column c);
 
     PlanDocument* document_;
     std::shared_ptr<const Computation> computation_;

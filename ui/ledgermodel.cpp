@@ -3,6 +3,8 @@
 #include "plandocument.h"
 #include "units.h"
 
+#include "profile/summaryfields.h"
+
 #include <QCoreApplication>
 
 namespace lpg::ui {
@@ -42,10 +44,10 @@ double LedgerModel::energy_kJ(int row, int actuator) const {
         return 0;
     const TaskSummary& t = computation_->summary.tasks[static_cast<std::size_t>(row)];
     if (actuator == actuatorCount())
-        return t.energy_total_J / 1e3;
+        return kTaskEnergyUnit.fromSI(t.energy_total_J);
     if (actuator < 0 || actuator >= static_cast<int>(t.energy_J.size()))
         return 0;
-    return t.energy_J[static_cast<std::size_t>(actuator)] / 1e3;
+    return kTaskEnergyUnit.fromSI(t.energy_J[static_cast<std::size_t>(actuator)]);
 }
 
 QVariant LedgerModel::data(const QModelIndex& index, int role) const {

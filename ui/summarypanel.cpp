@@ -5,6 +5,8 @@
 #include "plandocument.h"
 #include "units.h"
 
+#include "profile/summaryfields.h"
+
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -117,24 +119,26 @@ void SummaryPanel::refresh() {
                      : tr("computing…"));
     } else {
         const Summary& m = c->summary;
+        namespace f = summaryfield;
+        // A figure in its unit of the summary table, or in another unit.
+        auto show = [&](const PlanSummaryField& field, int digits) {
+            return formatQuantity(field.display(m), toQString(field.unit.symbol), digits);
+        };
+        auto showIn = [&](const PlanSummaryField& field, const SummaryUnit& unit, int digits) {
+            return formatQuantity(unit.fromSI(field.si(m)), toQString(unit.symbol), digits);
+        };
         names << tr("Cycle time:") << tr("Cycles:") << tr("Plan duration:")
               << tr("Peak total demand:") << tr("Mean total demand:") << tr("Energy per cycle:")
               << tr("Energy per operating hour:") << tr("Energy demand (plan):")
               << tr("Recoverable energy (plan):");
-        values << formatQuantity(m.cycle_time_s, s, 5) << QString::number(m.cycles)
-               << formatQuantity(m.duration_s, s, 6)
-               << tr("%1 at %2")
-                      .arg(formatQuantity(m.peak_total_demand.value / 1e3, QStringLiteral("kW"), 4),
-                           formatQuantity(m.peak_total_demand.time_s, s, 5))
-               << formatQuantity(m.mean_power_W / 1e3, QStringLiteral("kW"), 4)
-               << formatQuantity(m.energy_per_cycle_J / 1e3, QStringLiteral("kJ"), 4)
-               << formatQuantity(m.energy_per_hour_J / 3.6e6, QStringLiteral("kWh/h"), 4)
-               << tr("%1 (%2)").arg(
-                      formatQuantity(m.energy_demand_J / 1e3, QStringLiteral("kJ"), 4),
-                      formatQuantity(m.energy_demand_J / 3.6e6, QStringLiteral("kWh"), 4))
-               << tr("%1 (%2)").arg(
-                      formatQuantity(m.energy_recoverable_J / 1e3, QStringLiteral("kJ"), 4),
-                      formatQuantity(m.energy_recoverable_J / 3.6e6, QStringLiteral("kWh"), 4));
+        values << show(f::kCycleTime, 5) << QString::number(m.cycles) << show(f::kDuration, 6)
+               << tr("%1 at %2").arg(show(f::kPeakTotalDemand, 4), show(f::kPeakTotalDemandTime, 5))
+               << show(f::kMeanPower, 4) << show(f::kEnergyPerCycle, 4)
+               << show(f::kEnergyPerHour, 4)
+               << tr("%1 (%2)").arg(showIn(f::kEnergyDemand, kUnitKilojoule, 4),
+                                    show(f::kEnergyDemand, 4))
+               << tr("%1 (%2)").arg(showIn(f::kEnergyRecoverable, kUnitKilojoule, 4),
+                                    show(f::kEnergyRecoverable, 4));
     }
     for (std::size_t i = 0; i < figureLabels_.size(); ++i) {
         const bool used = static_cast<qsizetype>(i) < names.size();

@@ -3,7 +3,7 @@
 // The summary dock, in three tabs: the plan's key figures (cycle time, peak and mean total
 // demand, energy per cycle and per operating hour, recoverable energy), the per-actuator table
 // and the per-task energy ledger (task × actuator, kJ), both tables sortable. Everything comes from
-// the latest computation's Summary; nothing is computed here but unit conversions.
+// the latest computation's Summary, in the units of the summary table (profile/summaryfields.h).
 
 #include <QWidget>
 

@@ -3,6 +3,7 @@
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "io/files.h"
+#include "profile/summaryfields.h"
 #include "json/jsonwriter.h"
 
 #include <cmath>
@@ -10,8 +11,6 @@
 namespace lpg::io {
 
 namespace {
-
-constexpr double kJ_per_kWh = 3.6e6;
 
 class CsvBuilder {
 public:
@@ -39,9 +38,9 @@ public:
         appendCsvNumber(out_, std::isfinite(v) ? v : 0.0, f_.decimal);
         return *this;
     }
-    CsvBuilder& opt(const std::optional<double>& v, double scale = 1) {
+    CsvBuilder& opt(const std::optional<double>& v) {
         if (v)
-            return num(*v * scale);
+            return num(*v);
         sep();
         return *this;
     }
@@ -66,8 +65,8 @@ private:
 json::Value num(double v) {
     return json::Value(std::isfinite(v) ? v : 0.0);
 }
-json::Value opt(const std::optional<double>& v, double scale = 1) {
-    return v ? num(*v * scale) : json::Value();
+json::Value opt(const std::optional<double>& v) {
+    return v ? num(*v) : json::Value();
 }
 
 } // namespace
@@ -77,10 +76,6 @@ std::string summaryCsv(const Plan& plan, const Summary& s, const Messages& messa
     CsvBuilder c(format);
     c.text("section").text("quantity").text("value").text("unit");
     c.endRow();
-    auto row = [&](const char* q, double v, const char* unit) {
-        c.text("plan").text(q).num(v).text(unit);
-        c.endRow();
-    };
     c.text("plan").text("name").text(plan.name).text("");
     c.endRow();
     c.text("plan")
@@ -88,51 +83,23 @@ std::string summaryCsv(const Plan& plan, const Summary& s, const Messages& messa
         .text(plan.machine.machine ? plan.machine.machine->id : std::string())
         .text("");
     c.endRow();
-    row("cycle_time", s.cycle_time_s, "s");
-    row("cycles", s.cycles, "");
-    row("duration", s.duration_s, "s");
-    row("energy_demand", s.energy_demand_J / kJ_per_kWh, "kWh");
-    row("energy_demand_per_cycle", s.cycles > 0 ? s.energy_demand_J / s.cycles / 1e3 : 0, "kJ");
-    row("energy_recoverable", s.energy_recoverable_J / kJ_per_kWh, "kWh");
-    row("mean_power", s.mean_power_W / 1e3, "kW");
-    row("energy_per_operating_hour", s.energy_per_hour_J / kJ_per_kWh, "kWh/h");
-    row("peak_total_demand", s.peak_total_demand.value / 1e3, "kW");
-    row("peak_total_demand_time", s.peak_total_demand.time_s, "s");
+    for (const PlanSummaryField* f : kPlanSummaryFields) {
+        c.text("plan")
+            .text(std::string(f->key))
+            .num(f->display(s))
+            .text(std::string(f->unit.symbol));
+        c.endRow();
+    }
     c.blank();
 
-    c.text("section")
-        .text("actuator")
-        .text("peak_demand_kW")
-        .text("peak_demand_time_s")
-        .text("mean_demand_kW")
-        .text("energy_demand_kWh")
-        .text("energy_demand_kJ")
-        .text("energy_recoverable_kWh")
-        .text("energy_recoverable_kJ")
-        .text("net_work_kJ")
-        .text("peak_force_kN")
-        .text("peak_pressure_bar")
-        .text("peak_rod_speed_m_s")
-        .text("peak_torque_kNm")
-        .text("min_length_m")
-        .text("max_length_m");
+    c.text("section").text("actuator");
+    for (const ActuatorSummaryField* f : kActuatorSummaryCsvFields)
+        c.text(f->unit.fileKey(f->key));
     c.endRow();
     for (const ActuatorSummary& a : s.actuators) {
-        c.text("actuator")
-            .text(a.id)
-            .num(a.peak_demand.value / 1e3)
-            .num(a.peak_demand.time_s)
-            .num(a.mean_demand_W / 1e3)
-            .num(a.energy_demand_J / kJ_per_kWh)
-            .num(a.energy_demand_J / 1e3)
-            .num(a.energy_recoverable_J / kJ_per_kWh)
-            .num(a.energy_recoverable_J / 1e3)
-            .num(a.energy_power_J / 1e3);
-        c.opt(a.peak_force ? std::optional<double>(a.peak_force->value) : std::nullopt, 1e-3);
-        c.opt(a.peak_pressure ? std::optional<double>(a.peak_pressure->value) : std::nullopt, 1e-5);
-        c.opt(a.peak_rod_speed ? std::optional<double>(a.peak_rod_speed->value) : std::nullopt);
-        c.opt(a.peak_torque ? std::optional<double>(a.peak_torque->value) : std::nullopt, 1e-3);
-        c.opt(a.min_length_m).opt(a.max_length_m);
+        c.text("actuator").text(a.id);
+        for (const ActuatorSummaryField* f : kActuatorSummaryCsvFields)
+            c.opt(f->display(a));
         c.endRow();
     }
     c.blank();
@@ -168,7 +135,7 @@ std::string summaryCsv(const Plan& plan, const Summary& s, const Messages& messa
             .opt(t.ramp)
             .text(t.adjustment);
         for (double e : t.energy_J)
-            c.num(e / 1e3);
+            c.num(kTaskEnergyUnit.fromSI(e));
         c.endRow();
     }
     c.blank();
@@ -200,42 +167,15 @@ json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& mess
     json::Value p{json::Object{}};
     p.set("name", json::Value(plan.name));
     p.set("machine", json::Value(plan.machine.machine ? plan.machine.machine->id : std::string()));
-    p.set("cycle_time_s", num(s.cycle_time_s));
-    p.set("cycles", num(s.cycles));
-    p.set("duration_s", num(s.duration_s));
-    p.set("energy_demand_kWh", num(s.energy_demand_J / kJ_per_kWh));
-    p.set("energy_demand_per_cycle_kJ", num(s.cycles > 0 ? s.energy_demand_J / s.cycles / 1e3 : 0));
-    p.set("energy_recoverable_kWh", num(s.energy_recoverable_J / kJ_per_kWh));
-    p.set("mean_power_kW", num(s.mean_power_W / 1e3));
-    p.set("energy_per_operating_hour_kWh_h", num(s.energy_per_hour_J / kJ_per_kWh));
-    p.set("peak_total_demand_kW", num(s.peak_total_demand.value / 1e3));
-    p.set("peak_total_demand_time_s", num(s.peak_total_demand.time_s));
+    for (const PlanSummaryField* f : kPlanSummaryFields)
+        p.set(f->unit.fileKey(f->key), num(f->display(s)));
     o.set("plan", std::move(p));
     json::Array acts;
     for (const ActuatorSummary& a : s.actuators) {
         json::Value x{json::Object{}};
         x.set("id", json::Value(a.id));
-        x.set("peak_demand_kW", num(a.peak_demand.value / 1e3));
-        x.set("peak_demand_time_s", num(a.peak_demand.time_s));
-        x.set("mean_demand_kW", num(a.mean_demand_W / 1e3));
-        x.set("energy_demand_kJ", num(a.energy_demand_J / 1e3));
-        x.set("energy_demand_kWh", num(a.energy_demand_J / kJ_per_kWh));
-        x.set("energy_recoverable_kJ", num(a.energy_recoverable_J / 1e3));
-        x.set("energy_recoverable_kWh", num(a.energy_recoverable_J / kJ_per_kWh));
-        x.set("net_work_kJ", num(a.energy_power_J / 1e3));
-        x.set("peak_force_kN",
-              opt(a.peak_force ? std::optional<double>(a.peak_force->value) : std::nullopt, 1e-3));
-        x.set("peak_pressure_bar",
-              opt(a.peak_pressure ? std::optional<double>(a.peak_pressure->value) : std::nullopt,
-                  1e-5));
-        x.set(
-            "peak_rod_speed_m_s",
-            opt(a.peak_rod_speed ? std::optional<double>(a.peak_rod_speed->value) : std::nullopt));
-        x.set(
-            "peak_torque_kNm",
-            opt(a.peak_torque ? std::optional<double>(a.peak_torque->value) : std::nullopt, 1e-3));
-        x.set("min_length_m", opt(a.min_length_m));
-        x.set("max_length_m", opt(a.max_length_m));
+        for (const ActuatorSummaryField* f : kActuatorSummaryJsonFields)
+            x.set(f->unit.fileKey(f->key), opt(f->display(a)));
         acts.push_back(std::move(x));
     }
     o.set("actuators", json::Value(std::move(acts)));
@@ -256,7 +196,7 @@ json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& mess
         x.set("adjustment", json::Value(t.adjustment));
         json::Value e{json::Object{}};
         for (std::size_t a = 0; a < t.energy_J.size() && a < s.actuators.size(); ++a)
-            e.set(s.actuators[a].id, num(t.energy_J[a] / 1e3));
+            e.set(s.actuators[a].id, num(kTaskEnergyUnit.fromSI(t.energy_J[a])));
         x.set("energy_demand_kJ", std::move(e));
         tasks.push_back(std::move(x));
     }
@@ -302,33 +242,32 @@ bool writeSummary(const std::string& path, const Plan& plan, const Summary& summ
 
 std::string summaryText(const Plan& plan, const Summary& s) {
     (void)plan;
+    namespace f = summaryfield;
     std::string out;
     auto r = [](double v, int d = 4) { return formatRounded(v, d); };
     out += substitute(translate("Summary", "cycle time %1 s × %2 cycle(s) = %3 s\n"),
                       {r(s.cycle_time_s, 6), std::to_string(s.cycles), r(s.duration_s, 6)});
     out += substitute(
         translate("Summary", "energy demand %1 kWh (%2 kJ per cycle), recoverable %3 kWh\n"),
-        {r(s.energy_demand_J / kJ_per_kWh), r(s.cycles ? s.energy_demand_J / s.cycles / 1e3 : 0),
-         r(s.energy_recoverable_J / kJ_per_kWh)});
+        {r(f::kEnergyDemand.display(s)), r(f::kEnergyPerCycle.display(s)),
+         r(f::kEnergyRecoverable.display(s))});
     out += substitute(
         translate("Summary",
                   "mean power %1 kW = %2 kWh per operating hour; peak total demand %3 kW "
                   "at t = %4 s\n"),
-        {r(s.mean_power_W / 1e3), r(s.energy_per_hour_J / kJ_per_kWh),
-         r(s.peak_total_demand.value / 1e3), r(s.peak_total_demand.time_s)});
+        {r(f::kMeanPower.display(s)), r(f::kEnergyPerHour.display(s)),
+         r(f::kPeakTotalDemand.display(s)), r(f::kPeakTotalDemandTime.display(s))});
     for (const ActuatorSummary& a : s.actuators) {
+        auto value = [&](const ActuatorSummaryField& field) { return r(*field.display(a)); };
         out += substitute(translate("Summary", "  %1: peak %2 kW, energy %3 kJ, recoverable %4 kJ"),
-                          {a.id, r(a.peak_demand.value / 1e3), r(a.energy_demand_J / 1e3),
-                           r(a.energy_recoverable_J / 1e3)});
+                          {a.id, value(f::kPeakDemand), value(f::kActuatorEnergyKJ),
+                           value(f::kActuatorRecoverableKJ)});
         if (a.peak_force)
-            out += substitute(translate("Summary", ", peak |F| %1 kN"),
-                              {r(a.peak_force->value / 1e3)});
+            out += substitute(translate("Summary", ", peak |F| %1 kN"), {value(f::kPeakForce)});
         if (a.peak_pressure)
-            out += substitute(translate("Summary", ", peak p %1 bar"),
-                              {r(a.peak_pressure->value / 1e5)});
+            out += substitute(translate("Summary", ", peak p %1 bar"), {value(f::kPeakPressure)});
         if (a.peak_torque && !a.peak_force)
-            out += substitute(translate("Summary", ", peak |M| %1 kNm"),
-                              {r(a.peak_torque->value / 1e3)});
+            out += substitute(translate("Summary", ", peak |M| %1 kNm"), {value(f::kPeakTorque)});
         out += "\n";
     }
     return out;

@@ -7,6 +7,7 @@
 
 #include "io/csvwriter.h"
 #include "io/summarywriter.h"
+#include "profile/summaryfields.h"
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
@@ -295,6 +296,7 @@ private slots:
     void summaryFromCsv();
     void ledger();
     void summaryJsonMatchesCsv();
+    void summaryFieldTable();
     void pressureLimitWarning();
     void contextAngleWarnings();
     void vanishingMomentArm_data();
@@ -656,6 +658,59 @@ void TestReports::summaryJsonMatchesCsv() {
     // Messages: the same list.
     QCOMPARE(j.value.find("messages")->toArray().size(), sections.at("message").size() - 1);
     QCOMPARE(j.value.find("messages")->toArray().size(), r->c.messages.items().size());
+}
+
+// The one table of summary figures: file keys, SI → display units, and the version-1 layout
+// (docs/model.md "Summary report") it spells.
+void TestReports::summaryFieldTable() {
+    using namespace lpg;
+    QCOMPARE(kUnitKilowattHourPerHour.fileKey("energy_per_operating_hour"),
+             std::string("energy_per_operating_hour_kWh_h"));
+    QCOMPARE(kUnitMetrePerSecond.fileKey("peak_rod_speed"), std::string("peak_rod_speed_m_s"));
+    QCOMPARE(kUnitCount.fileKey("cycles"), std::string("cycles"));
+    QCOMPARE(kUnitKilowatt.fromSI(1500), 1.5);
+    QCOMPARE(kUnitKilojoule.fromSI(2.5e5), 250.0);
+    QCOMPARE(kUnitKilowattHour.fromSI(7.2e6), 2.0);
+    QCOMPARE(kUnitKilonewton.fromSI(2500), 2.5);
+    QCOMPARE(kUnitKilonewtonMetre.fromSI(-4000), -4.0);
+    QCOMPARE(kUnitBar.fromSI(1.7e7), 170.0);
+    QCOMPARE(kUnitSecond.fromSI(3.25), 3.25);
+    // Not applicable stays not applicable; a peak is shown in its unit.
+    ActuatorSummary a;
+    a.energy_demand_J = 9e6;
+    a.peak_pressure = Peak{2e7, 1.5};
+    QVERIFY(!summaryfield::kPeakForce.display(a));
+    QCOMPARE(*summaryfield::kPeakPressure.display(a), 200.0);
+    QCOMPARE(*summaryfield::kActuatorEnergyKWh.display(a), 2.5);
+    QCOMPARE(*summaryfield::kActuatorEnergyKJ.display(a), 9000.0);
+    Summary s;
+    s.cycles = 4;
+    s.energy_per_cycle_J = 5e4;
+    QCOMPARE(summaryfield::kCycles.display(s), 4.0);
+    QCOMPARE(summaryfield::kEnergyPerCycle.display(s), 50.0);
+    // The layout of the files.
+    std::vector<std::string> plan, csv, json;
+    for (const PlanSummaryField* f : kPlanSummaryFields)
+        plan.push_back(f->unit.fileKey(f->key));
+    for (const ActuatorSummaryField* f : kActuatorSummaryCsvFields)
+        csv.push_back(f->unit.fileKey(f->key));
+    for (const ActuatorSummaryField* f : kActuatorSummaryJsonFields)
+        json.push_back(f->unit.fileKey(f->key));
+    QCOMPARE(plan,
+             (std::vector<std::string>{"cycle_time_s", "cycles", "duration_s", "energy_demand_kWh",
+                                       "energy_demand_per_cycle_kJ", "energy_recoverable_kWh",
+                                       "mean_power_kW", "energy_per_operating_hour_kWh_h",
+                                       "peak_total_demand_kW", "peak_total_demand_time_s"}));
+    QCOMPARE(csv, (std::vector<std::string>{
+                      "peak_demand_kW", "peak_demand_time_s", "mean_demand_kW", "energy_demand_kWh",
+                      "energy_demand_kJ", "energy_recoverable_kWh", "energy_recoverable_kJ",
+                      "net_work_kJ", "peak_force_kN", "peak_pressure_bar", "peak_rod_speed_m_s",
+                      "peak_torque_kNm", "min_length_m", "max_length_m"}));
+    QCOMPARE(json, (std::vector<std::string>{
+                       "peak_demand_kW", "peak_demand_time_s", "mean_demand_kW", "energy_demand_kJ",
+                       "energy_demand_kWh", "energy_recoverable_kJ", "energy_recoverable_kWh",
+                       "net_work_kJ", "peak_force_kN", "peak_pressure_bar", "peak_rod_speed_m_s",
+                       "peak_torque_kNm", "min_length_m", "max_length_m"}));
 }
 
 // p_max: at (45°, 90°) the boom pressure is 108.7193 bar empty and 168.7167 bar with 2000 kg
