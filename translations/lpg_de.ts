@@ -2769,7 +2769,7 @@
     <name>Messages</name>
     <message>
         <source>info</source>
-        <translation>Hinweis</translation>
+        <translation>Info</translation>
     </message>
     <message>
         <source>adjusted</source>
@@ -4010,22 +4010,6 @@
 <context>
     <name>lpg::ui::CheckMessageModel</name>
     <message>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <source>warning</source>
-        <translation>Warnung</translation>
-    </message>
-    <message>
-        <source>adjusted</source>
-        <translation>angepasst</translation>
-    </message>
-    <message>
-        <source>info</source>
-        <translation>Info</translation>
-    </message>
-    <message>
         <source>plan</source>
         <translation>Plan</translation>
     </message>
@@ -4801,22 +4785,6 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
 </context>
 <context>
     <name>lpg::ui::PlanTableModel</name>
-    <message>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <source>warning</source>
-        <translation>Warnung</translation>
-    </message>
-    <message>
-        <source>adjusted</source>
-        <translation>angepasst</translation>
-    </message>
-    <message>
-        <source>info</source>
-        <translation>Info</translation>
-    </message>
     <message>
         <source>No plan-check messages for this task.</source>
         <translation>Keine Meldungen der Planprüfung für diese Aufgabe.</translation>

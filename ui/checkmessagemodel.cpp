@@ -10,17 +10,7 @@
 namespace lpg::ui {
 
 QString severityDisplayName(Severity s) {
-    switch (s) {
-    case Severity::Error:
-        return CheckMessageModel::tr("error");
-    case Severity::Warning:
-        return CheckMessageModel::tr("warning");
-    case Severity::Adjustment:
-        return CheckMessageModel::tr("adjusted");
-    case Severity::Info:
-        return CheckMessageModel::tr("info");
-    }
-    return {};
+    return toQString(severityName(s));
 }
 
 QIcon severityDisplayIcon(Severity s) {

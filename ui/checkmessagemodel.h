@@ -50,7 +50,8 @@ private:
     std::vector<const Message*> rows_;
 };
 
-//! Translated severity name ("error", "warning", "adjusted", "info").
+//! Translated severity name ("error", "warning", "adjusted", "info"): the core's severityName(),
+//! the same word as in the CLI's output and the summary files.
 QString severityDisplayName(Severity s);
 //! Icon for a severity: a red cross, an amber triangle, a blue arrow, a grey i.
 QIcon severityDisplayIcon(Severity s);

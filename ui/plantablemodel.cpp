@@ -53,20 +53,6 @@ QIcon severityIcon(Severity s) {
     return s == Severity::Info ? QIcon() : severityDisplayIcon(s);
 }
 
-QString severityText(Severity s) {
-    switch (s) {
-    case Severity::Error:
-        return PlanTableModel::tr("error");
-    case Severity::Warning:
-        return PlanTableModel::tr("warning");
-    case Severity::Adjustment:
-        return PlanTableModel::tr("adjusted");
-    case Severity::Info:
-        return PlanTableModel::tr("info");
-    }
-    return {};
-}
-
 std::optional<double> toOptionalNumber(const QVariant& value, bool& ok) {
     ok = true;
     if (!value.isValid() || value.isNull())
@@ -221,7 +207,7 @@ std::vector<const Message*> PlanTableModel::messagesOf(int row, const QString& k
 QString PlanTableModel::statusToolTip(int row) const {
     QStringList lines;
     for (const Message* m : messagesOf(row))
-        lines << QStringLiteral("%1: %2").arg(severityText(m->severity),
+        lines << QStringLiteral("%1: %2").arg(severityDisplayName(m->severity),
                                               QString::fromStdString(m->text));
     if (lines.isEmpty())
         return tr("No plan-check messages for this task.");
@@ -315,7 +301,7 @@ QVariant PlanTableModel::displayData(int row, Column c) const {
             worst = std::max(worst, m->severity);
         if (!comp)
             return QString();
-        return worst == Severity::Info ? QStringLiteral("✓") : severityText(worst);
+        return worst == Severity::Info ? QStringLiteral("✓") : severityDisplayName(worst);
     }
     case Column::Count:
         break;
@@ -379,7 +365,7 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
         const QString key = planKeyOf(c);
         if (!key.isEmpty())
             for (const Message* m : messagesOf(row, key))
-                lines << QStringLiteral("%1: %2").arg(severityText(m->severity),
+                lines << QStringLiteral("%1: %2").arg(severityDisplayName(m->severity),
                                                       QString::fromStdString(m->text));
         if (c == Column::Load && !document_->task(row).load_kg)
             lines << tr("No load given: the payload stays as the previous task left it.");

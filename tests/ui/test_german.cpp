@@ -156,6 +156,13 @@ void TestGerman::coreMessagesAndParameters() {
         if (m.task == 3)
             comma = comma || QString::fromStdString(m.text).contains(QStringLiteral("5,05051 s"));
     QVERIFY(comma);
+    // One word per severity: the core's (the CLI and the summary files) is the check panel's
+    // and the plan table's.
+    QCOMPARE(QString::fromStdString(severityName(Severity::Info)), QStringLiteral("Info"));
+    QCOMPARE(severityDisplayName(Severity::Info), QStringLiteral("Info"));
+    QCOMPARE(severityDisplayName(Severity::Adjustment), QStringLiteral("angepasst"));
+    QCOMPARE(severityDisplayName(Severity::Warning), QStringLiteral("Warnung"));
+    QCOMPARE(severityDisplayName(Severity::Error), QStringLiteral("Fehler"));
     // The machine editor's groups and parameter labels.
     const QAbstractItemModel* params = w.machineEditor()->model();
     QStringList labels;
