@@ -53,20 +53,6 @@ QIcon severityIcon(Severity s) {
     return s == Severity::Info ? QIcon() : severityDisplayIcon(s);
 }
 
-QString severityText(Severity s) {
-    switch (s) {
-    case Severity::Error:
-        return PlanTableModel::tr("error");
-    case Severity::Warning:
-        return PlanTableModel::tr("warning");
-    case Severity::Adjustment:
-        return PlanTableModel::tr("adjusted");
-    case Severity::Info:
-        return PlanTableModel::tr("info");
-    }
-    return {};
-}
-
 std::optional<double> toOptionalNumber(const QVariant& value, bool& ok) {
     ok = true;
     if (!value.isValid() || value.isNull())
@@ -221,7 +207,7 @@ std::vector<const Message*> PlanTableModel::messagesOf(int row, const QString& k
 QString PlanTableModel::statusToolTip(int row) const {
     QStringList lines;
     for (const Message* m : messagesOf(row))
-        lines << QStringLiteral("%1: %2").arg(severityText(m->severity),
+        lines << QStringLiteral("%1: %2").arg(severityDisplayName(m->severity),
                                               QString::fromStdString(m->text));
     if (lines.isEmpty())
         return tr("No plan-check messages for this task.");
@@ -235,15 +221,9 @@ QVariant PlanTableModel::editData(int row, Column c) const {
     case Column::Task:
         return QString::fromStdString(t.name);
     case Column::Start:
-        switch (t.start) {
-        case StartMode::Append:
-            return QStringLiteral("append");
-        case StartMode::Simultaneous:
-            return QStringLiteral("simultan");
-        case StartMode::Absolute:
+        if (t.start == StartMode::Absolute)
             return t.time_ini_s;
-        }
-        return {};
+        return toQString(startKeyword(t.start));
     case Column::Duration:
         return opt(t.duration_s);
     case Column::From:
@@ -321,7 +301,7 @@ QVariant PlanTableModel::displayData(int row, Column c) const {
             worst = std::max(worst, m->severity);
         if (!comp)
             return QString();
-        return worst == Severity::Info ? QStringLiteral("✓") : severityText(worst);
+        return worst == Severity::Info ? QStringLiteral("✓") : severityDisplayName(worst);
     }
     case Column::Count:
         break;
@@ -385,7 +365,7 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
         const QString key = planKeyOf(c);
         if (!key.isEmpty())
             for (const Message* m : messagesOf(row, key))
-                lines << QStringLiteral("%1: %2").arg(severityText(m->severity),
+                lines << QStringLiteral("%1: %2").arg(severityDisplayName(m->severity),
                                                       QString::fromStdString(m->text));
         if (c == Column::Load && !document_->task(row).load_kg)
             lines << tr("No load given: the payload stays as the previous task left it.");
@@ -523,12 +503,12 @@ bool PlanTableModel::setData(const QModelIndex& index, const QVariant& value, in
         break;
     }
     case Column::Start: {
-        const QString s =
-            value.typeId() == QMetaType::QString ? value.toString().trimmed() : QString();
-        if (s == QLatin1StringView("append")) {
-            t.start = StartMode::Append;
-        } else if (s == QLatin1StringView("simultan") || s == QLatin1StringView("simultaneous")) {
-            t.start = StartMode::Simultaneous;
+        const std::optional<StartMode> mode =
+            value.typeId() == QMetaType::QString
+                ? startModeOf(value.toString().trimmed().toStdString())
+                : std::nullopt;
+        if (mode) {
+            t.start = *mode;
         } else {
             const auto v = toOptionalNumber(value, ok);
             if (!ok || !v)

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -19,6 +20,33 @@ enum class StartMode {
     Simultaneous, //!< "simultan": together with the previous task('s first copy)
     Absolute      //!< a number: seconds from the start of the cycle
 };
+
+//! The keywords of "time_ini" (model.md §1). Plan files, the plan table and the spreadsheet
+//! format write the first keyword of a mode and read all of them.
+struct StartKeyword {
+    std::string_view keyword;
+    StartMode mode;
+};
+inline constexpr StartKeyword kStartKeywords[] = {{"append", StartMode::Append},
+                                                  {"simultan", StartMode::Simultaneous},
+                                                  {"simultaneous", StartMode::Simultaneous}};
+
+//! The keyword written for `mode` ("append", "simultan"); empty for StartMode::Absolute (a
+//! number is written instead).
+constexpr std::string_view startKeyword(StartMode mode) {
+    for (const StartKeyword& k : kStartKeywords)
+        if (k.mode == mode)
+            return k.keyword;
+    return {};
+}
+
+//! The start mode a keyword stands for; nullopt for anything else (e.g. a number).
+constexpr std::optional<StartMode> startModeOf(std::string_view keyword) {
+    for (const StartKeyword& k : kStartKeywords)
+        if (k.keyword == keyword)
+            return k.mode;
+    return std::nullopt;
+}
 
 //! Value of a machine-specific or context parameter.
 using TaskValue = std::variant<double, std::string, bool>;
@@ -54,18 +82,30 @@ enum class Dynamics {
 struct PoseValue {
     std::string dof;  //!< DOF id ("boom")
     double value = 0; //!< [deg | m]
+
+    bool operator==(const PoseValue&) const = default;
 };
 
-struct Plan {
+//! The plan-wide settings of a plan file (model.md §2.1), edited together (Edit → Plan
+//! Settings…): everything but the machine and the task list. A Plan is its settings plus those,
+//! so `plan.default_ramp` is the setting itself and `plan.settings()` all of them at once.
+struct PlanSettings {
     std::string name;                //!< title shown in the GUI and reports
-    MachineRef machine;              //!< the machine the plan runs on
     double sample_interval_s = 0.01; //!< Δt of the output grid [s], 1e-4 … 1
     double default_ramp = 0.25;      //!< ramp fraction used for unreachable tasks [-]
     int cycle_repeats = 1;           //!< how many times the whole task list runs [-]
     Dynamics dynamics = Dynamics::QuasiStatic;
     std::vector<PoseValue> initial_pose; //!< joint values at t = 0 [deg | m]
-    std::vector<Task> tasks;             //!< task_list
 
+    bool operator==(const PlanSettings&) const = default;
+};
+
+struct Plan : PlanSettings {
+    MachineRef machine;      //!< the machine the plan runs on
+    std::vector<Task> tasks; //!< task_list
+
+    PlanSettings& settings() { return *this; }
+    const PlanSettings& settings() const { return *this; }
     const PoseValue* findInitialPose(std::string_view dof) const;
 };
 
