@@ -32,6 +32,7 @@ set(LPG_MODEL_TESTS
     wheelloader
     decimate
     parameterdocs
+    machineparts
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)

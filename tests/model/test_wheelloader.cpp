@@ -358,7 +358,7 @@ void TestWheelLoader::planChecks_data() {
     QTest::newRow("traction above adhesion")
         << preset << QStringLiteral(R"("travel": 0, "lift": -32, "bucket": 0)")
         << R"({"task": "dig", "params": {"duration": 5.5, "value_ini": 0, "value_fin": 8.2, "velocity_max": 2.49, "ramp %": 0.4, "s_p": 1.2, "material": "blasted_rock"}})"
-        << "mechanics.adhesion"
+        << "check.adhesion"
         << "drive" << int(Severity::Warning);
     QTest::newRow("dig without s_p")
         << preset << pose
@@ -409,7 +409,7 @@ void TestWheelLoader::planChecks() {
     for (const Message& m : found)
         match = match || (m.field == field.toStdString() && int(m.severity) == severity);
     QVERIFY2(match, qPrintable(allTexts(r.messages)));
-    if (code == QLatin1String("mechanics.adhesion")) {
+    if (code == QLatin1String("check.adhesion")) {
         // Reported with its time, inside the dig.
         QVERIFY(found.front().time_s && *found.front().time_s > 3 && *found.front().time_s < 5.5);
     }
