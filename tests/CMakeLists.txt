@@ -34,6 +34,7 @@ set(LPG_MODEL_TESTS
     decimate
     parameterdocs
     profilequery
+    machineparts
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)

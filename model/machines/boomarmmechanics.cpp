@@ -8,7 +8,8 @@
 #include "core/numberformat.h"
 #include "core/simd.h"
 #include "core/text.h"
-#include "machines/actuators.h"
+#include "machines/parts/drawing.h"
+#include "machines/parts/events.h"
 #include "plan/plan.h"
 
 #include <algorithm>
@@ -19,9 +20,8 @@ namespace lpg {
 
 namespace {
 
-constexpr double kG = 9.81;      // [m/s²] (model.md: g = 9.81)
-constexpr double kRhoAir = 1.2;  // [kg/m³]
-constexpr double kMinArm = 1e-5; // a moment arm below this [m] counts as vanished
+using parts::kG;
+using parts::kMinArm;
 
 enum Channel : std::size_t {
     BoomTorque,
@@ -53,12 +53,6 @@ enum Channel : std::size_t {
     ChannelCount
 };
 
-struct DriveTask {
-    double f = 0;     //!< rolling resistance [-]
-    double sin_g = 0; //!< sin γ
-    double cos_g = 1; //!< cos γ
-};
-
 //! Inputs of the per-sample kernel: trigonometry of pass 1, kinematics, outputs, constants.
 struct KernelIn {
     std::size_t n;
@@ -70,6 +64,41 @@ struct KernelIn {
     double Lb, La, rA, mb, ma, mg, lAB, xc, yc, lBD, lDC, mu, DL, boxI, boxM, boxMass, pb;
     double bAp, bAa, aAp, aAa; // cylinder areas [m²]
 };
+
+//! A cylinder's areas and their reciprocals (one division per block, not per sample).
+struct KernelAreas {
+    double Ap, Aa, invAp, invAa; // [m², 1/m²]
+};
+
+//! The eight channels of a cylinder between the pin S fixed to the proximal body and the pin M
+//! that turns with the joint (both relative to the joint), for joint torque τ and joint rate ω:
+//! l = |M − S|, moment arm r = (M × (M − S))/l, F = τ/r = τ·l/(M × (M − S)) from one division
+//! (d = 1/(l·cross)); a pin on the other (l = 0) or a vanishing cross product: no arm, no force.
+[[gnu::always_inline]] inline void pinCylinder(double Mx, double My, double Sx, double Sy,
+                                               double tau, double w, double pb,
+                                               const KernelAreas& A, double* const* out,
+                                               std::size_t first, std::size_t i, double* arm) {
+    const double ex = Mx - Sx;
+    const double ey = My - Sy;
+    const double l = std::sqrt(ex * ex + ey * ey);
+    const double cross = Mx * ey - My * ex;
+    const double lc = l * cross;
+    const double d = lc != 0 ? 1.0 / lc : 0.0;
+    const double r = cross * cross * d;
+    const bool ok = std::fabs(r) >= kMinArm;
+    const double F = ok ? tau * l * l * d : 0.0;
+    const double v = r * w;
+    const double P = tau * w;
+    arm[i] = r;
+    out[first + 0][i] = tau;
+    out[first + 1][i] = l;
+    out[first + 2][i] = v;
+    out[first + 3][i] = F;
+    out[first + 4][i] = F >= 0 ? F * A.invAp : -F * A.invAa;
+    out[first + 5][i] = P;
+    out[first + 6][i] = P >= 0 ? P : pb * (v > 0 ? A.Ap : A.Aa) * std::fabs(v);
+    out[first + 7][i] = P < 0 ? -P : 0.0;
+}
 
 template <bool rigid>
 [[gnu::always_inline]] inline void kernelBody(const KernelIn& k) {
@@ -83,8 +112,8 @@ template <bool rigid>
     const double Lb = k.Lb, La = k.La, rA = k.rA, mb = k.mb, ma = k.ma, mg = k.mg;
     const double lAB = k.lAB, xc = k.xc, yc = k.yc, lBD = k.lBD, lDC = k.lDC, mu = k.mu, DL = k.DL;
     const double boxI = k.boxI, boxM = k.boxM, boxMass = k.boxMass, pb = k.pb;
-    const double bAp = k.bAp, bAa = k.bAa, aAp = k.aAp, aAa = k.aAa;
-    const double bInvAp = 1 / bAp, bInvAa = 1 / bAa, aInvAp = 1 / aAp, aInvAa = 1 / aAa;
+    const KernelAreas boomAreas{k.bAp, k.bAa, 1 / k.bAp, 1 / k.bAa};
+    const KernelAreas armAreas{k.aAp, k.aAa, 1 / k.aAp, 1 / k.aAa};
     // Branch-free per-sample mechanics (vectorizes; selects instead of branches). The channels
     // are distinct arrays, so iterations are independent (ivdep).
     LPG_IVDEP
@@ -119,61 +148,12 @@ template <bool rigid>
             tauD += M12 * al1[i] + M22 * al2[i] + h * w1[i] * w1[i];
         }
 
-        // Boom cylinder (§4.3): C = (x_c, y_c), B = l_AB·u(θ1).
-        {
-            const double Bx = lAB * cb;
-            const double By = lAB * sb;
-            const double dx = Bx - xc;
-            const double dy = By - yc;
-            const double l = std::sqrt(dx * dx + dy * dy);
-            // r = cross/l and F = τ/r = τ·l/cross from one division, d = 1/(l·cross); B on C
-            // (l = 0) or a vanishing cross product: no moment arm, no force.
-            const double cross = Bx * dy - By * dx;
-            const double lc = l * cross;
-            const double d = lc != 0 ? 1.0 / lc : 0.0;
-            const double r = cross * cross * d;
-            const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauA * l * l * d : 0.0;
-            const double v = r * w1[i];
-            const double P = tauA * w1[i];
-            rBoom[i] = r;
-            out[BoomTorque][i] = tauA;
-            out[BoomLength][i] = l;
-            out[BoomSpeed][i] = v;
-            out[BoomForce][i] = F;
-            out[BoomPressure][i] = F >= 0 ? F * bInvAp : -F * bInvAa;
-            out[BoomPower][i] = P;
-            out[BoomDemand][i] = P >= 0 ? P : pb * (v > 0 ? bAp : bAa) * std::fabs(v);
-            out[BoomRecoverable][i] = P < 0 ? -P : 0.0;
-        }
-
-        // Arm cylinder: B' = −l_BD·u(θ1), C' = s·l_DC·u(φ), relative to D.
-        {
-            const double Bx = -lBD * cb;
-            const double By = -lBD * sb;
-            const double Cx = lDC * cp;
-            const double Cy = lDC * sp;
-            const double ex = Cx - Bx;
-            const double ey = Cy - By;
-            const double l = std::sqrt(ex * ex + ey * ey);
-            const double cross = Cx * ey - Cy * ex;
-            const double lc = l * cross;
-            const double d = lc != 0 ? 1.0 / lc : 0.0;
-            const double r = cross * cross * d;
-            const bool ok = std::fabs(r) >= kMinArm;
-            const double F = ok ? tauD * l * l * d : 0.0;
-            const double v = r * w2[i];
-            const double P = tauD * w2[i];
-            rArm[i] = r;
-            out[ArmTorque][i] = tauD;
-            out[ArmLength][i] = l;
-            out[ArmSpeed][i] = v;
-            out[ArmForce][i] = F;
-            out[ArmPressure][i] = F >= 0 ? F * aInvAp : -F * aInvAa;
-            out[ArmPower][i] = P;
-            out[ArmDemand][i] = P >= 0 ? P : pb * (v > 0 ? aAp : aAa) * std::fabs(v);
-            out[ArmRecoverable][i] = P < 0 ? -P : 0.0;
-        }
+        // Boom cylinder (§4.3): from C = (x_c, y_c) to B = l_AB·u(θ1), about A.
+        pinCylinder(lAB * cb, lAB * sb, xc, yc, tauA, w1[i], pb, boomAreas, out, BoomTorque, i,
+                    rBoom);
+        // Arm cylinder: from B' = −l_BD·u(θ1) to C' = s·l_DC·u(φ), about D.
+        pinCylinder(lDC * cp, lDC * sp, -lBD * cb, -lBD * sb, tauD, w2[i], pb, armAreas, out,
+                    ArmTorque, i, rArm);
 
         // Swing (§4.4).
         {
@@ -190,17 +170,9 @@ template <bool rigid>
                               mtip * 2 * xE * xEd;
             const double Mk = kG * std::fabs(boxM + mb * xb + ma * xa + mtip * xE);
             const double Fa = kG * (boxMass + mb + ma + mtip);
-            const double Mf = mu / 2 * (4.4 * Mk + Fa * DL);
-            const double w = wS[i];
-            const double friction = w > 0 ? Mf : (w < 0 ? -Mf : 0.0);
-            const double M = I * aS[i] + Id * w + friction;
-            const double P = M * w;
-            out[SwingInertia][i] = I;
-            out[SwingTorque][i] = M;
-            out[SwingFriction][i] = friction;
-            out[SwingPower][i] = P;
-            out[SwingDemand][i] = P > 0 ? P : 0.0;
-            out[SwingRecoverable][i] = P < 0 ? -P : 0.0;
+            const double Mf = parts::slewingRingFriction(mu, DL, Mk, Fa);
+            parts::writeSwing(out, SwingInertia, i,
+                              parts::swingSample(I, Id, aS[i], wS[i], Mf, 0.0));
         }
     }
 }
@@ -217,69 +189,35 @@ class BoomArmEvaluator final : public MachineEvaluator {
 public:
     BoomArmEvaluator(const BoomArmParams& p, const Plan& plan)
         : p_(p)
-        , boom_(p.boom_cylinder.n, p.boom_cylinder.bore_mm, p.boom_cylinder.rod_mm)
-        , arm_(p.arm_cylinder.n, p.arm_cylinder.bore_mm, p.arm_cylinder.rod_mm)
+        , boom_(p.boom_cylinder)
+        , arm_(p.arm_cylinder)
         , rigid_(plan.dynamics == Dynamics::RigidBody) {
-        p_back_ = p.p_back_bar * 1e5;
+        p_back_ = p.hydraulics.p_back();
         s_arm_ = p.arm_cylinder.layout == ArmLayout::Direct ? 1.0 : -1.0;
         for (const Box& b : p.boxes) {
             box_inertia_ += b.mass * ((b.length * b.length + b.width * b.width) / 12 + b.d * b.d);
             box_moment_ += b.mass * b.d;
             box_mass_ += b.mass;
         }
-        drive_.resize(plan.tasks.size());
-        for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
-            const Task& t = plan.tasks[i];
-            DriveTask& d = drive_[i];
-            d.f = p.f;
-            if (const TaskValue* s = t.findExtra("surface");
-                s && std::holds_alternative<std::string>(*s)) {
-                const double f = surfaceRollingResistance(std::get<std::string>(*s));
-                if (f >= 0)
-                    d.f = f;
-            }
-            if (const TaskValue* f = t.findExtra("rolling_resistance");
-                f && std::holds_alternative<double>(*f))
-                d.f = std::get<double>(*f);
-            if (const TaskValue* g = t.findExtra("grade_percent");
-                g && std::holds_alternative<double>(*g)) {
-                const double gamma = std::atan(std::get<double>(*g) / 100);
-                d.sin_g = std::sin(gamma);
-                d.cos_g = std::cos(gamma);
-            }
-        }
+        drive_.reserve(plan.tasks.size());
+        for (const Task& t : plan.tasks)
+            drive_.push_back(parts::resolveDrive(t, p.f, "surface", parts::groundSurfaces()));
     }
 
     void evaluate(const SampleBlock& b) const override;
 
 private:
-    void vanished(const SampleBlock& b, const double* arm, const char* actuator) const;
-
     BoomArmParams p_;
-    HydraulicCylinder boom_;
-    HydraulicCylinder arm_;
+    parts::CylinderAreas boom_;
+    parts::CylinderAreas arm_;
     bool rigid_;
     double p_back_ = 0;
     double s_arm_ = 1;
     double box_inertia_ = 0; //!< Σ m·((l² + w²)/12 + d²) [kg m²]
     double box_moment_ = 0;  //!< Σ m·d [kg m]
     double box_mass_ = 0;    //!< Σ m [kg]
-    std::vector<DriveTask> drive_;
+    std::vector<parts::DriveSettings> drive_;
 };
-
-//! Reports the first sample of a block whose moment arm vanished, with the count.
-void BoomArmEvaluator::vanished(const SampleBlock& b, const double* arm,
-                                const char* actuator) const {
-    if (!b.events)
-        return;
-    const std::size_t count = simd::countBelowAbs(arm, b.size, kMinArm);
-    if (count == 0)
-        return;
-    std::size_t first = 0;
-    while (first + 1 < b.size && std::fabs(arm[first]) >= kMinArm)
-        ++first;
-    b.events->push_back(vanishedArmEvent(actuator, b.time[first], arm[first], count));
-}
 
 namespace {
 
@@ -356,8 +294,8 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
                p_.boom_cylinder.y_c,
                p_.arm_cylinder.l_BD,
                p_.arm_cylinder.l_DC * s_arm_,
-               p_.mu,
-               p_.D_L,
+               p_.slewing.mu,
+               p_.slewing.D_L,
                box_inertia_,
                box_moment_,
                box_mass_,
@@ -370,8 +308,8 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
         kernelRigid(k);
     else
         kernelQuasiStatic(k);
-    vanished(b, rBoom, "boom");
-    vanished(b, rArm, "arm");
+    parts::reportVanishedArms(b, rBoom, "boom");
+    parts::reportVanishedArms(b, rArm, "arm");
 
     // Drive (§4.5): F = 0 outside drive tasks; runs of one task share its settings.
     const double* xd = b.qd[D::Travel];
@@ -389,23 +327,12 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
             std::fill(out[DriveDemand] + i, out[DriveDemand] + j, 0.0);
             std::fill(out[DriveRecoverable] + i, out[DriveRecoverable] + j, 0.0);
         } else {
-            const DriveTask& d = drive_[static_cast<std::size_t>(t)];
-            const double mOp = p_.operating_mass;
-            const double delta = p_.delta;
-            const double drag = 0.5 * kRhoAir * p_.c_dA;
-            const double eta = p_.eta_drive;
-            for (std::size_t k = i; k < j; ++k) {
-                const double m = mOp + payload[k];
-                const double v = xd[k];
-                const double sgn = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
-                const double F = delta * m * xdd[k] + m * kG * d.sin_g +
-                                 sgn * (m * kG * d.f * d.cos_g + drag * v * v);
-                const double P = F * v;
-                out[DriveForce][k] = F;
-                out[DrivePower][k] = P;
-                out[DriveDemand][k] = P >= 0 ? P / eta : 0.0;
-                out[DriveRecoverable][k] = P < 0 ? -P * eta : 0.0;
-            }
+            const parts::DriveSettings& d = drive_[static_cast<std::size_t>(t)];
+            for (std::size_t k = i; k < j; ++k)
+                parts::writeDrive(
+                    out, DriveForce, k,
+                    parts::driveForce(d, p_.drive, p_.operating_mass + payload[k], xd[k], xdd[k]),
+                    xd[k], p_.drive.eta_drive);
         }
         i = j;
     }
@@ -416,23 +343,12 @@ void BoomArmEvaluator::evaluate(const SampleBlock& b) const {
 std::vector<ChannelSpec> BoomArmCrane::channels() const {
     std::vector<ChannelSpec> c;
     c.reserve(ChannelCount);
-    CylinderChannels cyl;
-    cyl.p_max_Pa = params.p_max_bar * 1e5;
-    appendCylinderChannels(c, "boom", "Boom", cyl);
-    appendCylinderChannels(c, "arm", "Arm", cyl);
-    c.push_back(makeChannel("swing_inertia_kgm2", "Swing inertia", "kg m²", 1, ChannelRole::Inertia,
-                            "swing"));
-    c.push_back(
-        makeChannel("swing_torque_kNm", "Swing torque", "kNm", 1e-3, ChannelRole::Torque, "swing"));
-    c.push_back(makeChannel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
-                            ChannelRole::Friction, "swing"));
-    c.push_back(
-        makeChannel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
-    c.push_back(
-        makeChannel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
-    c.push_back(makeChannel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                            ChannelRole::Recoverable, "swing"));
-    appendDriveChannels(c);
+    parts::CylinderChannels cyl;
+    cyl.p_max_Pa = params.hydraulics.p_max();
+    parts::appendCylinderChannels(c, "boom", "Boom", cyl);
+    parts::appendCylinderChannels(c, "arm", "Arm", cyl);
+    parts::appendSwingChannels(c);
+    parts::appendDriveChannels(c);
     return c;
 }
 
@@ -474,10 +390,7 @@ PoseDrawing BoomArmCrane::poseDrawing(std::span<const double> q, double payload_
     PoseDrawing d;
     d.tip = E;
     d.has_top = true;
-    auto add = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0,
-                   std::string label = {}) {
-        d.side.push_back({k, std::move(actuator), std::move(pts), size, std::move(label)});
-    };
+    const parts::Shapes add{d.side};
     add(ShapeKind::Ground, "", {{axisX - 0.9 * scale, ground}, {axisX + 1.6 * scale, ground}});
     // Undercarriage with wheels (or track rollers), then the slewing upper carriage.
     const double chassisTop = ground + 2 * wheelR + 0.06 * scale;
@@ -522,12 +435,8 @@ PoseDrawing BoomArmCrane::poseDrawing(std::span<const double> q, double payload_
     add(ShapeKind::Pin, "", {E}, 0, "E");
 
     // Top view, rotated by the swing angle ψ about the slew axis.
-    auto rot = [&](double x, double y) {
-        return Point2{x * std::cos(psi) - y * std::sin(psi), x * std::sin(psi) + y * std::cos(psi)};
-    };
-    auto topAdd = [&](ShapeKind k, std::string actuator, std::vector<Point2> pts, double size = 0) {
-        d.top.push_back({k, std::move(actuator), std::move(pts), size, {}});
-    };
+    const parts::Rotation rot(psi);
+    const parts::Shapes topAdd{d.top};
     const double width = 0.3 * scale;
     topAdd(ShapeKind::Body, "drive",
            {{-0.4 * scale, -width},
