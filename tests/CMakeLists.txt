@@ -1,8 +1,10 @@
-# One Qt Test executable per unit; every test sees the build tree's data directory.
+# One Qt Test executable per unit; every test sees the build tree's data directory and the shared
+# test headers in model/ (bundled presets and examples, machine-test helpers).
 function(lpg_add_test name source)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
     target_compile_definitions(${name} PRIVATE
         LPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

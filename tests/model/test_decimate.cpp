@@ -4,6 +4,8 @@
 
 #include "profile/decimate.h"
 
+#include "modeltest.h"
+
 #include "io/library.h"
 #include "profile/compute.h"
 
@@ -181,9 +183,8 @@ void TestDecimate::sampleRangeCoversTheWindow() {
 // The energy between two cursors is the trapezoid over the full-resolution samples; over the
 // whole plan it is the summary's energy (same rule), in total and per actuator.
 void TestDecimate::trapezoidMatchesTheSummary() {
-    Messages m;
-    const PresetCatalog presets = io::loadPresets(m);
-    io::LoadedPlan l = io::loadPlanFile(io::examplePlanPath("material_handler_cycle"), presets);
+    io::LoadedPlan l =
+        io::loadPlanFile(io::examplePlanPath("material_handler_cycle"), lpgtest::presets());
     QVERIFY(l.ok());
     const Computation c = compute(l.plan);
     QVERIFY(c.ok());

@@ -3,7 +3,7 @@
 // computed here from the positions and velocities of the masses alone; the swing obeys the
 // angular-momentum balance ∫M dt = Δ(I·ψ̇).
 
-#include "mechtestsupport.h"
+#include "machinetest.h"
 
 #include <QtTest>
 
@@ -168,17 +168,17 @@ void TestEnergy::singleJoint() {
     QFETCH(double, dPE);
     QFETCH(double, lowerDemand);
     LPG_RUN(r, planText(preset(machine.toStdString()), pose.toStdString(), task.toStdString()));
-    const double h = r->c.profile.dt;
-    const auto n = static_cast<Eigen::Index>(r->c.profile.size);
-    const double W = trapezoid(r->col("boom_power_kW"), h, 0, n - 1) +
-                     trapezoid(r->col("arm_power_kW"), h, 0, n - 1);
+    const double h = r.c.profile.dt;
+    const auto n = static_cast<Eigen::Index>(r.c.profile.size);
+    const double W = trapezoid(r.col("boom_power_kW"), h, 0, n - 1) +
+                     trapezoid(r.col("arm_power_kW"), h, 0, n - 1);
     LPG_NEAR("∫(P_boom + P_arm) dt = ΔPE", W, dPE, 1e-3, 0);
     qInfo("relative error of the trapezoid work: %.2g", (W - dPE) / dPE);
     // The joint that holds does no work.
     const std::string other = actuator == QLatin1String("boom") ? "arm" : "boom";
-    LPG_NEAR("holding joint's power", maxAbs(r->col(other + "_power_kW")), 0.0, 0, 0);
+    LPG_NEAR("holding joint's power", maxAbs(r.col(other + "_power_kW")), 0.0, 0, 0);
     // The summary integrates the same channels.
-    const lpg::ActuatorSummary* a = r->c.summary.findActuator(actuator.toStdString());
+    const lpg::ActuatorSummary* a = r.c.summary.findActuator(actuator.toStdString());
     QVERIFY(a);
     LPG_NEAR("summary net work", a->energy_power_J, dPE, 1e-3, 0);
     if (lowerDemand < 0) {
@@ -196,19 +196,19 @@ void TestEnergy::singleJoint() {
 // continuous (no payload steps), so the trapezoid leaves only O(h²) ≈ 1e-5 relative.
 void TestEnergy::closedCycleQuasiStatic() {
     LPG_RUN(r, planText(preset(kMH), "{\"boom\": 70, \"arm\": 60, \"swing\": 0}", closedCycle()));
-    const auto n = static_cast<Eigen::Index>(r->c.profile.size);
-    const double h = r->c.profile.dt;
+    const auto n = static_cast<Eigen::Index>(r.c.profile.size);
+    const double h = r.c.profile.dt;
     // The cycle returns to its start pose.
-    LPG_NEAR("boom back", r->col("boom_angle_deg")[n - 1], 70 * kDeg, 1e-12, 0);
-    LPG_NEAR("arm back", r->col("arm_angle_deg")[n - 1], 60 * kDeg, 1e-12, 0);
-    const Eigen::ArrayXd P = r->col("boom_power_kW") + r->col("arm_power_kW");
+    LPG_NEAR("boom back", r.col("boom_angle_deg")[n - 1], 70 * kDeg, 1e-12, 0);
+    LPG_NEAR("arm back", r.col("arm_angle_deg")[n - 1], 60 * kDeg, 1e-12, 0);
+    const Eigen::ArrayXd P = r.col("boom_power_kW") + r.col("arm_power_kW");
     const double net = trapezoid(P, h, 0, n - 1);
     const double gross = trapezoid(P.abs(), h, 0, n - 1);
     QVERIFY(gross > 1e5); // [J]
     LPG_NEAR("net work over a closed cycle", net, 0.0, 0, 1e-4 * gross);
     LPG_NEAR("summary: boom + arm net work",
-             r->c.summary.findActuator("boom")->energy_power_J +
-                 r->c.summary.findActuator("arm")->energy_power_J,
+             r.c.summary.findActuator("boom")->energy_power_J +
+                 r.c.summary.findActuator("arm")->energy_power_J,
              0.0, 0, 1e-4 * gross);
 }
 
@@ -235,13 +235,13 @@ void TestEnergy::workEnergyAtEverySample() {
     const std::string tasks = closedCycle(); // the forwarder's crane takes the same angles
     LPG_RUN(r, planText(preset(machine.toStdString()), "{\"boom\": 70, \"arm\": 60, \"swing\": 0}",
                         tasks, dt, "\"dynamics\": \"" + dynamics.toStdString() + "\""));
-    const Eigen::ArrayXd& th1 = r->col("boom_angle_deg");
-    const Eigen::ArrayXd& th2 = r->col("arm_angle_deg");
-    const Eigen::ArrayXd& w1 = r->col("boom_rate_deg_s");
-    const Eigen::ArrayXd& w2 = r->col("arm_rate_deg_s");
-    const Eigen::ArrayXd& m = r->col("payload_kg");
-    const Eigen::ArrayXd P = r->col("boom_power_kW") + r->col("arm_power_kW");
-    const std::vector<double> bound = trapezoidErrorBound(*r, P);
+    const Eigen::ArrayXd& th1 = r.col("boom_angle_deg");
+    const Eigen::ArrayXd& th2 = r.col("arm_angle_deg");
+    const Eigen::ArrayXd& w1 = r.col("boom_rate_deg_s");
+    const Eigen::ArrayXd& w2 = r.col("arm_rate_deg_s");
+    const Eigen::ArrayXd& m = r.col("payload_kg");
+    const Eigen::ArrayXd P = r.col("boom_power_kW") + r.col("arm_power_kW");
+    const std::vector<double> bound = trapezoidErrorBound(r, P);
     auto energy = [&](Eigen::Index k) {
         const double pe = potentialEnergy(crane, th1[k], th2[k], m[k]);
         return rigid ? pe + kineticEnergy(crane, th1[k], th2[k], w1[k], w2[k], m[k]) : pe;
@@ -279,12 +279,12 @@ void TestEnergy::swingFixedPose() {
                         "\"value_ini\": 0, \"value_fin\": 40, \"velocity_max\": 10, \"ramp %\": "
                         "0.2}}",
                         h));
-    const auto n = static_cast<Eigen::Index>(r->c.profile.size);
-    const Eigen::ArrayXd& P = r->col("swing_power_kW");
+    const auto n = static_cast<Eigen::Index>(r.c.profile.size);
+    const Eigen::ArrayXd& P = r.col("swing_power_kW");
     const double I = 445200.95482883166;
     const double a = 10 * kDeg;
     const double peakKE = 0.5 * I * a * a; // ψ̇_max = 10°/s = a·1 s
-    LPG_NEAR("peak kinetic energy", 0.5 * I * std::pow(maxAbs(r->col("swing_rate_deg_s")), 2),
+    LPG_NEAR("peak kinetic energy", 0.5 * I * std::pow(maxAbs(r.col("swing_rate_deg_s")), 2),
              peakKE, 1e-12, 0);
     const double net = trapezoid(P, h, 0, n - 1);
     LPG_NEAR("∫P dt over a rest-to-rest rotate", net, 0.0, 0, I * a * a * h * 1.01);
@@ -295,10 +295,10 @@ void TestEnergy::swingFixedPose() {
     const double jump = I * a * a * h / 2;
     const auto kTa = static_cast<Eigen::Index>(std::llround(1.0 / h));
     LPG_NEAR("∫P dt up to Ta = ½·I·ψ̇²", trapezoid(P, h, 0, kTa), peakKE, 0, 1.01 * jump);
-    LPG_NEAR("demand energy = ½·I·ψ̇²", r->c.summary.findActuator("swing")->energy_demand_J, peakKE,
+    LPG_NEAR("demand energy = ½·I·ψ̇²", r.c.summary.findActuator("swing")->energy_demand_J, peakKE,
              0, 1.01 * jump);
-    LPG_NEAR("recoverable energy = ½·I·ψ̇²",
-             r->c.summary.findActuator("swing")->energy_recoverable_J, peakKE, 0, 1.01 * jump);
+    LPG_NEAR("recoverable energy = ½·I·ψ̇²", r.c.summary.findActuator("swing")->energy_recoverable_J,
+             peakKE, 0, 1.01 * jump);
 }
 
 // Angular momentum about the slew axis with μ = 0: M = d(I·ψ̇)/dt, so at every sample
@@ -318,10 +318,10 @@ void TestEnergy::swingAngularMomentum() {
         "1500}}";
     LPG_RUN(r, planText(preset(kMH, "{\"mu\": 0}"), "{\"boom\": 45, \"arm\": 90, \"swing\": 0}",
                         tasks, h));
-    const Eigen::ArrayXd& M = r->col("swing_torque_kNm");
-    const Eigen::ArrayXd& I = r->col("swing_inertia_kgm2");
-    const Eigen::ArrayXd& w = r->col("swing_rate_deg_s");
-    const std::vector<double> bound = trapezoidErrorBound(*r, M);
+    const Eigen::ArrayXd& M = r.col("swing_torque_kNm");
+    const Eigen::ArrayXd& I = r.col("swing_inertia_kgm2");
+    const Eigen::ArrayXd& w = r.col("swing_rate_deg_s");
+    const std::vector<double> bound = trapezoidErrorBound(r, M);
     double L = 0;
     double missing = 0; // ∫İ·ψ̇ dt: what a model without İ would get wrong
     for (Eigen::Index k = 1; k < M.size(); ++k) {

@@ -10,12 +10,11 @@
 //            + m_kt·(L_k/2)·cos ψ] − M_A,  τ_D, τ_E likewise, M_J = (T − J) × F
 //   boom cylinder (S3): l = √(a² + b² − 2ab·cos γ), γ = γ₀ + s·θ1, ρ = s·a·b·sin γ / l
 //   swing inertia: I_up + Σ m·(r² + (L·cos α)²/12) + m_kt·r_k², r from the slew axis (+0.15 m)
+// (That the example file is canonical is tested with every bundled example in test_listing.)
 
 #include "machinetest.h"
 
-#include "io/files.h"
 #include "machines/machine.h"
-#include "machines/machinetypes.h"
 
 #include <QtTest>
 
@@ -25,7 +24,7 @@
 #include <tuple>
 
 using namespace lpg;
-using namespace lpg::test;
+using namespace lpgtest;
 
 namespace {
 
@@ -78,15 +77,6 @@ struct SpecExcavator {
     }
 };
 
-std::string task(const std::string& name, const std::string& params) {
-    std::string s = R"({"task": ")";
-    s.append(name);
-    s.append(R"(", "params": {)");
-    s.append(params);
-    s.append("}}");
-    return s;
-}
-
 const std::string kPreset = R"({"preset": "excavator_20t"})";
 
 } // namespace
@@ -105,7 +95,6 @@ private slots:
     void swingEnergy();
     void exampleCycle_data();
     void exampleCycle();
-    void exampleIsCanonical();
     void payloadGrowthAndDump();
     void planChecks_data();
     void planChecks();
@@ -118,27 +107,15 @@ private slots:
 };
 
 void TestExcavator::typeAndTasks() {
-    const MachineType* t = findMachineType("excavator");
-    QVERIFY(t);
-    QCOMPARE(std::string(t->name), std::string("Excavator"));
-    QVERIFY(t->category == Category::Construction);
-    QCOMPARE(t->variants.size(), std::size_t(2));
-    QCOMPARE(std::string(t->variants[0]), std::string("crawler"));
-    QCOMPARE(std::string(t->variants[1]), std::string("wheeled"));
-    QCOMPARE(std::string(t->default_preset), std::string("excavator_20t"));
+    checkMachineType("excavator", "Excavator", Category::Construction, {"crawler", "wheeled"},
+                     "excavator_20t");
     const auto m = presets().find("excavator_20t");
     QVERIFY(m);
-    QCOMPARE(&m->type(), t);
     // DOFs and tasks as machines.md §1 lists them; arm_lower/arm_lift are aliases.
-    QStringList dofs;
-    for (const DofInfo& d : m->dofs())
-        dofs << QString::fromUtf8(d.id.data(), static_cast<int>(d.id.size()));
-    QCOMPARE(dofs, (QStringList{"boom", "arm", "bucket", "swing", "travel"}));
-    QStringList tasks;
-    for (const TaskKind& k : m->taskKinds())
-        tasks << QString::fromUtf8(k.name.data(), static_cast<int>(k.name.size()));
-    QCOMPARE(tasks, (QStringList{"boom_lift", "boom_lower", "arm_in", "arm_out", "bucket_curl",
-                                 "bucket_dump", "dig", "rotate", "drive", "wait"}));
+    QCOMPARE(dofIds(*m), (QStringList{"boom", "arm", "bucket", "swing", "travel"}));
+    QCOMPARE(taskKindNames(*m),
+             (QStringList{"boom_lift", "boom_lower", "arm_in", "arm_out", "bucket_curl",
+                          "bucket_dump", "dig", "rotate", "drive", "wait"}));
     QCOMPARE(std::string(m->findTaskKind("arm_lower")->name), std::string("arm_in"));
     QCOMPARE(std::string(m->findTaskKind("arm_lift")->name), std::string("arm_out"));
     QCOMPARE(m->findTaskKind("dig")->dof, 1);
@@ -150,9 +127,7 @@ void TestExcavator::typeAndTasks() {
 void TestExcavator::columns() {
     const Run r = runExample("excavator_truck_loading");
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
-    std::set<std::string> names;
-    for (const ChannelSpec& s : r.c.profile.layout.specs)
-        names.insert(s.name);
+    const QStringList names = channelNames(r);
     for (const char* n : {"boom_angle_deg",       "arm_angle_deg",
                           "bucket_angle_deg",     "bucket_rate_deg_s",
                           "swing_angle_deg",      "travel_position_m",
@@ -165,14 +140,15 @@ void TestExcavator::columns() {
                           "swing_recoverable_kW", "drive_force_kN",
                           "drive_demand_kW",      "total_demand_kW",
                           "energy_demand_kWh"})
-        QVERIFY2(names.count(n), n);
-    for (const std::string& n : names)
-        QVERIFY2(!n.starts_with("lift_") && !n.starts_with("tilt_"), n.c_str());
+        QVERIFY2(names.contains(QLatin1String(n)), n);
+    for (const QString& n : names)
+        QVERIFY2(!n.startsWith(QLatin1String("lift_")) && !n.startsWith(QLatin1String("tilt_")),
+                 qPrintable(n));
 }
 
 // Check (b): θ1 0°, θ2 90°, θ3 180°, empty.
 void TestExcavator::poseCheck() {
-    const Run r = runText(planText(kPreset, R"("boom": 0, "arm": 90, "bucket": 180, "swing": 0)",
+    const Run r = runText(planText(kPreset, R"({"boom": 0, "arm": 90, "bucket": 180, "swing": 0})",
                                    task("wait", R"("duration": 0.1)")));
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     QNEAR_ABS(r.at("boom_torque_kNm", 0) * 1e-3, 157.69, 0.005);
@@ -205,9 +181,9 @@ void TestExcavator::poseTorques() {
     QFETCH(double, th2);
     QFETCH(double, th3);
     QFETCH(double, load);
-    const std::string pose = "\"boom\": " + std::to_string(th1) +
+    const std::string pose = "{\"boom\": " + std::to_string(th1) +
                              ", \"arm\": " + std::to_string(th2) +
-                             ", \"bucket\": " + std::to_string(th3);
+                             ", \"bucket\": " + std::to_string(th3) + "}";
     const Run r = runText(planText(
         kPreset, pose, task("wait", R"("duration": 0.1, "load": )" + std::to_string(load))));
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
@@ -272,12 +248,9 @@ void TestExcavator::powerIdentity() {
         cuttingSamples += Ft > 0;
         const double rhs = kG * (s.mb * yb + s.ma * ya + (s.mk + mp[k]) * yk) + Ft * speed;
         const double lhs = Pb[k] + Pa[k] + Pk[k];
-        if (std::fabs(lhs - rhs) > 1e-6 * (1 + std::fabs(lhs)))
-            QFAIL(qPrintable(QStringLiteral("t = %1 s: P_boom + P_arm + P_bucket = %2 W, "
-                                            "g·Σm·ẏ + F_t·|v_T| = %3 W")
-                                 .arg(t)
-                                 .arg(lhs, 0, 'g', 12)
-                                 .arg(rhs, 0, 'g', 12)));
+        const QString d = powerBalanceDifference(t, "P_boom + P_arm + P_bucket", lhs, rhs);
+        if (!d.isEmpty())
+            QFAIL(qPrintable(d));
     }
     QVERIFY(cuttingSamples > 500); // the whole dig runs below the surface
 }
@@ -297,13 +270,13 @@ void TestExcavator::materialHandlerLimit() {
     const std::string pose = R"("boom": -10, "arm": 150, "swing": 0)";
     const Run e =
         runText(planText(R"({"preset": "excavator_20t", "overrides": {"L_bucket": 1e-9}})",
-                         pose + R"(, "bucket": 150)", tasks));
+                         "{" + pose + R"(, "bucket": 150})", tasks));
     QVERIFY2(e.ok(), qPrintable(allTexts(e.messages)));
     const Run h = runText(
         planText(R"({"preset": "material_handler_35t", "overrides": {"L_boom": 5.7, "L_arm": 2.9, )"
                  R"("m_boom": 1800, "m_arm": 950, "m_grapple": 970, )"
                  R"("a_max": {"boom": 0, "arm": 0, "swing": 0, "travel": 0}}})",
-                 pose, tasks));
+                 "{" + pose + "}", tasks));
     QVERIFY2(h.ok(), qPrintable(allTexts(h.messages)));
     QCOMPARE(e.col("boom_torque_kNm").size(), h.col("boom_torque_kNm").size());
     for (const char* c : {"boom_torque_kNm", "arm_torque_kNm", "boom_power_kW", "arm_power_kW"}) {
@@ -327,7 +300,7 @@ void TestExcavator::materialHandlerLimit() {
 void TestExcavator::swingEnergy() {
     const Run r =
         runText(planText(R"({"preset": "excavator_20t", "overrides": {"mu": 0}})",
-                         R"("boom": 0, "arm": 90, "bucket": 180, "swing": 0)",
+                         R"({"boom": 0, "arm": 90, "bucket": 180, "swing": 0})",
                          task("rotate", R"("duration": 4, "value_ini": 0, "value_fin": 90, )"
                                         R"("velocity_max": 30, "ramp %": 0.25)"),
                          0.001));
@@ -374,43 +347,27 @@ void TestExcavator::exampleCycle() {
     static const Run r = runExample("excavator_truck_loading");
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     const Summary& s = r.c.summary;
-    auto act = [&](const char* id) {
-        const ActuatorSummary* a = s.findActuator(id);
-        if (!a)
-            qFatal("no actuator %s", id);
-        return *a;
-    };
     const std::map<QString, double> computed = {
         {"cycle", s.cycle_time_s},
         {"payload", r.col("payload_kg").maxCoeff() * 1e-3},
-        {"peak boom", act("boom").peak_demand.value * 1e-3},
-        {"peak arm", act("arm").peak_demand.value * 1e-3},
-        {"peak bucket", act("bucket").peak_demand.value * 1e-3},
-        {"peak swing", act("swing").peak_demand.value * 1e-3},
+        {"peak boom", r.actuator("boom").peak_demand.value * 1e-3},
+        {"peak arm", r.actuator("arm").peak_demand.value * 1e-3},
+        {"peak bucket", r.actuator("bucket").peak_demand.value * 1e-3},
+        {"peak swing", r.actuator("swing").peak_demand.value * 1e-3},
         {"peak total", s.peak_total_demand.value * 1e-3},
         {"engine share", s.peak_total_demand.value * 1e-3 / 121.0},
         {"energy", s.energy_demand_J * 1e-3},
         {"mean", s.mean_power_W * 1e-3},
         {"dig work", r.integral("cutting_power_kW") * 1e-3},
         {"recoverable", s.energy_recoverable_J * 1e-3},
-        {"recoverable boom", act("boom").energy_recoverable_J * 1e-3},
-        {"recoverable swing", act("swing").energy_recoverable_J * 1e-3},
-        {"boom pressure", act("boom").peak_pressure->value * 1e-5},
-        {"swing torque", act("swing").peak_torque->value * 1e-3},
+        {"recoverable boom", r.actuator("boom").energy_recoverable_J * 1e-3},
+        {"recoverable swing", r.actuator("swing").energy_recoverable_J * 1e-3},
+        {"boom pressure", r.actuator("boom").peak_pressure->value * 1e-5},
+        {"swing torque", r.actuator("swing").peak_torque->value * 1e-3},
     };
     QNEAR_REL(computed.at(quantity), expected, 0.03);
     // The cycle passes the plan checks: no warnings, no errors.
     QCOMPARE(r.messages.count(Severity::Warning), std::size_t(0));
-}
-
-// The example file is canonical (what lpg-cli format writes).
-void TestExcavator::exampleIsCanonical() {
-    std::string error;
-    const auto bytes = io::readFile(examplePath("excavator_truck_loading"), error);
-    QVERIFY2(bytes, error.c_str());
-    const io::LoadedPlan l = io::loadPlanFile(examplePath("excavator_truck_loading"), presets());
-    QVERIFY(l.ok());
-    QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
 }
 
 // S6: while cutting the payload grows at ρ_bank·b·h·|v_T| (trapezoid in time) up to
@@ -456,14 +413,9 @@ void TestExcavator::payloadGrowthAndDump() {
 }
 
 void TestExcavator::planChecks_data() {
-    QTest::addColumn<QString>("machine");
-    QTest::addColumn<QString>("pose");
-    QTest::addColumn<QString>("tasks");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("field");
-    QTest::addColumn<int>("severity");
+    addPlanCheckColumns();
     const QString preset = QString::fromStdString(kPreset);
-    const QString pose = QStringLiteral(R"("boom": 0, "arm": 90, "bucket": 180, "swing": 0)");
+    const QString pose = QStringLiteral(R"({"boom": 0, "arm": 90, "bucket": 180, "swing": 0})");
     const QString wait = QStringLiteral(R"({"task": "wait", "params": {"duration": 1}})");
     // Boom cylinder at θ1 = 60°: γ = 130°, l = √(0.81 + 6.76 + 4.68·0.6428) = 3.252 m > 3.17 m.
     QTest::newRow("boom cylinder beyond its stroke")
@@ -489,12 +441,12 @@ void TestExcavator::planChecks_data() {
         << "machine.swing_motor.torque_max_kNm" << int(Severity::Warning);
     // θ1 = −70°: γ = 0, the boom cylinder line passes through A.
     QTest::newRow("boom moment arm vanishes")
-        << preset << QStringLiteral(R"("boom": -70, "arm": 90, "bucket": 180)") << wait
+        << preset << QStringLiteral(R"({"boom": -70, "arm": 90, "bucket": 180})") << wait
         << "mechanics.moment_arm"
         << "boom" << int(Severity::Error);
     const QString dig = QStringLiteral(
         R"({"task": "dig", "params": {"duration": 4, "value_ini": 150, "value_fin": 90, "velocity_max": 20, "ramp %": 0.25%1}})");
-    const QString digPose = QStringLiteral(R"("boom": -10, "arm": 150, "bucket": 150)");
+    const QString digPose = QStringLiteral(R"({"boom": -10, "arm": 150, "bucket": 150})");
     QTest::newRow("dig without soil") << preset << digPose << dig.arg(QString()) << "task.missing"
                                       << "soil_class" << int(Severity::Error);
     QTest::newRow("dig soil class 3.5")
@@ -527,18 +479,7 @@ void TestExcavator::planChecks_data() {
 
 // The plan checks of machines.md §1 and the parameter and task validation.
 void TestExcavator::planChecks() {
-    QFETCH(QString, machine);
-    QFETCH(QString, pose);
-    QFETCH(QString, tasks);
-    QFETCH(QString, code);
-    QFETCH(QString, field);
-    QFETCH(int, severity);
-    const Run r = runText(planText(machine.toStdString(), pose.toStdString(), tasks.toStdString()));
-    const auto found = withCode(r.messages, code.toStdString());
-    bool match = false;
-    for (const Message& m : found)
-        match = match || (m.field == field.toStdString() && int(m.severity) == severity);
-    QVERIFY2(match, qPrintable(allTexts(r.messages)));
+    checkPlanMessage();
 }
 
 void TestExcavator::drive_data() {
@@ -556,7 +497,7 @@ void TestExcavator::drive() {
     QFETCH(QString, params);
     QFETCH(double, f);
     const Run r = runText(planText(
-        kPreset, R"("travel": 0)",
+        kPreset, R"({"travel": 0})",
         task("drive", R"("duration": 12, "value_ini": 0, "value_fin": 10, "velocity_max": 1, )"
                       R"("ramp %": 0.1666666666666667)" +
                           params.toStdString())));
@@ -575,22 +516,16 @@ void TestExcavator::scaling() {
     const auto ref = presets().find("excavator_20t");
     const auto scaled = scaleMachine(*ref, 45000);
     const double k = 2, l = std::cbrt(2.0);
-    auto num = [](const Machine& m, const char* key) {
-        const int i = m.findParameter(key);
-        if (i < 0)
-            qFatal("no parameter %s", key);
-        return m.number(static_cast<std::size_t>(i));
-    };
-    QNEAR_REL(num(*scaled, "bucket.volume"), 1.19 * k, 1e-12);
-    QNEAR_REL(num(*scaled, "bucket.width"), 1.2 * l, 1e-12);
-    QNEAR_REL(num(*scaled, "L_boom"), 5.7 * l, 1e-12);
-    QNEAR_REL(num(*scaled, "boom_cylinder.bore_mm"), 120 * std::sqrt(k), 1e-12);
-    QNEAR_REL(num(*scaled, "upper_structure.I"), 41200 * std::pow(k, 5.0 / 3.0), 1e-12);
-    QCOMPARE(num(*scaled, "soil.k_c_class4_kPa"), 100.0);
-    QCOMPARE(num(*scaled, "eta_drive"), 0.9);
-    QCOMPARE(num(*scaled, "boom_cylinder.gamma0_deg"), 70.0);
+    QNEAR_REL(parameter(*scaled, "bucket.volume"), 1.19 * k, 1e-12);
+    QNEAR_REL(parameter(*scaled, "bucket.width"), 1.2 * l, 1e-12);
+    QNEAR_REL(parameter(*scaled, "L_boom"), 5.7 * l, 1e-12);
+    QNEAR_REL(parameter(*scaled, "boom_cylinder.bore_mm"), 120 * std::sqrt(k), 1e-12);
+    QNEAR_REL(parameter(*scaled, "upper_structure.I"), 41200 * std::pow(k, 5.0 / 3.0), 1e-12);
+    QCOMPARE(parameter(*scaled, "soil.k_c_class4_kPa"), 100.0);
+    QCOMPARE(parameter(*scaled, "eta_drive"), 0.9);
+    QCOMPARE(parameter(*scaled, "boom_cylinder.gamma0_deg"), 70.0);
 
-    const std::string pose = R"("boom": -10, "arm": 150, "bucket": 150, "swing": 0)";
+    const std::string pose = R"({"boom": -10, "arm": 150, "bucket": 150, "swing": 0})";
     auto tasks = [](double load) {
         return task("boom_lift",
                     R"("duration": 4, "value_ini": -10, "value_fin": 30, )"
@@ -607,14 +542,11 @@ void TestExcavator::scaling() {
     const Run a = runText(planText(kPreset, pose, tasks(1000)));
     const Run b = runText(
         planText(R"({"preset": "excavator_20t", "scale_to_mass": 45000})", pose, tasks(2000)));
-    QVERIFY2(a.ok(), qPrintable(allTexts(a.messages)));
-    QVERIFY2(b.ok(), qPrintable(allTexts(b.messages)));
-    for (const char* c :
-         {"boom_cyl_pressure_bar", "arm_cyl_pressure_bar", "bucket_cyl_pressure_bar"}) {
-        const double d = (a.col(c) - b.col(c)).abs().maxCoeff();
-        QVERIFY2(d <= 1e-9 * a.col(c).abs().maxCoeff(),
-                 qPrintable(QStringLiteral("%1 changes by %2 Pa").arg(QLatin1String(c)).arg(d)));
-    }
+    checkSameColumns(a, b,
+                     {"boom_cyl_pressure_bar", "arm_cyl_pressure_bar", "bucket_cyl_pressure_bar"},
+                     1e-9, true);
+    if (QTest::currentTestFailed())
+        return;
     // Forces and powers grow with the mass.
     QNEAR_REL(b.col("boom_cyl_force_kN").abs().maxCoeff(),
               k * a.col("boom_cyl_force_kN").abs().maxCoeff(), 1e-9);
@@ -624,9 +556,7 @@ void TestExcavator::scaling() {
 // pins at the modelled length, colour keys = actuator ids of the channels.
 void TestExcavator::drawing() {
     const auto m = presets().find("excavator_20t");
-    std::set<std::string> actuators{""};
-    for (const ChannelSpec& c : m->channels())
-        actuators.insert(c.actuator);
+    const std::set<std::string> actuators = actuatorKeys(*m);
     const SpecExcavator s;
     for (const auto& [t1, t2, t3] : {std::tuple{-10.0, 150.0, 150.0}, std::tuple{38.0, 110.0, 70.0},
                                      std::tuple{0.0, 90.0, 180.0}}) {
@@ -637,10 +567,11 @@ void TestExcavator::drawing() {
         QNEAR_ABS(d.tip.y, p.Ty, 1e-12);
         QVERIFY(d.has_top);
         QVERIFY(!d.top.empty());
+        QVERIFY2(unknownColourKey(d, actuators).isEmpty(),
+                 qPrintable(unknownColourKey(d, actuators)));
         int cylinders = 0;
         bool payload = false;
         for (const PoseShape& sh : d.side) {
-            QVERIFY2(actuators.count(sh.actuator), sh.actuator.c_str());
             payload = payload || sh.kind == ShapeKind::Payload;
             if (sh.kind != ShapeKind::Cylinder)
                 continue;
@@ -659,8 +590,6 @@ void TestExcavator::drawing() {
         }
         QCOMPARE(cylinders, 3);
         QVERIFY(payload);
-        for (const PoseShape& sh : d.top)
-            QVERIFY2(actuators.count(sh.actuator), sh.actuator.c_str());
     }
 }
 
@@ -668,17 +597,9 @@ void TestExcavator::drawing() {
 // block size or the thread count, and every cycle of a repeated plan digs and dumps alike.
 void TestExcavator::sequentialBlocks() {
     const Run a = runExample("excavator_truck_loading");
-    ComputeOptions o;
-    o.block_size = 64;
-    o.threads = 2;
-    const Run b = runExample("excavator_truck_loading", o);
-    QVERIFY2(a.ok() && b.ok(), qPrintable(allTexts(b.messages)));
-    QCOMPARE(a.c.profile.columns.size(), b.c.profile.columns.size());
-    for (std::size_t c = 0; c < a.c.profile.columns.size(); ++c)
-        // Bit for bit, but for the cumulative energy, whose block offsets add in another order.
-        QVERIFY2((a.c.profile.columns[c] - b.c.profile.columns[c]).abs().maxCoeff() <=
-                     1e-12 * a.c.profile.columns[c].abs().maxCoeff(),
-                 a.c.profile.layout.specs[c].name.c_str());
+    checkBlocksAgree(a, "excavator_truck_loading");
+    if (QTest::currentTestFailed())
+        return;
     ComputeOptions three;
     three.schedule.cycle_repeats = 3;
     three.block_size = 100;
@@ -705,7 +626,7 @@ void TestExcavator::sequentialBlocks() {
 }
 
 void TestExcavator::rigidBodyNotAvailable() {
-    const std::string text = planText(kPreset, R"("boom": 0, "arm": 90, "bucket": 180)",
+    const std::string text = planText(kPreset, R"({"boom": 0, "arm": 90, "bucket": 180})",
                                       task("wait", R"("duration": 0.1)"));
     std::string rigid = text;
     rigid.insert(rigid.find(R"("initial_pose")"), R"("dynamics": "rigid_body", )");

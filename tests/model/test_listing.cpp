@@ -1,11 +1,16 @@
 // The paper's listings (model.md §1: Python literal syntax, imported as they are printed) and
 // the plan file format: import → task list, plan → JSON → plan, and canonical example files.
+// The example tests run on every resources/examples/*.lpg.json (a new example needs no entry
+// here), and the build tree's data directory holds exactly those examples.
+
+#include "modeltest.h"
 
 #include "core/messages.h"
 #include "io/files.h"
 #include "io/library.h"
 #include "plan/listingimport.h"
 #include "plan/planjson.h"
+#include "plan/planvalidator.h"
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
@@ -14,29 +19,13 @@
 #include <cmath>
 
 using namespace lpg;
+using lpgtest::allTexts;
+using lpgtest::presets;
 
 namespace {
 
-const PresetCatalog& presets() {
-    static const PresetCatalog catalog = [] {
-        Messages m;
-        PresetCatalog c = io::loadPresets(m);
-        if (m.hasErrors())
-            qFatal("cannot load the presets: %s", m.items().front().text.c_str());
-        return c;
-    }();
-    return catalog;
-}
-
 std::string resource(const QString& relative) {
     return std::string(LPG_SOURCE_DIR "/resources/") + relative.toStdString();
-}
-
-QString allTexts(const Messages& m) {
-    QStringList out;
-    for (const Message& msg : m.items())
-        out << QString::fromStdString(msg.text);
-    return out.join(QLatin1Char('\n'));
 }
 
 QString describe(const TaskValue& v) {
@@ -123,9 +112,6 @@ Plan roundTrip(const Plan& plan, Messages& messages) {
     return planFromJson(r.value, presets(), messages);
 }
 
-const char* const kExamples[] = {"material_handler_cycle", "material_handler_listing2",
-                                 "forest_forwarder_cycle", "forest_forwarder_listing3"};
-
 } // namespace
 
 class TestListing : public QObject {
@@ -140,6 +126,7 @@ private slots:
     void examplesRoundTrip();
     void examplesAreCanonical_data();
     void examplesAreCanonical();
+    void examplesAreInstalled();
 };
 
 void TestListing::importEqualsExample_data() {
@@ -285,15 +272,13 @@ void TestListing::planRoundTrip() {
 }
 
 void TestListing::examplesRoundTrip_data() {
-    QTest::addColumn<QString>("example");
-    for (const char* e : kExamples)
-        QTest::newRow(e) << QString::fromLatin1(e);
+    lpgtest::addExampleRows();
 }
 
 void TestListing::examplesRoundTrip() {
     QFETCH(QString, example);
     const io::LoadedPlan l =
-        io::loadPlanFile(resource("examples/" + example + ".lpg.json"), presets());
+        io::loadPlanFile(lpgtest::examplePath(example.toStdString()), presets());
     QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
     Messages m;
     const Plan again = roundTrip(l.plan, m);
@@ -305,16 +290,31 @@ void TestListing::examplesAreCanonical_data() {
     examplesRoundTrip_data();
 }
 
-// Every example file is in canonical form: load → planText gives the file byte for byte.
+// Every example file is in canonical form (what lpg-cli format writes): load → planText gives
+// the file byte for byte; and it passes the plan checks without errors.
 void TestListing::examplesAreCanonical() {
     QFETCH(QString, example);
-    const std::string path = resource("examples/" + example + ".lpg.json");
+    const std::string path = lpgtest::examplePath(example.toStdString());
     std::string error;
     const auto bytes = io::readFile(path, error);
     QVERIFY2(bytes, error.c_str());
     const io::LoadedPlan l = io::loadPlanFile(path, presets());
-    QVERIFY(l.ok());
+    QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
     QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
+    const Messages checks = validatePlan(l.plan);
+    QVERIFY2(!checks.hasErrors(), qPrintable(allTexts(checks)));
+}
+
+// The data directory of the build tree (what resources/CMakeLists.txt copies and installs)
+// holds every bundled example and no other.
+void TestListing::examplesAreInstalled() {
+    QStringList installed;
+    for (const std::string& p : io::examplePlanPaths())
+        installed << QFileInfo(QString::fromStdString(p)).fileName().chopped(9);
+    QStringList bundled = lpgtest::exampleIds();
+    installed.sort();
+    bundled.sort();
+    QCOMPARE(installed, bundled);
 }
 
 QTEST_APPLESS_MAIN(TestListing)

@@ -3,7 +3,7 @@
 // drive. Every expected value is worked out by hand from the spec (arithmetic in the comments)
 // or checked along an independent route (finite differences, law of cosines, angular momentum).
 
-#include "mechtestsupport.h"
+#include "machinetest.h"
 
 #include <QFileInfo>
 #include <QtTest>
@@ -14,6 +14,12 @@
 using namespace lpgtest;
 
 namespace {
+
+//! The boom–arm crane (material handler, forest forwarder), for which the example identities
+//! below are written; the other machine types check theirs in their own suites.
+bool isBoomArmCrane(const lpg::Machine& m) {
+    return m.findParameter("boom_cylinder.n") >= 0 && m.findParameter("arm_cylinder.layout") >= 0;
+}
 
 //! A plan that holds the pose (θ1, θ2, ψ = 0) for 0.1 s with the given payload.
 std::string holdPlan(const std::string& presetId, double boom, double arm, double payload,
@@ -457,58 +463,47 @@ void TestMechanics::poseTable() {
     }
 
     LPG_RUN(r, holdPlan(machine.toStdString(), boom, arm, payload));
-    QVERIFY(r->c.profile.size >= 3);
+    QVERIFY(r.c.profile.size >= 3);
     // The table has 10 significant digits.
     const double rel = 2e-9;
-    for (Eigen::Index k : {Eigen::Index(0), Eigen::Index(r->c.profile.size - 1)}) {
-        LPG_NEAR("boom angle", r->col("boom_angle_deg")[k], boom * kDeg, 1e-14, 1e-14);
-        LPG_NEAR("payload", r->col("payload_kg")[k], payload, 0, 0);
-        LPG_NEAR("tau_A", r->col("boom_torque_kNm")[k], tauA, rel, 0);
-        LPG_NEAR("tau_D", r->col("arm_torque_kNm")[k], tauD, rel, 0);
-        LPG_NEAR("boom cylinder length", r->col("boom_cyl_length_m")[k], boomLength, rel, 0);
-        LPG_NEAR("boom cylinder force", r->col("boom_cyl_force_kN")[k], boomForce, rel, 0);
-        LPG_NEAR("boom cylinder pressure", r->col("boom_cyl_pressure_bar")[k], boomPressure, rel,
-                 0);
-        LPG_NEAR("arm cylinder length", r->col("arm_cyl_length_m")[k], armLength, rel, 0);
-        LPG_NEAR("arm cylinder force", r->col("arm_cyl_force_kN")[k], armForce, rel, 0);
-        LPG_NEAR("arm cylinder pressure", r->col("arm_cyl_pressure_bar")[k], armPressure, rel, 0);
+    for (Eigen::Index k : {Eigen::Index(0), Eigen::Index(r.c.profile.size - 1)}) {
+        LPG_NEAR("boom angle", r.col("boom_angle_deg")[k], boom * kDeg, 1e-14, 1e-14);
+        LPG_NEAR("payload", r.col("payload_kg")[k], payload, 0, 0);
+        LPG_NEAR("tau_A", r.col("boom_torque_kNm")[k], tauA, rel, 0);
+        LPG_NEAR("tau_D", r.col("arm_torque_kNm")[k], tauD, rel, 0);
+        LPG_NEAR("boom cylinder length", r.col("boom_cyl_length_m")[k], boomLength, rel, 0);
+        LPG_NEAR("boom cylinder force", r.col("boom_cyl_force_kN")[k], boomForce, rel, 0);
+        LPG_NEAR("boom cylinder pressure", r.col("boom_cyl_pressure_bar")[k], boomPressure, rel, 0);
+        LPG_NEAR("arm cylinder length", r.col("arm_cyl_length_m")[k], armLength, rel, 0);
+        LPG_NEAR("arm cylinder force", r.col("arm_cyl_force_kN")[k], armForce, rel, 0);
+        LPG_NEAR("arm cylinder pressure", r.col("arm_cyl_pressure_bar")[k], armPressure, rel, 0);
         // The moment arm is not a channel: F·r must give back the joint torque.
-        LPG_NEAR("boom F·r = tau_A", r->col("boom_cyl_force_kN")[k] * boomArm, tauA, rel, 0);
-        LPG_NEAR("arm F·r = tau_D", r->col("arm_cyl_force_kN")[k] * armArm, tauD, rel, 0);
+        LPG_NEAR("boom F·r = tau_A", r.col("boom_cyl_force_kN")[k] * boomArm, tauA, rel, 0);
+        LPG_NEAR("arm F·r = tau_D", r.col("arm_cyl_force_kN")[k] * armArm, tauD, rel, 0);
         // Held pose: no rate, so no rod speed, power, demand or recoverable power.
         for (const char* c :
              {"boom_cyl_speed_m_s", "boom_power_kW", "boom_demand_kW", "boom_recoverable_kW",
               "arm_cyl_speed_m_s", "arm_power_kW", "arm_demand_kW", "arm_recoverable_kW"})
-            LPG_NEAR(c, r->col(c)[k], 0.0, 0, 0);
+            LPG_NEAR(c, r.col(c)[k], 0.0, 0, 0);
     }
 }
 
-// P = τ·θ̇ = F·v at every sample of the bundled example plans, and the demand and recoverable
+// P = τ·θ̇ = F·v at every sample of every bundled crane example, and the demand and recoverable
 // channels follow §4.3 from P and v at every sample.
 void TestMechanics::powerIdentity_data() {
-    QTest::addColumn<QString>("path");
-    const std::vector<std::string> paths = lpg::io::examplePlanPaths();
-    QVERIFY(paths.size() >= 4); // the four plans of model.md §7 at least
-    for (const std::string& p : paths)
-        QTest::newRow(QFileInfo(QString::fromStdString(p)).fileName().toUtf8().constData())
-            << QString::fromStdString(p);
+    addExampleRows();
 }
 
 void TestMechanics::powerIdentity() {
-    QFETCH(QString, path);
-    std::string error;
-    const auto text = lpg::io::readFile(path.toStdString(), error);
-    QVERIFY2(text, error.c_str());
-    LPG_RUN(r, *text);
+    QFETCH(QString, example);
+    const Run r = runExample(example.toStdString());
+    QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
+    const lpg::Machine& machine = *r.plan.machine.machine;
+    if (!isBoomArmCrane(machine))
+        QSKIP("not a boom-arm crane");
     // Areas from the machine's cylinder parameters, n·π·D²/4 and n·π·(D² − d²)/4 (for the
     // presets: boom 0.03534292 | 0.01963495 m², arm 0.02010619 | 0.01060288 m² on the material
     // handler; boom 0.0153938 | 0.01036726 m², arm 0.009503318 | 0.006675884 m² on the forwarder).
-    const lpg::Machine& machine = *r->plan().machine.machine;
-    // This identity is written for the boom–arm crane's two cylinders (the other machine types
-    // check theirs in their own suites).
-    if (machine.findParameter("boom_cylinder.n") < 0 ||
-        machine.findParameter("arm_cylinder.layout") < 0)
-        QSKIP("not a boom-arm crane");
     auto value = [&](const std::string& key) {
         return machine.number(static_cast<std::size_t>(machine.findParameter(key)));
     };
@@ -531,14 +526,14 @@ void TestMechanics::powerIdentity() {
     for (const Cyl& cyl : {Cyl{"boom", "boom_rate_deg_s", boomPiston, boomAnnulus},
                            Cyl{"arm", "arm_rate_deg_s", armPiston, armAnnulus}}) {
         const std::string id = cyl.id;
-        const Eigen::ArrayXd& tau = r->col(id + "_torque_kNm");
-        const Eigen::ArrayXd& rate = r->col(cyl.rate);
-        const Eigen::ArrayXd& F = r->col(id + "_cyl_force_kN");
-        const Eigen::ArrayXd& v = r->col(id + "_cyl_speed_m_s");
-        const Eigen::ArrayXd& P = r->col(id + "_power_kW");
-        const Eigen::ArrayXd& dem = r->col(id + "_demand_kW");
-        const Eigen::ArrayXd& rec = r->col(id + "_recoverable_kW");
-        QVERIFY(P.size() == static_cast<Eigen::Index>(r->c.profile.size));
+        const Eigen::ArrayXd& tau = r.col(id + "_torque_kNm");
+        const Eigen::ArrayXd& rate = r.col(cyl.rate);
+        const Eigen::ArrayXd& F = r.col(id + "_cyl_force_kN");
+        const Eigen::ArrayXd& v = r.col(id + "_cyl_speed_m_s");
+        const Eigen::ArrayXd& P = r.col(id + "_power_kW");
+        const Eigen::ArrayXd& dem = r.col(id + "_demand_kW");
+        const Eigen::ArrayXd& rec = r.col(id + "_recoverable_kW");
+        QVERIFY(P.size() == static_cast<Eigen::Index>(r.c.profile.size));
         const double scale = maxAbs(P);
         QVERIFY2(scale > 100, "the cylinder never moves"); // [W]
         for (Eigen::Index k = 0; k < P.size(); ++k) {
@@ -560,7 +555,8 @@ void TestMechanics::powerIdentity() {
     QVERIFY2(lowering > 0, "no lowering sample: the p_back rule is not exercised");
 }
 
-// Rod speed: central difference of the length channel against the speed channel.
+// Rod speed, on every bundled crane example: central difference of the length channel against
+// the speed channel.
 // Error bound of (l(t+h) − l(t−h))/(2h) − l'(t): in a smooth stretch h²/6·|l'''| with
 // |l'''| ≲ 3·|l''|·θ̇·θ̈ + … ≈ 1.5 m/s³ here (l'' ≲ 3 m, θ̇ ≤ 0.35 rad/s, θ̈ ≤ 0.44 rad/s²),
 // i.e. ≤ 2.5e-5 m/s at h = 0.01 s; where the joint acceleration jumps by Δα inside the window
@@ -568,24 +564,21 @@ void TestMechanics::powerIdentity() {
 // cylinders (the distance of a joint from the cylinder line is at most the shorter pin
 // distance: l_AB, |C|, l_BD, l_DC).
 void TestMechanics::rodSpeedFiniteDifference_data() {
-    QTest::addColumn<QString>("example");
-    QTest::newRow("material_handler_cycle") << QString("material_handler_cycle");
-    QTest::newRow("forest_forwarder_cycle") << QString("forest_forwarder_cycle");
-    QTest::newRow("forest_forwarder_listing3") << QString("forest_forwarder_listing3");
+    addExampleRows();
 }
 
 void TestMechanics::rodSpeedFiniteDifference() {
     QFETCH(QString, example);
-    std::string error;
-    const auto text = lpg::io::readFile(lpg::io::examplePlanPath(example.toStdString()), error);
-    QVERIFY2(text, error.c_str());
-    LPG_RUN(r, *text);
-    const double h = r->c.profile.dt;
+    const Run r = runExample(example.toStdString());
+    QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
+    if (!isBoomArmCrane(*r.plan.machine.machine))
+        QSKIP("not a boom-arm crane");
+    const double h = r.c.profile.dt;
     for (const char* id : {"boom", "arm"}) {
         const std::string s = id;
-        const Eigen::ArrayXd& l = r->col(s + "_cyl_length_m");
-        const Eigen::ArrayXd& v = r->col(s + "_cyl_speed_m_s");
-        const Eigen::ArrayXd& acc = r->col(s + "_accel_deg_s2");
+        const Eigen::ArrayXd& l = r.col(s + "_cyl_length_m");
+        const Eigen::ArrayXd& v = r.col(s + "_cyl_speed_m_s");
+        const Eigen::ArrayXd& acc = r.col(s + "_accel_deg_s2");
         QVERIFY(maxAbs(v) > 0.01);
         double worst = 0;
         for (Eigen::Index k = 1; k + 1 < l.size(); ++k) {
@@ -696,18 +689,18 @@ void TestMechanics::lowering() {
     const std::string pose = "{\"boom\": " + QByteArray::number(boom0).toStdString() +
                              ", \"arm\": " + QByteArray::number(arm0).toStdString() + "}";
     LPG_RUN(r, planText(preset(machine.toStdString()), pose, task.toStdString()));
-    const auto k = static_cast<Eigen::Index>(std::llround(t / r->c.profile.dt));
+    const auto k = static_cast<Eigen::Index>(std::llround(t / r.c.profile.dt));
     const std::string a = actuator.toStdString();
     // Hand values carry 7 significant digits in the comments, 16 in the table.
-    LPG_NEAR("rod speed", r->col(a + "_cyl_speed_m_s")[k], speed, 1e-9, 0);
-    LPG_NEAR("power", r->col(a + "_power_kW")[k], power, 1e-9, 0);
-    LPG_NEAR("demand", r->col(a + "_demand_kW")[k], demand, 1e-8, 0);
-    LPG_NEAR("recoverable", r->col(a + "_recoverable_kW")[k], -power, 1e-9, 0);
+    LPG_NEAR("rod speed", r.col(a + "_cyl_speed_m_s")[k], speed, 1e-9, 0);
+    LPG_NEAR("power", r.col(a + "_power_kW")[k], power, 1e-9, 0);
+    LPG_NEAR("demand", r.col(a + "_demand_kW")[k], demand, 1e-8, 0);
+    LPG_NEAR("recoverable", r.col(a + "_recoverable_kW")[k], -power, 1e-9, 0);
     LPG_NEAR("demand = p_back·A_fill·|v|", demand, 2.5e5 * fillArea * std::fabs(speed), 1e-8, 0);
     // Throughout the lowering the demand is the small back-pressure power, never P itself.
-    const Eigen::ArrayXd& P = r->col(a + "_power_kW");
-    const Eigen::ArrayXd& D = r->col(a + "_demand_kW");
-    const Eigen::ArrayXd& V = r->col(a + "_cyl_speed_m_s");
+    const Eigen::ArrayXd& P = r.col(a + "_power_kW");
+    const Eigen::ArrayXd& D = r.col(a + "_demand_kW");
+    const Eigen::ArrayXd& V = r.col(a + "_cyl_speed_m_s");
     for (Eigen::Index i = 0; i < P.size(); ++i) {
         QVERIFY(P[i] <= 0);
         LPG_NEAR("demand during lowering", D[i], 2.5e5 * fillArea * std::fabs(V[i]), 1e-8, 0);
@@ -720,11 +713,11 @@ void TestMechanics::rigidBodyAtRest() {
     for (const char* m : {kMH, kFF}) {
         LPG_RUN(q, holdPlan(m, 50, 100, 700));
         LPG_RUN(rb, holdPlan(m, 50, 100, 700, rigid));
-        QCOMPARE(rb->plan().dynamics, lpg::Dynamics::RigidBody);
+        QCOMPARE(rb.plan.dynamics, lpg::Dynamics::RigidBody);
         for (const char* c :
              {"boom_torque_kNm", "arm_torque_kNm", "boom_cyl_force_kN", "arm_cyl_pressure_bar"})
-            for (Eigen::Index k = 0; k < q->col(c).size(); ++k)
-                LPG_NEAR(c, rb->col(c)[k], q->col(c)[k], 1e-14, 0);
+            for (Eigen::Index k = 0; k < q.col(c).size(); ++k)
+                LPG_NEAR(c, rb.col(c)[k], q.col(c)[k], 1e-14, 0);
     }
 }
 
@@ -767,15 +760,14 @@ void TestMechanics::rigidBodyCruise() {
     LPG_RUN(q, planText(m, pose, task.toStdString()));
     LPG_RUN(rb, planText(m, pose, task.toStdString(), 0.01, "\"dynamics\": \"rigid_body\""));
     const auto k = static_cast<Eigen::Index>(std::llround(t / 0.01));
-    LPG_NEAR("boom accel is zero", q->col("boom_accel_deg_s2")[k], 0.0, 0, 0);
-    LPG_NEAR("arm accel is zero", q->col("arm_accel_deg_s2")[k], 0.0, 0, 0);
-    const double scale = std::fabs(q->col("boom_torque_kNm")[k]);
+    LPG_NEAR("boom accel is zero", q.col("boom_accel_deg_s2")[k], 0.0, 0, 0);
+    LPG_NEAR("arm accel is zero", q.col("arm_accel_deg_s2")[k], 0.0, 0, 0);
+    const double scale = std::fabs(q.col("boom_torque_kNm")[k]);
     LPG_NEAR("rigid − quasi-static tau_A",
-             rb->col("boom_torque_kNm")[k] - q->col("boom_torque_kNm")[k], dTauA, 1e-6,
+             rb.col("boom_torque_kNm")[k] - q.col("boom_torque_kNm")[k], dTauA, 1e-6,
              1e-12 * scale);
-    LPG_NEAR("rigid − quasi-static tau_D",
-             rb->col("arm_torque_kNm")[k] - q->col("arm_torque_kNm")[k], dTauD, 1e-6,
-             1e-12 * scale);
+    LPG_NEAR("rigid − quasi-static tau_D", rb.col("arm_torque_kNm")[k] - q.col("arm_torque_kNm")[k],
+             dTauD, 1e-6, 1e-12 * scale);
 }
 
 // In the acceleration ramp of a boom-only lift (d'Alembert, independent of the code's M, C):
@@ -799,17 +791,16 @@ void TestMechanics::rigidBodyRamp() {
     LPG_RUN(q, planText(preset(kMH), pose, task));
     LPG_RUN(rb, planText(preset(kMH), pose, task, 0.01, "\"dynamics\": \"rigid_body\""));
     const Eigen::Index k = 50;
-    LPG_NEAR("theta1", q->col("boom_angle_deg")[k], 45.9375 * kDeg, 1e-12, 0);
-    LPG_NEAR("omega1", q->col("boom_rate_deg_s")[k], 3.75 * kDeg, 1e-12, 0);
-    LPG_NEAR("alpha1", q->col("boom_accel_deg_s2")[k], 7.5 * kDeg, 1e-12, 0);
-    LPG_NEAR("Delta tau_A = I_A·alpha1",
-             rb->col("boom_torque_kNm")[k] - q->col("boom_torque_kNm")[k], 73968.14453030218, 1e-9,
-             0);
-    LPG_NEAR("Delta tau_D", rb->col("arm_torque_kNm")[k] - q->col("arm_torque_kNm")[k],
+    LPG_NEAR("theta1", q.col("boom_angle_deg")[k], 45.9375 * kDeg, 1e-12, 0);
+    LPG_NEAR("omega1", q.col("boom_rate_deg_s")[k], 3.75 * kDeg, 1e-12, 0);
+    LPG_NEAR("alpha1", q.col("boom_accel_deg_s2")[k], 7.5 * kDeg, 1e-12, 0);
+    LPG_NEAR("Delta tau_A = I_A·alpha1", rb.col("boom_torque_kNm")[k] - q.col("boom_torque_kNm")[k],
+             73968.14453030218, 1e-9, 0);
+    LPG_NEAR("Delta tau_D", rb.col("arm_torque_kNm")[k] - q.col("arm_torque_kNm")[k],
              21348.567271928197, 1e-9, 0);
     // The cylinder force follows the rigid-body torque with the same moment arm.
-    LPG_NEAR("F = tau/r", rb->col("boom_cyl_force_kN")[k] / q->col("boom_cyl_force_kN")[k],
-             rb->col("boom_torque_kNm")[k] / q->col("boom_torque_kNm")[k], 1e-12, 0);
+    LPG_NEAR("F = tau/r", rb.col("boom_cyl_force_kN")[k] / q.col("boom_cyl_force_kN")[k],
+             rb.col("boom_torque_kNm")[k] / q.col("boom_torque_kNm")[k], 1e-12, 0);
 }
 
 // §4.5 traction at one instant, by hand. Drive 0→20 m, D 10 s, v 2.5 m/s, "ramp %" 0.2:
@@ -905,17 +896,17 @@ void TestMechanics::drive() {
     QFETCH(double, recoverable);
     LPG_RUN(r, planText(preset(machine.toStdString()), pose.toStdString(), task.toStdString()));
     const auto k = static_cast<Eigen::Index>(std::llround(t / 0.01));
-    LPG_NEAR("travel speed", r->col("travel_speed_m_s")[k], speed, 1e-12, 0);
-    LPG_NEAR("traction force", r->col("drive_force_kN")[k], force, 1e-12, 0);
-    LPG_NEAR("drive power", r->col("drive_power_kW")[k], power, 1e-12, 0);
-    LPG_NEAR("drive demand", r->col("drive_demand_kW")[k], demand, 1e-12, 0);
-    LPG_NEAR("drive recoverable", r->col("drive_recoverable_kW")[k], recoverable, 1e-12, 0);
+    LPG_NEAR("travel speed", r.col("travel_speed_m_s")[k], speed, 1e-12, 0);
+    LPG_NEAR("traction force", r.col("drive_force_kN")[k], force, 1e-12, 0);
+    LPG_NEAR("drive power", r.col("drive_power_kW")[k], power, 1e-12, 0);
+    LPG_NEAR("drive demand", r.col("drive_demand_kW")[k], demand, 1e-12, 0);
+    LPG_NEAR("drive recoverable", r.col("drive_recoverable_kW")[k], recoverable, 1e-12, 0);
     // The whole task: P = F·ẋ, demand = P/η or 0, recoverable = −P·η or 0.
-    const Eigen::ArrayXd& F = r->col("drive_force_kN");
-    const Eigen::ArrayXd& v = r->col("travel_speed_m_s");
-    const Eigen::ArrayXd& P = r->col("drive_power_kW");
-    const Eigen::ArrayXd& D = r->col("drive_demand_kW");
-    const Eigen::ArrayXd& R = r->col("drive_recoverable_kW");
+    const Eigen::ArrayXd& F = r.col("drive_force_kN");
+    const Eigen::ArrayXd& v = r.col("travel_speed_m_s");
+    const Eigen::ArrayXd& P = r.col("drive_power_kW");
+    const Eigen::ArrayXd& D = r.col("drive_demand_kW");
+    const Eigen::ArrayXd& R = r.col("drive_recoverable_kW");
     for (Eigen::Index i = 0; i < P.size(); ++i) {
         LPG_NEAR("P = F·v", P[i], F[i] * v[i], 1e-14, 1e-9);
         LPG_NEAR("drive demand", D[i], P[i] > 0 ? P[i] / 0.85 : 0.0, 1e-14, 1e-9);
@@ -932,15 +923,15 @@ void TestMechanics::driveOnlyInDriveTasks() {
         "{\"task\": \"boom_lift\", \"params\": {\"duration\": 3, \"value_ini\": 45, \"value_fin\": "
         "60, \"velocity_max\": 7.5}}";
     LPG_RUN(r, planText(preset(kMH), "{\"boom\": 45, \"arm\": 90}", tasks));
-    const Eigen::ArrayXd& F = r->col("drive_force_kN");
-    const Eigen::ArrayXd& time = r->col("time_s");
+    const Eigen::ArrayXd& F = r.col("drive_force_kN");
+    const Eigen::ArrayXd& time = r.col("time_s");
     QVERIFY(F[500] > 0); // inside the drive: uphill, F > m·g·sin γ > 0
     int outside = 0;
     for (Eigen::Index k = 0; k < F.size(); ++k) {
         if (time[k] > 10 + 1e-9) {
             ++outside;
             LPG_NEAR("drive force outside drive tasks", F[k], 0.0, 0, 0);
-            LPG_NEAR("drive demand outside drive tasks", r->col("drive_demand_kW")[k], 0.0, 0, 0);
+            LPG_NEAR("drive demand outside drive tasks", r.col("drive_demand_kW")[k], 0.0, 0, 0);
         }
     }
     QCOMPARE(outside, 500); // 10.01 … 15.00 s
@@ -994,10 +985,10 @@ void TestMechanics::swingInertia() {
     QFETCH(double, payload);
     QFETCH(double, inertia);
     LPG_RUN(r, holdPlan(machine.toStdString(), boom, arm, payload));
-    for (Eigen::Index k = 0; k < r->col("swing_inertia_kgm2").size(); ++k) {
-        LPG_NEAR("swing inertia", r->col("swing_inertia_kgm2")[k], inertia, 1e-12, 0);
-        LPG_NEAR("swing torque at rest", r->col("swing_torque_kNm")[k], 0.0, 0, 0);
-        LPG_NEAR("friction at rest", r->col("swing_friction_kNm")[k], 0.0, 0, 0);
+    for (Eigen::Index k = 0; k < r.col("swing_inertia_kgm2").size(); ++k) {
+        LPG_NEAR("swing inertia", r.col("swing_inertia_kgm2")[k], inertia, 1e-12, 0);
+        LPG_NEAR("swing torque at rest", r.col("swing_torque_kNm")[k], 0.0, 0, 0);
+        LPG_NEAR("friction at rest", r.col("swing_friction_kNm")[k], 0.0, 0, 0);
     }
 }
 
@@ -1042,10 +1033,10 @@ void TestMechanics::swingFriction() {
         "{\"task\": \"rotate\", \"params\": {\"duration\": 5, \"value_ini\": 40, \"value_fin\": 0, "
         "\"velocity_max\": 10, \"ramp %\": 0.2}}";
     LPG_RUN(r, planText(machine, "{\"boom\": 45, \"arm\": 90, \"swing\": 0}", tasks));
-    QCOMPARE(r->c.schedule.tasks[0].duration_s, 5.0);
-    const Eigen::ArrayXd& M = r->col("swing_torque_kNm");
-    const Eigen::ArrayXd& Mf = r->col("swing_friction_kNm");
-    const Eigen::ArrayXd& I = r->col("swing_inertia_kgm2");
+    QCOMPARE(r.c.schedule.tasks[0].duration_s, 5.0);
+    const Eigen::ArrayXd& M = r.col("swing_torque_kNm");
+    const Eigen::ArrayXd& Mf = r.col("swing_friction_kNm");
+    const Eigen::ArrayXd& I = r.col("swing_inertia_kgm2");
     const double Ia = inertia * 10 * kDeg; // I·ψ̈
     // At t = 0 the rotate has started (ψ̈ = +α) but ψ̇ = 0: no friction yet.
     LPG_NEAR("torque at t = 0", M[0], Ia, 1e-12, 0);
@@ -1061,8 +1052,8 @@ void TestMechanics::swingFriction() {
     if (mu == 0) {
         // The largest torque is the accelerating one, I·ψ̈_max.
         LPG_NEAR("peak |M| = I·alpha", maxAbs(M), Ia, 1e-12, 0);
-        QVERIFY(r->c.summary.findActuator("swing"));
-        const auto& peak = r->c.summary.findActuator("swing")->peak_torque;
+        QVERIFY(r.c.summary.findActuator("swing"));
+        const auto& peak = r.c.summary.findActuator("swing")->peak_torque;
         QVERIFY(peak);
         LPG_NEAR("summary peak swing torque", peak->value, Ia, 1e-12, 0);
     }
@@ -1085,13 +1076,13 @@ void TestMechanics::swingInertiaRate() {
         "\"value_ini\": 0, \"value_fin\": 40, \"velocity_max\": 10, \"ramp %\": 0.2}}";
     const double h = 1e-3;
     LPG_RUN(r, planText(preset(kMH), "{\"boom\": 45, \"arm\": 90, \"swing\": 0}", tasks, h));
-    const Eigen::ArrayXd& I = r->col("swing_inertia_kgm2");
-    const Eigen::ArrayXd& M = r->col("swing_torque_kNm");
-    const Eigen::ArrayXd& Mf = r->col("swing_friction_kNm");
-    const Eigen::ArrayXd& w = r->col("swing_rate_deg_s");
-    const Eigen::ArrayXd& a = r->col("swing_accel_deg_s2");
-    const Eigen::ArrayXd& a1 = r->col("boom_accel_deg_s2");
-    const Eigen::ArrayXd& a2 = r->col("arm_accel_deg_s2");
+    const Eigen::ArrayXd& I = r.col("swing_inertia_kgm2");
+    const Eigen::ArrayXd& M = r.col("swing_torque_kNm");
+    const Eigen::ArrayXd& Mf = r.col("swing_friction_kNm");
+    const Eigen::ArrayXd& w = r.col("swing_rate_deg_s");
+    const Eigen::ArrayXd& a = r.col("swing_accel_deg_s2");
+    const Eigen::ArrayXd& a1 = r.col("boom_accel_deg_s2");
+    const Eigen::ArrayXd& a2 = r.col("arm_accel_deg_s2");
     double largest = 0;
     int checked = 0;
     for (Eigen::Index k = 1; k + 1 < I.size(); ++k) {

@@ -3,7 +3,8 @@
 // in model.md / the paper — for every machine type LPG has. Task kinds and channels have their
 // labels too. A new parameter without them fails here.
 
-#include "io/library.h"
+#include "modeltest.h"
+
 #include "machines/machine.h"
 
 #include <QtTest>
@@ -30,9 +31,7 @@ void TestParameterDocs::everyParameter_data() {
 
 void TestParameterDocs::everyParameter() {
     QFETCH(QString, type);
-    Messages messages;
-    const PresetCatalog presets = io::loadPresets(messages);
-    QVERIFY(!messages.hasErrors());
+    const PresetCatalog& presets = lpgtest::presets(); // a preset with errors ends the program
     const MachineType* t = findMachineType(type.toStdString());
     QVERIFY(t);
     const std::shared_ptr<const Machine> m = presets.find(t->default_preset);

@@ -3,7 +3,7 @@
 // plan-check messages about pressure limits, context angles, vanishing moment arms and
 // cylinder length ranges.
 
-#include "mechtestsupport.h"
+#include "machinetest.h"
 
 #include "io/csvwriter.h"
 #include "io/summarywriter.h"
@@ -329,7 +329,7 @@ void TestReports::timeSeries() {
     const lpg::io::CsvFormat format = german ? lpg::io::CsvFormat::german() : lpg::io::CsvFormat{};
     const QString path = dir_.filePath(german ? "de.csv" : "en.csv");
     std::string error;
-    QVERIFY2(lpg::io::writeProfileCsv(r->c.profile, path.toStdString(), format, error),
+    QVERIFY2(lpg::io::writeProfileCsv(r.c.profile, path.toStdString(), format, error),
              error.c_str());
     const std::string text = readAll(path);
     QVERIFY(!text.empty());
@@ -339,7 +339,7 @@ void TestReports::timeSeries() {
     QVERIFY(text.size() > 2 && text.compare(text.size() - 2, 2, "\r\n") == 0);
     const auto rows = parseCsv(text, format.separator);
     QCOMPARE(rows.front(), expectedHeader());
-    const std::size_t n = r->c.profile.size;
+    const std::size_t n = r.c.profile.size;
     QCOMPARE(rows.size(), n + 1);
     QCOMPARE(n, std::size_t(3101)); // 31 s at 0.01 s: ⌈31/0.01⌉ + 1
     const auto& header = rows.front();
@@ -354,7 +354,7 @@ void TestReports::timeSeries() {
                 toNumber(row[c], format.decimal, v),
                 ("row " + std::to_string(k + 1) + ", " + header[c] + ": '" + row[c] + "'").c_str());
             const double expected =
-                r->col(header[c])[static_cast<Eigen::Index>(k)] * csvScale(header[c]);
+                r.col(header[c])[static_cast<Eigen::Index>(k)] * csvScale(header[c]);
             QVERIFY2(near(v, expected, 1e-11, 1e-300),
                      (header[c] + " at row " + std::to_string(k + 1) + ": " + row[c] + " vs " +
                       QByteArray::number(expected, 'g', 17).toStdString())
@@ -384,7 +384,7 @@ void TestReports::activeTasks() {
     LPG_RUN(r, planText(preset(kMH), "{\"boom\": 45, \"arm\": 90, \"swing\": 0}", tasks));
     const QString path = dir_.filePath("active.csv");
     std::string error;
-    QVERIFY(lpg::io::writeProfileCsv(r->c.profile, path.toStdString(), {}, error));
+    QVERIFY(lpg::io::writeProfileCsv(r.c.profile, path.toStdString(), {}, error));
     const auto rows = parseCsv(readAll(path), ',');
     QCOMPARE(rows.size(), std::size_t(702)); // 0 … 7 s
     auto at = [&](double t) {
@@ -426,7 +426,7 @@ void TestReports::cliLocale() {
     QVERIFY(tDe.find(',') != std::string::npos); // decimal commas …
     QVERIFY(tDe.find('.') == std::string::npos); // … and no decimal points at all
     LPG_RUN(mem, sequentialPlan(0.001));
-    QCOMPARE(rEn.size(), mem->c.profile.size + 1);
+    QCOMPARE(rEn.size(), mem.c.profile.size + 1);
     QCOMPARE(rEn.size(), std::size_t(31002));
     for (std::size_t k = 1; k < rEn.size(); ++k) {
         QCOMPARE(rDe[k].size(), rEn[k].size());
@@ -441,7 +441,7 @@ void TestReports::cliLocale() {
             QCOMPARE(b, a);
             const std::string& name = rEn[0][c];
             const double expected =
-                mem->col(name)[static_cast<Eigen::Index>(k - 1)] * csvScale(name);
+                mem.col(name)[static_cast<Eigen::Index>(k - 1)] * csvScale(name);
             QVERIFY2(near(a, expected, 1e-11, 1e-300),
                      (name + " at row " + std::to_string(k) + ": " + rEn[k][c]).c_str());
         }
@@ -452,9 +452,9 @@ void TestReports::cliLocale() {
     const lpg::json::Value* e = j.value.find("plan")->find("energy_demand_kWh");
     QVERIFY(e && e->isNumber());
     // The streamed summary equals the in-memory one.
-    LPG_NEAR("CLI summary energy", e->toNumber(), mem->c.summary.energy_demand_J / 3.6e6, 1e-11, 0);
+    LPG_NEAR("CLI summary energy", e->toNumber(), mem.c.summary.energy_demand_J / 3.6e6, 1e-11, 0);
     for (const lpg::json::Value& x : j.value.find("actuators")->toArray()) {
-        const lpg::ActuatorSummary* a = mem->c.summary.findActuator(x.find("id")->toString());
+        const lpg::ActuatorSummary* a = mem.c.summary.findActuator(x.find("id")->toString());
         QVERIFY(a);
         LPG_NEAR("CLI actuator energy", x.find("energy_demand_kJ")->toNumber(),
                  a->energy_demand_J / 1e3, 1e-11, 0);
@@ -480,7 +480,7 @@ void TestReports::summaryFromCsv() {
     LPG_RUN(r, sequentialPlan(0.001));
     const QString path = dir_.filePath("summary_source.csv");
     std::string error;
-    QVERIFY(lpg::io::writeProfileCsv(r->c.profile, path.toStdString(), {}, error));
+    QVERIFY(lpg::io::writeProfileCsv(r.c.profile, path.toStdString(), {}, error));
     const auto rows = parseCsv(readAll(path), ',');
     const auto& header = rows.front();
     auto column = [&](const std::string& name) {
@@ -497,8 +497,8 @@ void TestReports::summaryFromCsv() {
             s += 0.5 * (t[k] - t[k - 1]) * (x[k] + x[k - 1]);
         return s;
     };
-    const lpg::Summary& s = r->c.summary;
-    const std::string csv = lpg::io::summaryCsv(r->plan(), s, r->c.messages);
+    const lpg::Summary& s = r.c.summary;
+    const std::string csv = lpg::io::summaryCsv(r.plan, s, r.c.messages);
     const auto sections = summarySections(csv, ',');
     const auto& act = sections.at("actuator");
     double totalFromColumns = 0;
@@ -556,12 +556,12 @@ void TestReports::summaryFromCsv() {
 // each task's entry is the trapezoid of the actuator's demand over the task's window.
 void TestReports::ledger() {
     LPG_RUN(r, sequentialPlan(0.001));
-    const lpg::Summary& s = r->c.summary;
+    const lpg::Summary& s = r.c.summary;
     QCOMPARE(s.tasks.size(), std::size_t(9));
-    const double h = r->c.profile.dt;
+    const double h = r.c.profile.dt;
     for (std::size_t a = 0; a < s.actuators.size(); ++a) {
         const std::string id = s.actuators[a].id;
-        const Eigen::ArrayXd& D = r->col(id + "_demand_kW");
+        const Eigen::ArrayXd& D = r.col(id + "_demand_kW");
         double sum = 0;
         for (std::size_t i = 0; i < s.tasks.size(); ++i) {
             LPG_NEAR("task start", s.tasks[i].start_s, kTaskStart[i], 0, 1e-9);
@@ -584,9 +584,9 @@ void TestReports::ledger() {
 // The JSON summary parses and holds the same numbers as the CSV summary.
 void TestReports::summaryJsonMatchesCsv() {
     LPG_RUN(r, sequentialPlan());
-    const std::string csv = lpg::io::summaryCsv(r->plan(), r->c.summary, r->c.messages);
+    const std::string csv = lpg::io::summaryCsv(r.plan, r.c.summary, r.c.messages);
     const std::string text =
-        lpg::json::write(lpg::io::summaryJson(r->plan(), r->c.summary, r->c.messages));
+        lpg::json::write(lpg::io::summaryJson(r.plan, r.c.summary, r.c.messages));
     const auto j = lpg::json::parse(text);
     QVERIFY2(j, text.substr(0, 200).c_str());
     QCOMPARE(j.value.find("format")->toString(), std::string("lpg-summary"));
@@ -646,7 +646,7 @@ void TestReports::summaryJsonMatchesCsv() {
         for (const char* key : {"start_s", "end_s", "set_duration_s", "duration_s"})
             LPG_NEAR(key, num(tasks[i][static_cast<std::size_t>(columnOf(tasks[0], key))]),
                      x.find(key)->toNumber(), 1e-11, 1e-300);
-        for (const lpg::ActuatorSummary& a : r->c.summary.actuators) {
+        for (const lpg::ActuatorSummary& a : r.c.summary.actuators) {
             const int c = columnOf(tasks[0], a.id + "_energy_kJ");
             QVERIFY(c >= 0);
             LPG_NEAR("task energy", num(tasks[i][static_cast<std::size_t>(c)]),
@@ -655,7 +655,7 @@ void TestReports::summaryJsonMatchesCsv() {
     }
     // Messages: the same list.
     QCOMPARE(j.value.find("messages")->toArray().size(), sections.at("message").size() - 1);
-    QCOMPARE(j.value.find("messages")->toArray().size(), r->c.messages.items().size());
+    QCOMPARE(j.value.find("messages")->toArray().size(), r.c.messages.items().size());
 }
 
 // p_max: at (45°, 90°) the boom pressure is 108.7193 bar empty and 168.7167 bar with 2000 kg
@@ -668,7 +668,7 @@ void TestReports::pressureLimitWarning() {
         "{\"task\": \"wait\", \"params\": {\"duration\": 1, \"load\": 2000}}";
     LPG_RUN(r, planText(preset(kMH, "{\"p_max_bar\": 150}"), "{\"boom\": 45, \"arm\": 90}", tasks));
     std::vector<const lpg::Message*> limits;
-    for (const lpg::Message& m : r->c.messages.items())
+    for (const lpg::Message& m : r.c.messages.items())
         if (m.code == "check.limit")
             limits.push_back(&m);
     QCOMPARE(limits.size(), std::size_t(1));
@@ -688,7 +688,7 @@ void TestReports::pressureLimitWarning() {
     QVERIFY2(m.text.find("101 samples") != std::string::npos, m.text.c_str());
     QVERIFY2(m.text.find("150") != std::string::npos, m.text.c_str());
     // The summary's peak pressure is the same value.
-    LPG_NEAR("peak boom pressure", r->c.summary.findActuator("boom")->peak_pressure->value,
+    LPG_NEAR("peak boom pressure", r.c.summary.findActuator("boom")->peak_pressure->value,
              16871670.047780216, 1e-9, 0);
 }
 
@@ -701,7 +701,7 @@ void TestReports::contextAngleWarnings() {
     QVERIFY2(text, error.c_str());
     LPG_RUN(r, *text);
     std::vector<const lpg::Message*> ctx;
-    for (const lpg::Message& m : r->c.messages.items())
+    for (const lpg::Message& m : r.c.messages.items())
         if (m.code == "check.context")
             ctx.push_back(&m);
     QCOMPARE(ctx.size(), std::size_t(2));
@@ -758,12 +758,11 @@ void TestReports::vanishingMomentArm() {
     QFETCH(bool, hugeForceNearby);
     const std::string text =
         planText(preset(kMH, overrides.toStdString()), pose.toStdString(), task.toStdString());
-    std::string why;
-    const auto r = lpgtest::compute(text, why, /*requireOk=*/false);
-    QVERIFY2(r, why.c_str());
-    QVERIFY(!r->c.ok());
+    const lpgtest::Run r = lpgtest::runText(text);
+    QVERIFY2(r.evaluated(), qPrintable(lpgtest::allTexts(r.messages)));
+    QVERIFY(!r.c.ok());
     std::vector<const lpg::Message*> errors;
-    for (const lpg::Message& m : r->c.messages.items())
+    for (const lpg::Message& m : r.c.messages.items())
         if (m.severity == lpg::Severity::Error)
             errors.push_back(&m);
     QCOMPARE(errors.size(), std::size_t(1));
@@ -778,17 +777,17 @@ void TestReports::vanishingMomentArm() {
     const std::string a = actuator.toStdString();
     for (const char* c : {"_cyl_length_m", "_cyl_speed_m_s", "_cyl_force_kN", "_cyl_pressure_bar",
                           "_power_kW", "_demand_kW", "_recoverable_kW"})
-        QVERIFY2(r->col(a + c).isFinite().all(), (a + c).c_str());
+        QVERIFY2(r.col(a + c).isFinite().all(), (a + c).c_str());
     // The message names a finite moment arm ("(0 m)"), never "nan".
     QVERIFY2(m.text.find("nan") == std::string::npos, m.text.c_str());
     // Around t = 1 s the moment arm is tiny and the force large, but finite.
     if (hugeForceNearby)
-        QVERIFY(std::fabs(r->col(a + "_cyl_force_kN")[99]) > 1e7);
+        QVERIFY(std::fabs(r.col(a + "_cyl_force_kN")[99]) > 1e7);
     // The profile can still be written (the CSV writer refuses non-finite values).
     std::string error;
-    QVERIFY2(lpg::io::writeProfileCsv(r->c.profile, dir_.filePath("vanish.csv").toStdString(), {},
-                                      error),
-             error.c_str());
+    QVERIFY2(
+        lpg::io::writeProfileCsv(r.c.profile, dir_.filePath("vanish.csv").toStdString(), {}, error),
+        error.c_str());
 }
 
 // Cylinder length range per cycle (model.md §8 plan check): material_handler_cycle moves the
@@ -801,10 +800,9 @@ void TestReports::cylinderRangesPerCycle() {
     QVERIFY2(text, error.c_str());
     lpg::ComputeOptions options;
     options.schedule.cycle_repeats = 2;
-    std::string why;
-    const auto r = lpgtest::compute(*text, why, true, options);
-    QVERIFY2(r, why.c_str());
-    const lpg::Summary& s = r->c.summary;
+    const lpgtest::Run r = lpgtest::runText(*text, options);
+    QVERIFY2(r.ok(), qPrintable(lpgtest::allTexts(r.messages)));
+    const lpg::Summary& s = r.c.summary;
     QCOMPARE(s.cycles, 2);
     struct Expect {
         const char* id;
@@ -830,7 +828,7 @@ void TestReports::cylinderRangesPerCycle() {
         QVERIFY2(found, e.id);
     }
     int infos = 0;
-    for (const lpg::Message& m : r->c.messages.items())
+    for (const lpg::Message& m : r.c.messages.items())
         if (m.code == "check.cylinder_range") {
             ++infos;
             QVERIFY2(m.text.find("2 cycles") != std::string::npos, m.text.c_str());
@@ -840,14 +838,10 @@ void TestReports::cylinderRangesPerCycle() {
 
 // The summary-only computation (small cache-resident blocks folded into chunks on two
 // threads) gives the same report as the summary of a full in-memory profile: every energy,
-// peak and its time, the per-task ledger, the cylinder ranges per cycle and the messages.
-// Sums are added in another order, hence the 1e-9.
+// peak and its time, the per-task ledger, the cylinder ranges per cycle and the messages, for
+// every bundled example. Sums are added in another order, hence the 1e-9.
 void TestReports::summaryPathsAgree_data() {
-    QTest::addColumn<QString>("example");
-    for (const char* e : {"material_handler_cycle", "material_handler_listing2",
-                          "forest_forwarder_cycle", "excavator_truck_loading",
-                          "wheel_loader_v_cycle", "tractor_ploughing_pass", "forklift_vdi60_cycle"})
-        QTest::newRow(e) << QString(e);
+    addExampleRows();
 }
 
 void TestReports::summaryPathsAgree() {
@@ -858,22 +852,20 @@ void TestReports::summaryPathsAgree() {
     lpg::ComputeOptions full;
     full.threads = 1;
     full.schedule.cycle_repeats = 60; // several chunks of 32768 samples
-    std::string why;
-    const auto ref = lpgtest::compute(*text, why, false, full);
-    QVERIFY2(ref, why.c_str());
-    QVERIFY(ref->c.schedule.samples > 2 * lpg::kSummaryChunkSamples);
-    const lpg::json::Value expected =
-        lpg::io::summaryJson(ref->loaded.plan, ref->c.summary, ref->c.messages);
+    const lpgtest::Run ref = lpgtest::runText(*text, full);
+    QVERIFY2(ref.evaluated(), qPrintable(lpgtest::allTexts(ref.messages)));
+    QVERIFY(ref.c.schedule.samples > 2 * lpg::kSummaryChunkSamples);
+    const lpg::json::Value expected = lpg::io::summaryJson(ref.plan, ref.c.summary, ref.c.messages);
     for (const std::size_t block : {std::size_t(0), std::size_t(64), std::size_t(1000)}) {
         lpg::ComputeOptions o = full;
         o.keep_profile = false;
         o.threads = 2;
         o.block_size = block;
-        const auto r = lpgtest::compute(*text, why, false, o);
-        QVERIFY2(r, why.c_str());
-        QVERIFY(r->c.profile.columns.empty());
-        const std::string d = jsonDifference(
-            expected, lpg::io::summaryJson(r->loaded.plan, r->c.summary, r->c.messages), 1e-9);
+        const lpgtest::Run r = lpgtest::runText(*text, o);
+        QVERIFY2(r.evaluated(), qPrintable(lpgtest::allTexts(r.messages)));
+        QVERIFY(r.c.profile.columns.empty());
+        const std::string d =
+            jsonDifference(expected, lpg::io::summaryJson(r.plan, r.c.summary, r.c.messages), 1e-9);
         QVERIFY2(d.empty(), qPrintable(QString("block %1: %2").arg(block).arg(d.c_str())));
     }
 }
@@ -900,10 +892,9 @@ void TestReports::csvTextExact() {
     lpg::ComputeOptions o;
     o.schedule.cycle_repeats = 3;
     o.block_size = 1000; // several blocks and writer-queue turns
-    std::string why;
-    const auto r = lpgtest::compute(*text, why, true, o);
-    QVERIFY2(r, why.c_str());
-    const lpg::Profile& p = r->c.profile;
+    const lpgtest::Run r = lpgtest::runText(*text, o);
+    QVERIFY2(r.ok(), qPrintable(lpgtest::allTexts(r.messages)));
+    const lpg::Profile& p = r.c.profile;
     std::string expected = lpg::io::csvHeader(p.layout, format.separator) + "\r\n";
     char buf[64];
     for (std::size_t k = 0; k < p.size; ++k) {
@@ -930,7 +921,7 @@ void TestReports::csvTextExact() {
     lpg::ComputeOptions so = o;
     so.keep_profile = false;
     so.threads = 2;
-    const lpg::Computation c = lpg::compute(r->loaded.plan, so, &csv);
+    const lpg::Computation c = lpg::compute(r.plan, so, &csv);
     QVERIFY(c.ok());
     QVERIFY2(csv.finish(), csv.error().c_str());
     QVERIFY(calls > 2);
@@ -944,7 +935,7 @@ void TestReports::csvTextExact() {
             return failingCalls < 2;
         },
         format);
-    QVERIFY(lpg::compute(r->loaded.plan, so, &failing).ok());
+    QVERIFY(lpg::compute(r.plan, so, &failing).ok());
     QVERIFY(!failing.finish());
     QCOMPARE(failingCalls, 2);
     QCOMPARE(failing.error(), std::string("write failed"));

@@ -2,7 +2,7 @@
 // invariance of pressures (forces grow as k, areas as k), the order "scale, then overrides",
 // and `lpg-cli scale`.
 
-#include "mechtestsupport.h"
+#include "machinetest.h"
 
 #include "io/library.h"
 #include "machines/machinejson.h"
@@ -220,7 +220,7 @@ void TestScaling::pressuresUnchanged() {
     const std::string scaled = "{\"preset\": \"" + id + "\", \"scale_to_mass\": " +
                                QByteArray::number(8 * m0, 'g', 17).toStdString() + "}";
     LPG_RUN(b, planText(scaled, pose, cycleTasks(8 * load)));
-    QCOMPARE(b->c.profile.size, a->c.profile.size);
+    QCOMPARE(b.c.profile.size, a.c.profile.size);
     struct ChannelLaw {
         const char* channel;
         double factor;
@@ -234,13 +234,13 @@ void TestScaling::pressuresUnchanged() {
         {"arm_demand_kW", 16},        {"swing_inertia_kgm2", 32},  {"swing_friction_kNm", 16},
     };
     for (const ChannelLaw& law : channelLaws) {
-        const Eigen::ArrayXd& x = a->col(law.channel);
-        const Eigen::ArrayXd& y = b->col(law.channel);
+        const Eigen::ArrayXd& x = a.col(law.channel);
+        const Eigen::ArrayXd& y = b.col(law.channel);
         const double floor = 1e-12 * maxAbs(x) * law.factor;
         for (Eigen::Index k = 0; k < x.size(); ++k)
             LPG_NEAR(law.channel, y[k], law.factor * x[k], 1e-9, floor);
     }
-    QVERIFY(maxAbs(a->col("boom_cyl_pressure_bar")) > 1e6);
+    QVERIFY(maxAbs(a.col("boom_cyl_pressure_bar")) > 1e6);
 }
 
 // "scale_to_mass" with "overrides": the preset is scaled first, then the overrides apply, so an
@@ -254,7 +254,7 @@ void TestScaling::scaleThenOverride() {
         "{\"m_grapple\": 2000, \"boom_cylinder\": {\"bore_mm\": 200}, \"L_arm\": 7}}";
     LPG_RUN(r, planText(machine, "{\"boom\": 45, \"arm\": 90}",
                         "{\"task\": \"wait\", \"params\": {\"duration\": 1}}"));
-    const lpg::MachineRef& ref = r->plan().machine;
+    const lpg::MachineRef& ref = r.plan.machine;
     QVERIFY(ref.machine && ref.base);
     QCOMPARE(ref.scale_to_mass.value_or(0), 70000.0);
     const lpg::Machine& m = *ref.machine;
@@ -270,7 +270,7 @@ void TestScaling::scaleThenOverride() {
     // The mechanics use the final machine: τ_D at (45°, 90°) with L_arm = 7, m_arm = 3200,
     // m_tip = 2000: φ = −45°, τ_D = 9.81·(3200·3.5 + 2000·7)·0.7071068 = 9.81·25200·0.7071068
     // = 247212·0.7071068 = 174805.28 N m.
-    LPG_NEAR("tau_D on the final machine", r->col("arm_torque_kNm")[0], 174805.2815906888, 1e-9, 0);
+    LPG_NEAR("tau_D on the final machine", r.col("arm_torque_kNm")[0], 174805.2815906888, 1e-9, 0);
 }
 
 // `lpg-cli scale material_handler_35t --mass 70000 -o F` writes a machine file that reads back
@@ -287,7 +287,7 @@ void TestScaling::cliScale() {
              p.readAllStandardError().constData());
     lpg::Messages msgs;
     const auto m = lpg::io::loadMachineFile(out.toStdString(), msgs);
-    QVERIFY2(m, messageText(msgs).c_str());
+    QVERIFY2(m, qPrintable(allTexts(msgs)));
     const auto ref = presets().find(kMH);
     const double k = m->operatingMass() / ref->operatingMass();
     QCOMPARE(k, 2.0);

@@ -9,6 +9,8 @@
 // Most tasks are chosen "as set" (ramp given and v·D·(1 − r) = |S|) so that D, v and r are
 // exactly the plan's values; the forest forwarder preset has no acceleration limits (a_max 0).
 
+#include "modeltest.h"
+
 #include "core/messages.h"
 #include "io/library.h"
 #include "plan/planvalidator.h"
@@ -22,22 +24,13 @@
 #include <random>
 
 using namespace lpg;
+using lpgtest::allTexts;
+using lpgtest::presets;
 
 namespace {
 
 constexpr int kBoom = 0, kArm = 1, kSwing = 2, kTravel = 3; // DOF order of both presets
 constexpr double kDeg = std::numbers::pi / 180;
-
-const PresetCatalog& presets() {
-    static const PresetCatalog catalog = [] {
-        Messages m;
-        PresetCatalog c = io::loadPresets(m);
-        if (m.hasErrors())
-            qFatal("cannot load the presets: %s", m.items().front().text.c_str());
-        return c;
-    }();
-    return catalog;
-}
 
 //! A plan document around a task list; `extra` holds further top-level members ending in ",".
 //! `machine` is a preset id or, starting with "{", a whole "machine" value.
@@ -87,13 +80,6 @@ QStringList texts(const Messages& m, const std::string& code) {
         if (msg.code == code)
             out << QString::fromStdString(msg.text);
     return out;
-}
-
-QString allTexts(const Messages& m) {
-    QStringList out;
-    for (const Message& msg : m.items())
-        out << QString::fromStdString(msg.text);
-    return out.join(QLatin1Char('\n'));
 }
 
 #define SCHEDULE(var, text)                                                                        \
@@ -710,20 +696,16 @@ bool compareRandomSplit(const Schedule& s, std::mt19937_64& rng, QString& why) {
 void TestScheduler::blockSamplingOfExamples_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<double>("dt"); // 0: the plan's
-    for (const char* e : {"material_handler_cycle", "material_handler_listing2",
-                          "forest_forwarder_cycle", "forest_forwarder_listing3"}) {
+    for (const QString& e : lpgtest::exampleIds()) {
         for (double dt : {0.0, 0.001, 0.05, 0.37})
-            QTest::newRow(qPrintable(QStringLiteral("%1 dt %2").arg(QLatin1String(e)).arg(dt)))
-                << QString::fromLatin1(e) << dt;
+            QTest::newRow(qPrintable(QStringLiteral("%1 dt %2").arg(e).arg(dt))) << e << dt;
     }
 }
 
 void TestScheduler::blockSamplingOfExamples() {
     QFETCH(QString, example);
     QFETCH(double, dt);
-    const std::string path =
-        std::string(LPG_SOURCE_DIR "/resources/examples/") + example.toStdString() + ".lpg.json";
-    io::LoadedPlan l = io::loadPlanFile(path, presets());
+    io::LoadedPlan l = io::loadPlanFile(lpgtest::examplePath(example.toStdString()), presets());
     QVERIFY(l.ok());
     QVERIFY(!validatePlan(l.plan).hasErrors());
     ScheduleOptions o;

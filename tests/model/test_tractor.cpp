@@ -6,14 +6,14 @@
 //   D = F_i·(A + B·S + C·S²)·W·T, S = 3.6·|ẋ|;  F_db = D + δ·m·ẍ + m·g·sin α;  P_db = F_db·ẋ;
 //   demand = P_db/(TE·η_d);  hitch P = m_impl·g·ż, F = m_impl·g·i_h;  PTO T = P_ss/ω_n·(ω/ω_n)²
 //   + J·ω̇. Preset: m 8500 kg, implement 1900 kg, δ 1.10, η_d 0.96, TE(MFWD, firm) 0.77.
+// (That the example file is canonical and passes the plan checks is tested with every bundled
+// example in test_listing.)
 
-#include "core/messages.h"
-#include "io/files.h"
-#include "io/library.h"
+#include "machinetest.h"
+
 #include "machines/machinejson.h"
 #include "machines/tractor.h"
 #include "plan/planvalidator.h"
-#include "profile/compute.h"
 
 #include <QtTest>
 
@@ -23,148 +23,14 @@
 #include <set>
 
 using namespace lpg;
+using namespace lpgtest;
 
 namespace {
 
-constexpr double kG = 9.81;
-
-const PresetCatalog& presets() {
-    static const PresetCatalog catalog = [] {
-        Messages m;
-        PresetCatalog c = io::loadPresets(m);
-        if (m.hasErrors())
-            qFatal("cannot load the presets: %s", m.items().front().text.c_str());
-        return c;
-    }();
-    return catalog;
+//! A plan of `tasks` on `machine` (a "machine" value; the preset by default).
+std::string plan(const std::string& tasks, const std::string& machine = preset("tractor_120kw")) {
+    return planText(machine, {}, tasks);
 }
-
-std::string planText(const std::string& tasks, const std::string& machine = "tractor_120kw",
-                     const std::string& extra = {}) {
-    std::string s = R"({"format": "lpg-plan", "version": 1, "name": "test", "machine": )";
-    if (machine.starts_with('{')) {
-        s.append(machine);
-    } else {
-        s.append(R"({"preset": ")");
-        s.append(machine);
-        s.append(R"("})");
-    }
-    s.append(", ");
-    s.append(extra);
-    s.append(R"( "task_list": [)");
-    s.append(tasks);
-    s.append("]}");
-    return s;
-}
-
-QString allTexts(const Messages& m) {
-    QStringList out;
-    for (const Message& msg : m.items())
-        out << QString::fromStdString(msg.text);
-    return out.join(QLatin1Char('\n'));
-}
-
-struct Run {
-    Plan plan;
-    Messages messages;
-    Computation c;
-    bool ok = false;
-};
-
-Run runPlan(const Plan& plan) {
-    Run r;
-    r.plan = plan;
-    r.c = compute(r.plan);
-    r.messages = r.c.messages;
-    r.ok = r.c.ok() && r.c.evaluated;
-    return r;
-}
-
-Run runText(const std::string& text) {
-    io::LoadedPlan l = io::parsePlanText(text, "test", presets());
-    if (!l.ok()) {
-        Run r;
-        r.messages = l.messages;
-        return r;
-    }
-    Run r = runPlan(l.plan);
-    Messages all = l.messages;
-    all.append(r.messages);
-    r.messages = all;
-    return r;
-}
-
-Run runExample(const std::string& id) {
-    io::LoadedPlan l = io::loadPlanFile(
-        std::string(LPG_SOURCE_DIR "/resources/examples/") + id + ".lpg.json", presets());
-    if (!l.ok())
-        qFatal("cannot load %s", id.c_str());
-    return runPlan(l.plan);
-}
-
-#define RUN(var, text)                                                                             \
-    const Run var = runText(text);                                                                 \
-    QVERIFY2(var.ok, qPrintable(allTexts(var.messages)))
-
-const Eigen::ArrayXd& col(const Run& r, const char* name) {
-    const Eigen::ArrayXd& c = r.c.profile.column(name);
-    if (c.size() == 0)
-        qFatal("no column %s", name);
-    return c;
-}
-
-//! Trapezoid integral of a column over the samples in [t0, t1].
-double integral(const Run& r, const char* name, double t0, double t1) {
-    const Eigen::ArrayXd& x = col(r, name);
-    const double dt = r.c.profile.dt;
-    const auto a = static_cast<Eigen::Index>(std::ceil(t0 / dt - 1e-9));
-    const auto b =
-        std::min<Eigen::Index>(static_cast<Eigen::Index>(std::floor(t1 / dt + 1e-9)), x.size() - 1);
-    double s = 0;
-    for (Eigen::Index k = a; k < b; ++k)
-        s += 0.5 * dt * (x[k] + x[k + 1]);
-    return s;
-}
-
-Eigen::Index sampleAt(const Run& r, double t) {
-    return static_cast<Eigen::Index>(std::llround(t / r.c.profile.dt));
-}
-
-double taskStart(const Run& r, int task) {
-    return r.c.schedule.tasks[static_cast<std::size_t>(task)].first_start_s;
-}
-double taskEnd(const Run& r, int task) {
-    return r.c.schedule.tasks[static_cast<std::size_t>(task)].last_end_s;
-}
-
-double taskEnergy(const Run& r, int task, const char* actuator) {
-    const Summary& s = r.c.summary;
-    for (std::size_t a = 0; a < s.actuators.size(); ++a)
-        if (s.actuators[a].id == actuator)
-            return s.tasks[static_cast<std::size_t>(task)].energy_J[a];
-    qFatal("no actuator %s", actuator);
-    return 0;
-}
-
-const Message* findCode(const Messages& m, const std::string& code) {
-    for (const Message& msg : m.items())
-        if (msg.code == code)
-            return &msg;
-    return nullptr;
-}
-
-//! |actual/expected − 1| ≤ tol.
-#define QWITHIN(actual, expected, tol)                                                             \
-    do {                                                                                           \
-        const double a_ = (actual);                                                                \
-        const double e_ = (expected);                                                              \
-        QVERIFY2(std::fabs(a_ - e_) <= (tol)*std::fabs(e_),                                        \
-                 qPrintable(QStringLiteral("%1 = %2, expected %3 ± %4 %")                          \
-                                .arg(QStringLiteral(#actual))                                      \
-                                .arg(a_, 0, 'g', 10)                                               \
-                                .arg(e_, 0, 'g', 10)                                               \
-                                .arg(100 * (tol))));                                               \
-    } while (false)
 
 // Field work with the preset's plough: medium texture, firm stubble (TE 0.77 with MFWD).
 const char* kPloughParams =
@@ -200,7 +66,6 @@ private slots:
     void implementMassWithoutLoad();
     void scalingKeepsPressures();
     void poseDrawing();
-    void examplesRoundTrip();
     void columns();
 };
 
@@ -216,9 +81,9 @@ void TestTractor::draftOfTheSpec() {
     const Tractor::TaskSetting s = t.resolveTask(task, 0, &m);
     QVERIFY2(m.empty(), qPrintable(allTexts(m)));
     QCOMPARE(int(s.kind), int(Tractor::TaskSetting::Draft));
-    QWITHIN(s.draft(7.0), 0.70 * (652 + 5.1 * 49) * 2.0 * 25, 1e-12);
-    QWITHIN(s.draft(7.0), 31570.0, 0.001);
-    QWITHIN(s.TE, 0.77, 1e-12);
+    QNEAR_REL(s.draft(7.0), 0.70 * (652 + 5.1 * 49) * 2.0 * 25, 1e-12);
+    QNEAR_REL(s.draft(7.0), 31570.0, 0.001);
+    QNEAR_REL(s.TE, 0.77, 1e-12);
 }
 
 // Table 3.1 by hand: D at S = 8 km/h for each implement, texture and width/count.
@@ -273,109 +138,110 @@ void TestTractor::draftTable() {
         R"("time_ini": 0, "duration": )" + QString::number(D, 'g', 17).toStdString() +
         R"(, "value_ini": 0, "value_fin": 100, "velocity_max": )" +
         QString::number(v, 'g', 17).toStdString() + R"(, "ramp %": 0.05, )" + params.toStdString();
-    RUN(r, planText(R"({"task": "till", "params": {)" + motion + "}}"));
-    const Eigen::Index k = sampleAt(r, D / 2);
-    QWITHIN(col(r, "draft_force_kN")[k], expected, 1e-6);
-    QWITHIN(col(r, "drive_demand_kW")[k], expected * v / TE / 0.96, 1e-6);
+    LPG_RUN(r, plan(R"({"task": "till", "params": {)" + motion + "}}"));
+    const Eigen::Index k = r.sampleAt(D / 2);
+    QNEAR_REL(r.col("draft_force_kN")[k], expected, 1e-6);
+    QNEAR_REL(r.col("drive_demand_kW")[k], expected * v / TE / 0.96, 1e-6);
 }
 
 // Check (a): at constant speed P_db = D·v exactly; the pass's drawbar work ≈ D·200 m = 6.31 MJ.
 void TestTractor::constantSpeedDrawbarPower() {
     const Run r = runExample("tractor_ploughing_pass");
-    QVERIFY2(r.ok, qPrintable(allTexts(r.messages)));
-    const Eigen::ArrayXd& v = col(r, "travel_speed_m_s");
-    const Eigen::ArrayXd& a = col(r, "travel_accel_m_s2");
-    const Eigen::ArrayXd& draft = col(r, "draft_force_kN");
-    const Eigen::ArrayXd& pdb = col(r, "drawbar_power_kW");
-    const double end = taskEnd(r, 0);
+    QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
+    const Eigen::ArrayXd& v = r.col("travel_speed_m_s");
+    const Eigen::ArrayXd& a = r.col("travel_accel_m_s2");
+    const Eigen::ArrayXd& draft = r.col("draft_force_kN");
+    const Eigen::ArrayXd& pdb = r.col("drawbar_power_kW");
+    const double end = r.taskEnd(0);
     int cruise = 0;
-    for (Eigen::Index k = 0; k < sampleAt(r, end); ++k) {
+    for (Eigen::Index k = 0; k < r.sampleAt(end); ++k) {
         if (a[k] != 0 || v[k] == 0)
             continue;
         ++cruise;
         // D from Table 3.1 at S = 3.6·v, independently of the program.
         const double S = 3.6 * v[k];
         const double D = 0.70 * (652 + 5.1 * S * S) * 2.0 * 25;
-        QWITHIN(draft[k], D, 1e-12);
-        QWITHIN(pdb[k], D * v[k], 1e-12);
+        QNEAR_REL(draft[k], D, 1e-12);
+        QNEAR_REL(pdb[k], D * v[k], 1e-12);
     }
     QVERIFY(cruise > 9000);
     const double D7 = 0.70 * (652 + 5.1 * 7.0 * 7.0) * 2.0 * 25;
-    QWITHIN(integral(r, "drawbar_power_kW", 0, end), D7 * 200, 0.03);
-    QWITHIN(integral(r, "drawbar_power_kW", 0, end), 6.31e6, 0.03);
+    QNEAR_REL(r.integral("drawbar_power_kW", 0, end), D7 * 200, 0.03);
+    QNEAR_REL(r.integral("drawbar_power_kW", 0, end), 6.31e6, 0.03);
 }
 
 // Check (b): hitch raise energy m_impl·g·Δz = 1900·9.81·0.45 = 8.39 kJ; the lowering gives it
 // back as recoverable energy.
 void TestTractor::hitchRaiseEnergy() {
     const Run r = runExample("tractor_ploughing_pass");
-    QVERIFY(r.ok);
+    QVERIFY(r.ok());
     const double work = 1900 * kG * 0.45;
-    QWITHIN(work, 8390.0, 0.001);
-    QWITHIN(taskEnergy(r, 1, "hitch"), work, 0.002);
-    QWITHIN(integral(r, "hitch_recoverable_kW", taskStart(r, 3), taskEnd(r, 3)), work, 0.002);
+    QNEAR_REL(work, 8390.0, 0.001);
+    QNEAR_REL(r.taskEnergy(1, "hitch"), work, 0.002);
+    QNEAR_REL(r.integral("hitch_recoverable_kW", r.taskStart(3), r.taskEnd(3)), work, 0.002);
     // Force, speed and power of the cylinders: F = m·g·i_h, v = ż/i_h, P = F·v.
-    const Eigen::Index k = sampleAt(r, taskStart(r, 1) + 1.25);
-    QWITHIN(col(r, "hitch_cyl_force_kN")[k], 1900 * kG * 4, 1e-12);
-    QWITHIN(col(r, "hitch_cyl_speed_m_s")[k], col(r, "hitch_speed_m_s")[k] / 4, 1e-12);
-    QWITHIN(col(r, "hitch_power_kW")[k], 1900 * kG * col(r, "hitch_speed_m_s")[k], 1e-12);
+    const Eigen::Index k = r.sampleAt(r.taskStart(1) + 1.25);
+    QNEAR_REL(r.col("hitch_cyl_force_kN")[k], 1900 * kG * 4, 1e-12);
+    QNEAR_REL(r.col("hitch_cyl_speed_m_s")[k], r.col("hitch_speed_m_s")[k] / 4, 1e-12);
+    QNEAR_REL(r.col("hitch_power_kW")[k], 1900 * kG * r.col("hitch_speed_m_s")[k], 1e-12);
     // 2 × Ø90 mm plungers: p = F/A.
     const double A = 2 * std::numbers::pi * 0.09 * 0.09 / 4;
-    QWITHIN(col(r, "hitch_cyl_pressure_bar")[k], 1900 * kG * 4 / A, 1e-12);
+    QNEAR_REL(r.col("hitch_cyl_pressure_bar")[k], 1900 * kG * 4 / A, 1e-12);
     // A held hitch carries the implement at zero power (S1).
-    const Eigen::Index hold = sampleAt(r, 50);
-    QWITHIN(col(r, "hitch_cyl_force_kN")[hold], 1900 * kG * 4, 1e-12);
-    QCOMPARE(col(r, "hitch_power_kW")[hold], 0.0);
+    const Eigen::Index hold = r.sampleAt(50);
+    QNEAR_REL(r.col("hitch_cyl_force_kN")[hold], 1900 * kG * 4, 1e-12);
+    QCOMPARE(r.col("hitch_power_kW")[hold], 0.0);
 }
 
 // The example pass against machines.md §3's expected figures (within 3 %).
 void TestTractor::exampleCycle() {
     const Run r = runExample("tractor_ploughing_pass");
-    QVERIFY2(r.ok, qPrintable(allTexts(r.messages)));
+    QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     QVERIFY2(!findCode(r.messages, "check.adhesion"), qPrintable(allTexts(r.messages)));
     QVERIFY2(!findCode(r.messages, "check.rated_power"), qPrintable(allTexts(r.messages)));
     const Summary& s = r.c.summary;
-    QWITHIN(s.cycle_time_s, 130.5, 0.03);
+    QNEAR_REL(s.cycle_time_s, 130.5, 0.03);
     // Draft at cruise (S = 7.0 km/h): 31.57 kN.
-    const Eigen::Index mid = sampleAt(r, 54);
-    QWITHIN(col(r, "draft_force_kN")[mid], 31570.0, 0.03);
+    const Eigen::Index mid = r.sampleAt(54);
+    QNEAR_REL(r.col("draft_force_kN")[mid], 31570.0, 0.03);
     // Steady demand 83 kW, peak 94 kW.
-    QWITHIN(col(r, "drive_demand_kW")[mid], 83e3, 0.03);
-    QWITHIN(s.peak_total_demand.value, 94e3, 0.03);
-    QWITHIN(s.findActuator("drive")->peak_demand.value, 94e3, 0.03);
+    QNEAR_REL(r.col("drive_demand_kW")[mid], 83e3, 0.03);
+    QNEAR_REL(s.peak_total_demand.value, 94e3, 0.03);
+    QNEAR_REL(s.findActuator("drive")->peak_demand.value, 94e3, 0.03);
     // 8.74 MJ (2.43 kWh) per pass, mean 67 kW.
-    QWITHIN(s.energy_demand_J, 8.74e6, 0.03);
-    QWITHIN(s.energy_demand_J / 3.6e6, 2.43, 0.03);
-    QWITHIN(s.mean_power_W, 67e3, 0.03);
+    QNEAR_REL(s.energy_demand_J, 8.74e6, 0.03);
+    QNEAR_REL(s.energy_demand_J / 3.6e6, 2.43, 0.03);
+    QNEAR_REL(s.mean_power_W, 67e3, 0.03);
     // Hitch 4.8 kW peak, 8.4 kJ recoverable.
-    QWITHIN(s.findActuator("hitch")->peak_demand.value, 4.8e3, 0.03);
-    QWITHIN(s.findActuator("hitch")->energy_recoverable_J, 8.4e3, 0.03);
-    QWITHIN(s.energy_recoverable_J, 8.4e3, 0.03);
+    QNEAR_REL(s.findActuator("hitch")->peak_demand.value, 4.8e3, 0.03);
+    QNEAR_REL(s.findActuator("hitch")->energy_recoverable_J, 8.4e3, 0.03);
+    QNEAR_REL(s.energy_recoverable_J, 8.4e3, 0.03);
     // About 59 kWh/ha at the transmission input: the plough task's drive demand over the
     // ploughed area 2.0 m × 200 m = 0.04 ha; ≈ 17–18 l/ha at 0.3 l/kWh.
-    const double kWhPerHa = taskEnergy(r, 0, "drive") / 3.6e6 / 0.04;
-    QWITHIN(kWhPerHa, 59.0, 0.03);
+    const double kWhPerHa = r.taskEnergy(0, "drive") / 3.6e6 / 0.04;
+    QNEAR_REL(kWhPerHa, 59.0, 0.03);
     QVERIFY(kWhPerHa * 0.3 >= 17 && kWhPerHa * 0.3 <= 18);
 }
 
 // Road drive (S5): F = δ·m·ẍ + sgn(ẋ)·f·m·g, demand = F·ẋ/η_d; braking gives −P·η_d back.
 void TestTractor::roadDrive() {
     // 0 → 80 m: D 10, v 10 m/s, r 0.2 → 10·10·0.8 = 80 = |S|; Ta = 2 s, a = 5 m/s².
-    RUN(r,
-        planText(
+    LPG_RUN(
+        r,
+        plan(
             R"({"task": "drive", "params": {"time_ini": 0, "duration": 10, "value_ini": 0, "value_fin": 80, "velocity_max": 10, "ramp %": 0.2, "surface": "road"}})"));
     const double m = 8500 + 1900; // tractor + the preset's implement (the plan sets no load)
-    const Eigen::Index cruise = sampleAt(r, 5);
-    QWITHIN(col(r, "drive_force_kN")[cruise], 0.02 * m * kG, 1e-12);
-    QWITHIN(col(r, "drive_demand_kW")[cruise], 0.02 * m * kG * 10 / 0.96, 1e-12);
-    const Eigen::Index accel = sampleAt(r, 1);
-    QWITHIN(col(r, "drive_force_kN")[accel], 1.10 * m * 5 + 0.02 * m * kG, 1e-12);
-    const Eigen::Index brake = sampleAt(r, 9);
+    const Eigen::Index cruise = r.sampleAt(5);
+    QNEAR_REL(r.col("drive_force_kN")[cruise], 0.02 * m * kG, 1e-12);
+    QNEAR_REL(r.col("drive_demand_kW")[cruise], 0.02 * m * kG * 10 / 0.96, 1e-12);
+    const Eigen::Index accel = r.sampleAt(1);
+    QNEAR_REL(r.col("drive_force_kN")[accel], 1.10 * m * 5 + 0.02 * m * kG, 1e-12);
+    const Eigen::Index brake = r.sampleAt(9);
     const double F = -1.10 * m * 5 + 0.02 * m * kG;
-    QWITHIN(col(r, "drive_recoverable_kW")[brake], -F * col(r, "travel_speed_m_s")[brake] * 0.96,
-            1e-12);
+    QNEAR_REL(r.col("drive_recoverable_kW")[brake], -F * r.col("travel_speed_m_s")[brake] * 0.96,
+              1e-12);
     // No draft on the road.
-    QCOMPARE(col(r, "draft_force_kN").abs().maxCoeff(), 0.0);
+    QCOMPARE(r.col("draft_force_kN").abs().maxCoeff(), 0.0);
 }
 
 // PTO: a large round baler at Q = 20 t/h: P_ss = 4 + 1.1·20 = 26 kW at 1000 rpm. Spin-up
@@ -386,28 +252,28 @@ void TestTractor::ptoBaler() {
         R"({"task": "pto", "params": {"time_ini": 0, "duration": 10, "value_ini": 0, "value_fin": 1000, "velocity_max": 111.11111111111111, "ramp %": 0.1, "implement": "large_round_baler", "throughput_t_h": 20}},)"
         R"({"task": "wait", "params": {"duration": 5}},)"
         R"({"task": "pto", "params": {"duration": 4, "value_ini": 1000, "value_fin": 0, "velocity_max": 500, "ramp %": 0.5, "P_set_kW": 0}})";
-    RUN(r, planText(tasks));
+    LPG_RUN(r, plan(tasks));
     const double wn = 1000 * std::numbers::pi / 30;
-    const Eigen::ArrayXd& T = col(r, "pto_torque_kNm");
-    const Eigen::ArrayXd& P = col(r, "pto_power_kW");
+    const Eigen::ArrayXd& T = r.col("pto_torque_kNm");
+    const Eigen::ArrayXd& P = r.col("pto_power_kW");
     // The DOF is the speed n: its §2 profile ramps ṅ up over Ta = 1 s to 111.1 rpm/s
     // (a = 111.1 rpm/s²), so at t = 0.5 s n = a·τ²/2 = 13.89 rpm and ṅ = a·τ = 55.56 rpm/s.
     const double a = 1000.0 / 9; // [rpm/s²]
-    const Eigen::Index k1 = sampleAt(r, 0.5);
+    const Eigen::Index k1 = r.sampleAt(0.5);
     const double w1 = a * 0.25 / 2 * std::numbers::pi / 30;
     const double w1d = a * 0.5 * std::numbers::pi / 30;
-    QWITHIN(T[k1], 26e3 / wn * (w1 / wn) * (w1 / wn) + 3 * w1d, 1e-9);
-    QWITHIN(P[k1], T[k1] * w1, 1e-12);
+    QNEAR_REL(T[k1], 26e3 / wn * (w1 / wn) * (w1 / wn) + 3 * w1d, 1e-9);
+    QNEAR_REL(P[k1], T[k1] * w1, 1e-12);
     // Halfway (cruise of ṅ): n = 500 rpm, ṅ = 111.1 rpm/s: P = (P_ss/8 + J·ω̇·ω_n/2)…
     const double w5 = wn / 2, w5d = a * std::numbers::pi / 30;
-    QWITHIN(P[sampleAt(r, 5)], (26e3 / wn * 0.25 + 3 * w5d) * w5, 1e-9);
+    QNEAR_REL(P[r.sampleAt(5)], (26e3 / wn * 0.25 + 3 * w5d) * w5, 1e-9);
     // At the rated speed at the task's end and after it (the wait: outside any pto task).
-    QWITHIN(P[sampleAt(r, 10)], 26e3, 1e-9);
-    QWITHIN(P[sampleAt(r, 12)], 26e3, 1e-9);
-    QWITHIN(col(r, "pto_demand_kW")[sampleAt(r, 12)], 26e3, 1e-9);
+    QNEAR_REL(P[r.sampleAt(10)], 26e3, 1e-9);
+    QNEAR_REL(P[r.sampleAt(12)], 26e3, 1e-9);
+    QNEAR_REL(r.col("pto_demand_kW")[r.sampleAt(12)], 26e3, 1e-9);
     // Spin-down with P_set 0: only J·ω̇ → recoverable ½·J·ω_n² over the task.
-    QWITHIN(integral(r, "pto_recoverable_kW", 15, 19), 0.5 * 3 * wn * wn, 0.005);
-    QCOMPARE(integral(r, "pto_demand_kW", 15, 19), 0.0);
+    QNEAR_REL(r.integral("pto_recoverable_kW", 15, 19), 0.5 * 3 * wn * wn, 0.005);
+    QCOMPARE(r.integral("pto_demand_kW", 15, 19), 0.0);
 }
 
 // SampleBlock::dof_last_task: while a DOF holds, the task that moved it last (-1 before any),
@@ -418,7 +284,7 @@ void TestTractor::lastTaskWhileHolding() {
         R"({"task": "pto", "params": {"duration": 2, "value_ini": 0, "value_fin": 540, "velocity_max": 540, "ramp %": 0.5, "P_set_kW": 10}},)"
         R"({"task": "wait", "params": {"duration": 3}},)"
         R"({"task": "pto", "params": {"duration": 2, "value_ini": 540, "value_fin": 0, "velocity_max": 540, "ramp %": 0.5, "P_set_kW": 10}})";
-    RUN(r, planText(tasks));
+    LPG_RUN(r, plan(tasks));
     const DofTimeline& tl = r.c.schedule.timelines[Tractor::Pto];
     const std::size_t n = 50;
     std::vector<double> q(n), qd(n), qdd(n);
@@ -436,14 +302,15 @@ void TestTractor::lastTaskWhileHolding() {
     }
     // The PTO load of the first pto task persists through the wait: P = 10 kW at 540 rpm…
     // with n_n = 1000 rpm: P = P_ss·(540/1000)³.
-    QWITHIN(col(r, "pto_power_kW")[sampleAt(r, 4.5)], 10e3 * std::pow(0.54, 3), 1e-9);
+    QNEAR_REL(r.col("pto_power_kW")[r.sampleAt(4.5)], 10e3 * std::pow(0.54, 3), 1e-9);
 }
 
 // A draft beyond the adhesion limit 0.6·m·g warns, with the time of the first sample.
 // Fine texture, 40 cm, 2.5 m/s: D = (652 + 5.1·9²)·2.0·40 = 85.2 kN > 0.6·10 400·9.81 = 61.2 kN.
 void TestTractor::adhesionWarning() {
-    RUN(r,
-        planText(
+    LPG_RUN(
+        r,
+        plan(
             R"({"task": "plough", "params": {"time_ini": 0, "duration": 41, "value_ini": 0, "value_fin": 100, "velocity_max": 2.5, "ramp %": 0.024390243902439025, "load": 1900, "depth_cm": 40, "texture": "fine", "surface": "firm"}})"));
     const Message* m = findCode(r.messages, "check.adhesion");
     QVERIFY2(m, qPrintable(allTexts(r.messages)));
@@ -451,8 +318,8 @@ void TestTractor::adhesionWarning() {
     QVERIFY(m->time_s);
     QCOMPARE(m->task, 0);
     const double limit = 0.6 * 10400 * kG;
-    const Eigen::ArrayXd& F = col(r, "drive_force_kN");
-    const Eigen::Index k = sampleAt(r, *m->time_s);
+    const Eigen::ArrayXd& F = r.col("drive_force_kN");
+    const Eigen::Index k = r.sampleAt(*m->time_s);
     QVERIFY(std::fabs(F[k]) > limit);
     QVERIFY(k == 0 || std::fabs(F[k - 1]) <= limit);
     QVERIFY2(m->text.find("adhesion") != std::string::npos, m->text.c_str());
@@ -462,20 +329,21 @@ void TestTractor::adhesionWarning() {
 // 5.1·81)·50 = 53.3 kN, plus δ·m·ẍ = 1.1·10 400·0.5 = 5.7 kN while accelerating (Ta = 5 s):
 // below 61.2 kN, but 53.3 kN·2.5 m/s/(0.77·0.96) = 180 kW > 120 kW.
 void TestTractor::ratedPowerWarning() {
-    RUN(r,
-        planText(
+    LPG_RUN(
+        r,
+        plan(
             R"({"task": "plough", "params": {"time_ini": 0, "duration": 45, "value_ini": 0, "value_fin": 100, "velocity_max": 2.5, "ramp %": 0.1111111111111111, "load": 1900, "texture": "fine", "surface": "firm"}})"));
     QVERIFY2(!findCode(r.messages, "check.adhesion"), qPrintable(allTexts(r.messages)));
     const Message* m = findCode(r.messages, "check.rated_power");
     QVERIFY2(m, qPrintable(allTexts(r.messages)));
     QCOMPARE(m->severity, Severity::Warning);
     QVERIFY(m->time_s);
-    const Eigen::ArrayXd& dem = col(r, "total_demand_kW");
-    const Eigen::Index k = sampleAt(r, *m->time_s);
+    const Eigen::ArrayXd& dem = r.col("total_demand_kW");
+    const Eigen::Index k = r.sampleAt(*m->time_s);
     QVERIFY(dem[k] > 120e3);
     QVERIFY(dem[k - 1] <= 120e3);
-    QWITHIN(col(r, "drive_demand_kW")[sampleAt(r, 20)], (652 + 5.1 * 81) * 50 * 2.5 / (0.77 * 0.96),
-            1e-9);
+    QNEAR_REL(r.col("drive_demand_kW")[r.sampleAt(20)], (652 + 5.1 * 81) * 50 * 2.5 / (0.77 * 0.96),
+              1e-9);
 }
 
 void TestTractor::taskChecks_data() {
@@ -531,7 +399,7 @@ void TestTractor::taskChecks_data() {
 void TestTractor::taskChecks() {
     QFETCH(QString, task);
     QFETCH(QString, field);
-    io::LoadedPlan l = io::parsePlanText(planText(task.toStdString()), "test", presets());
+    io::LoadedPlan l = io::parsePlanText(plan(task.toStdString()), "test", presets());
     QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
     const Messages m = validatePlan(l.plan);
     bool found = false;
@@ -545,11 +413,12 @@ void TestTractor::taskChecks() {
 
 // A plan that sets no load carries the preset's implement (1900 kg) on the hitch.
 void TestTractor::implementMassWithoutLoad() {
-    RUN(r,
-        planText(
+    LPG_RUN(
+        r,
+        plan(
             R"({"task": "hitch_raise", "params": {"time_ini": 0, "duration": 2.5, "value_ini": 0.2, "value_fin": 0.65, "velocity_max": 0.25714285714285714, "ramp %": 0.3}})"));
-    QCOMPARE(col(r, "payload_kg")[5], 1900.0);
-    QWITHIN(taskEnergy(r, 0, "hitch"), 1900 * kG * 0.45, 0.002);
+    QCOMPARE(r.col("payload_kg")[5], 1900.0);
+    QNEAR_REL(r.taskEnergy(0, "hitch"), 1900 * kG * 0.45, 0.002);
 }
 
 // S7: implement width ∝ m (and masses ∝ m, bores ∝ √k): the draft per tonne, and the hitch
@@ -560,10 +429,10 @@ void TestTractor::scalingKeepsPressures() {
     const double k = 2.0;
     const std::unique_ptr<Machine> big = scaleMachine(*ref, 8500 * k);
     const auto& t = dynamic_cast<const Tractor&>(*big);
-    QWITHIN(t.params.implement.width, 2.0 * k, 1e-12);
-    QWITHIN(t.params.implement.mass, 1900 * k, 1e-12);
-    QWITHIN(t.params.hitch.bore_mm, 90 * std::sqrt(k), 1e-12);
-    QWITHIN(t.params.P_rated_kW, 120 * k, 1e-12);
+    QNEAR_REL(t.params.implement.width, 2.0 * k, 1e-12);
+    QNEAR_REL(t.params.implement.mass, 1900 * k, 1e-12);
+    QNEAR_REL(t.params.hitch.bore_mm, 90 * std::sqrt(k), 1e-12);
+    QNEAR_REL(t.params.P_rated_kW, 120 * k, 1e-12);
     QCOMPARE(t.params.hitch.i_h, 4.0);
     QCOMPARE(t.params.implement.depth_cm, 25.0);
     const std::string tasks =
@@ -573,26 +442,20 @@ void TestTractor::scalingKeepsPressures() {
     // Plough with the machine's own implement: no width given.
     std::string own = tasks;
     own.replace(own.find(R"("width": 2, )"), 12, "");
-    RUN(small, planText(own));
-    RUN(large, planText(own, R"({"preset": "tractor_120kw", "scale_to_mass": 17000})"));
-    const Eigen::ArrayXd& p1 = col(small, "hitch_cyl_pressure_bar");
-    const Eigen::ArrayXd& p2 = col(large, "hitch_cyl_pressure_bar");
-    QCOMPARE(p1.size(), p2.size());
-    QVERIFY(p1.maxCoeff() > 50e5);
-    for (Eigen::Index i = 0; i < p1.size(); ++i)
-        QWITHIN(p2[i], p1[i], 1e-9);
-    const Eigen::Index mid = sampleAt(small, 10);
-    QWITHIN(col(large, "draft_force_kN")[mid], k * col(small, "draft_force_kN")[mid], 1e-9);
-    QWITHIN(col(large, "drive_demand_kW")[mid], k * col(small, "drive_demand_kW")[mid], 1e-9);
+    LPG_RUN(small, plan(own));
+    LPG_RUN(large, plan(own, R"({"preset": "tractor_120kw", "scale_to_mass": 17000})"));
+    checkSameColumns(small, large, {"hitch_cyl_pressure_bar"}, 1e-9);
+    QVERIFY(small.col("hitch_cyl_pressure_bar").maxCoeff() > 50e5);
+    const Eigen::Index mid = small.sampleAt(10);
+    QNEAR_REL(large.col("draft_force_kN")[mid], k * small.col("draft_force_kN")[mid], 1e-9);
+    QNEAR_REL(large.col("drive_demand_kW")[mid], k * small.col("drive_demand_kW")[mid], 1e-9);
 }
 
 // Side view only; the tip is the lower-link ends at height z; colour keys are actuator ids.
 void TestTractor::poseDrawing() {
     const auto machine = presets().find("tractor_120kw");
     QVERIFY(machine);
-    std::set<std::string> actuators{""};
-    for (const ChannelSpec& c : machine->channels())
-        actuators.insert(c.actuator);
+    const std::set<std::string> actuators = actuatorKeys(*machine);
     for (double z : {0.2, 0.65}) {
         const std::vector<double> q{0, z, 0};
         const PoseDrawing d = machine->poseDrawing(q, 1900);
@@ -600,9 +463,10 @@ void TestTractor::poseDrawing() {
         QVERIFY(d.top.empty());
         QCOMPARE(d.tip.y, z);
         QVERIFY(d.tip.x < 0); // behind the rear axle
+        QVERIFY2(unknownColourKey(d, actuators).isEmpty(),
+                 qPrintable(unknownColourKey(d, actuators)));
         bool wheel = false, implement = false, pto = false;
         for (const PoseShape& s : d.side) {
-            QVERIFY2(actuators.count(s.actuator), s.actuator.c_str());
             wheel = wheel || s.kind == ShapeKind::Wheel;
             implement = implement || (s.actuator == "hitch" && s.kind == ShapeKind::Body);
             pto = pto || s.actuator == "pto";
@@ -613,62 +477,40 @@ void TestTractor::poseDrawing() {
     }
 }
 
-// The example is canonical (load → write gives the file) and round-trips.
-void TestTractor::examplesRoundTrip() {
-    const std::string path =
-        std::string(LPG_SOURCE_DIR "/resources/examples/tractor_ploughing_pass.lpg.json");
-    std::string error;
-    const auto bytes = io::readFile(path, error);
-    QVERIFY2(bytes, error.c_str());
-    const io::LoadedPlan l = io::loadPlanFile(path, presets());
-    QVERIFY2(l.ok(), qPrintable(allTexts(l.messages)));
-    QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
-    QVERIFY(!validatePlan(l.plan).hasErrors());
-}
-
 // The columns the machine writes (model.md §8 naming: <dof>_position_m / _angle_deg …,
 // <actuator>_cyl_force_kN …); a machine writes only the columns it has.
 void TestTractor::columns() {
-    const Run r = runExample("tractor_ploughing_pass");
-    QVERIFY(r.ok);
-    QStringList names;
-    for (const ChannelSpec& c : r.c.profile.layout.specs)
-        names << QString::fromStdString(c.name);
-    const QStringList expected{"time_s",
-                               "active_tasks",
-                               "travel_position_m",
-                               "travel_speed_m_s",
-                               "travel_accel_m_s2",
-                               "hitch_position_m",
-                               "hitch_speed_m_s",
-                               "hitch_accel_m_s2",
-                               "pto_speed_rpm",
-                               "pto_accel_rpm_s",
-                               "pto_jerk_rpm_s2",
-                               "payload_kg",
-                               "hitch_cyl_speed_m_s",
-                               "hitch_cyl_force_kN",
-                               "hitch_cyl_pressure_bar",
-                               "hitch_power_kW",
-                               "hitch_demand_kW",
-                               "hitch_recoverable_kW",
-                               "pto_torque_kNm",
-                               "pto_power_kW",
-                               "pto_demand_kW",
-                               "pto_recoverable_kW",
-                               "draft_force_kN",
-                               "drive_force_kN",
-                               "drawbar_power_kW",
-                               "drive_axle_power_kW",
-                               "drive_demand_kW",
-                               "drive_recoverable_kW",
-                               "total_demand_kW",
-                               "total_recoverable_kW",
-                               "energy_demand_kWh"};
-    // active_tasks is not a channel: it is written from the run-length encoded task sets.
-    QStringList withoutActive = expected;
-    withoutActive.removeAll(QStringLiteral("active_tasks"));
-    QCOMPARE(names, withoutActive);
+    checkColumns("tractor_ploughing_pass", {"time_s",
+                                            "active_tasks",
+                                            "travel_position_m",
+                                            "travel_speed_m_s",
+                                            "travel_accel_m_s2",
+                                            "hitch_position_m",
+                                            "hitch_speed_m_s",
+                                            "hitch_accel_m_s2",
+                                            "pto_speed_rpm",
+                                            "pto_accel_rpm_s",
+                                            "pto_jerk_rpm_s2",
+                                            "payload_kg",
+                                            "hitch_cyl_speed_m_s",
+                                            "hitch_cyl_force_kN",
+                                            "hitch_cyl_pressure_bar",
+                                            "hitch_power_kW",
+                                            "hitch_demand_kW",
+                                            "hitch_recoverable_kW",
+                                            "pto_torque_kNm",
+                                            "pto_power_kW",
+                                            "pto_demand_kW",
+                                            "pto_recoverable_kW",
+                                            "draft_force_kN",
+                                            "drive_force_kN",
+                                            "drawbar_power_kW",
+                                            "drive_axle_power_kW",
+                                            "drive_demand_kW",
+                                            "drive_recoverable_kW",
+                                            "total_demand_kW",
+                                            "total_recoverable_kW",
+                                            "energy_demand_kWh"});
 }
 
 QTEST_APPLESS_MAIN(TestTractor)

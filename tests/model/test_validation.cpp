@@ -6,6 +6,8 @@
 // messages are written from the spec's wording and the numbers in each plan; listing imports
 // go through importListing.
 
+#include "modeltest.h"
+
 #include "core/messages.h"
 #include "io/library.h"
 #include "plan/listingimport.h"
@@ -15,19 +17,9 @@
 #include <QtTest>
 
 using namespace lpg;
+using lpgtest::presets;
 
 namespace {
-
-const PresetCatalog& presets() {
-    static const PresetCatalog catalog = [] {
-        Messages m;
-        PresetCatalog c = io::loadPresets(m);
-        if (m.hasErrors())
-            qFatal("cannot load the presets: %s", m.items().front().text.c_str());
-        return c;
-    }();
-    return catalog;
-}
 
 //! "error: …" / "warning: …" for every error and warning (adjustments and infos are not
 //! problems).

@@ -9,12 +9,11 @@
 //   τ_E = g·(m_k + m_p)·(L_k/2)·cos ψ − M_E,  P_lift = τ_A·θ̇1, P_tilt = τ_E·(ψ̇ − θ̇1)
 //   penetration F = K_p·b·(x − x_pile) for x > x_pile, ẋ > 0; m_p = f_pen·m_max·(x − x_pile)/s_p
 //   breakout F_t = k_c·b·h_bo = 50 kPa·3.0 m·0.30 m = 45 kN; m_max = 3.1 m³·1800 kg/m³ = 5580 kg
+// (That the example file is canonical is tested with every bundled example in test_listing.)
 
 #include "machinetest.h"
 
-#include "io/files.h"
 #include "machines/machine.h"
-#include "machines/machinetypes.h"
 
 #include <QtTest>
 
@@ -22,20 +21,11 @@
 #include <set>
 
 using namespace lpg;
-using namespace lpg::test;
+using namespace lpgtest;
 
 namespace {
 
 constexpr double kL = 3.10, kLk = 1.30, kMarm = 1900, kMk = 1500, kMmax = 5580;
-
-std::string task(const std::string& name, const std::string& params) {
-    std::string s = R"({"task": ")";
-    s.append(name);
-    s.append(R"(", "params": {)");
-    s.append(params);
-    s.append("}}");
-    return s;
-}
 
 const std::string kPreset = R"({"preset": "wheel_loader_19t"})";
 
@@ -64,7 +54,6 @@ private slots:
     void penetrationWork();
     void exampleCycle_data();
     void exampleCycle();
-    void exampleIsCanonical();
     void payload();
     void planChecks_data();
     void planChecks();
@@ -74,47 +63,35 @@ private slots:
 };
 
 void TestWheelLoader::typeAndTasks() {
-    const MachineType* t = findMachineType("wheel_loader");
-    QVERIFY(t);
-    QCOMPARE(std::string(t->name), std::string("Wheel loader"));
-    QVERIFY(t->category == Category::Construction);
-    QVERIFY(t->variants.empty());
-    QCOMPARE(std::string(t->default_preset), std::string("wheel_loader_19t"));
+    checkMachineType("wheel_loader", "Wheel loader", Category::Construction, {},
+                     "wheel_loader_19t");
     const auto m = presets().find("wheel_loader_19t");
     QVERIFY(m);
-    QCOMPARE(&m->type(), t);
-    QStringList dofs;
-    for (const DofInfo& d : m->dofs())
-        dofs << QString::fromUtf8(d.id.data(), static_cast<int>(d.id.size()));
-    QCOMPARE(dofs, (QStringList{"travel", "lift", "bucket"}));
-    QStringList tasks;
-    for (const TaskKind& k : m->taskKinds())
-        tasks << QString::fromUtf8(k.name.data(), static_cast<int>(k.name.size()));
-    QCOMPARE(tasks, (QStringList{"drive", "dig", "lift_raise", "lift_lower", "bucket_curl",
-                                 "bucket_dump", "wait"}));
+    QCOMPARE(dofIds(*m), (QStringList{"travel", "lift", "bucket"}));
+    QCOMPARE(taskKindNames(*m), (QStringList{"drive", "dig", "lift_raise", "lift_lower",
+                                             "bucket_curl", "bucket_dump", "wait"}));
     QCOMPARE(m->findTaskKind("dig")->dof, 0);
 }
 
 void TestWheelLoader::columns() {
     const Run r = runExample("wheel_loader_v_cycle");
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
-    std::set<std::string> names;
-    for (const ChannelSpec& s : r.c.profile.layout.specs)
-        names.insert(s.name);
+    const QStringList names = channelNames(r);
     for (const char* n :
          {"travel_position_m", "lift_angle_deg", "lift_rate_deg_s", "bucket_angle_deg",
           "payload_kg", "lift_torque_kNm", "lift_cyl_length_m", "lift_cyl_pressure_bar",
           "lift_recoverable_kW", "tilt_torque_kNm", "tilt_cyl_length_m", "tilt_cyl_force_kN",
           "tilt_demand_kW", "drive_force_kN", "drive_power_kW", "drive_demand_kW",
           "drive_recoverable_kW", "penetration_force_kN", "total_demand_kW"})
-        QVERIFY2(names.count(n), n);
-    for (const std::string& n : names)
-        QVERIFY2(!n.starts_with("swing_") && !n.starts_with("boom_"), n.c_str());
+        QVERIFY2(names.contains(QLatin1String(n)), n);
+    for (const QString& n : names)
+        QVERIFY2(!n.startsWith(QLatin1String("swing_")) && !n.startsWith(QLatin1String("boom_")),
+                 qPrintable(n));
 }
 
 // Check (c): θ1 0°, ψ 0°, full bucket.
 void TestWheelLoader::poseCheck() {
-    const Run r = runText(planText(kPreset, R"("travel": 0, "lift": 0, "bucket": 0)",
+    const Run r = runText(planText(kPreset, R"({"travel": 0, "lift": 0, "bucket": 0})",
                                    task("wait", R"("duration": 0.1, "load": 5580)")));
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     QNEAR_ABS(r.at("lift_torque_kNm", 0) * 1e-3, 289.35, 0.005);
@@ -156,12 +133,9 @@ void TestWheelLoader::powerIdentity() {
         breakout += inPile;
         const double rhs = kG * (kMarm * ya + mkt * yk) + Ft * speed;
         const double lhs = Pl[k] + Pt[k];
-        if (std::fabs(lhs - rhs) > 1e-6 * (1 + std::fabs(lhs)))
-            QFAIL(qPrintable(QStringLiteral("t = %1 s: P_lift + P_tilt = %2 W, "
-                                            "g·Σm·ẏ + F_t·|v_T| = %3 W")
-                                 .arg(t)
-                                 .arg(lhs, 0, 'g', 12)
-                                 .arg(rhs, 0, 'g', 12)));
+        const QString d = powerBalanceDifference(t, "P_lift + P_tilt", lhs, rhs);
+        if (!d.isEmpty())
+            QFAIL(qPrintable(d));
     }
     QVERIFY(breakout > 200);
 }
@@ -192,7 +166,7 @@ void TestWheelLoader::penetrationWork_data() {
 void TestWheelLoader::penetrationWork() {
     QFETCH(QString, params);
     QFETCH(double, expected);
-    const Run r = runText(planText(kPreset, R"("travel": 0, "lift": -32, "bucket": 0)",
+    const Run r = runText(planText(kPreset, R"({"travel": 0, "lift": -32, "bucket": 0})",
                                    task("dig", params.toStdString())));
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     const Eigen::ArrayXd P = r.col("penetration_force_kN") * r.col("travel_speed_m_s");
@@ -250,46 +224,32 @@ void TestWheelLoader::exampleCycle() {
     const Run& r = exact ? exactRun : asWritten;
     QVERIFY2(r.ok(), qPrintable(allTexts(r.messages)));
     const Summary& s = r.c.summary;
-    auto act = [&](const char* id) {
-        const ActuatorSummary* a = s.findActuator(id);
-        if (!a)
-            qFatal("no actuator %s", id);
-        return *a;
-    };
     const double wheelBraking = r.integral((-r.col("drive_power_kW")).max(0.0));
     const std::map<QString, double> computed = {
         {"cycle", s.cycle_time_s},
         {"payload", r.col("payload_kg").maxCoeff() * 1e-3},
-        {"peak traction", act("drive").peak_demand.value * 1e-3},
-        {"peak lift", act("lift").peak_demand.value * 1e-3},
-        {"peak tilt", act("tilt").peak_demand.value * 1e-3},
+        {"peak traction", r.actuator("drive").peak_demand.value * 1e-3},
+        {"peak lift", r.actuator("lift").peak_demand.value * 1e-3},
+        {"peak tilt", r.actuator("tilt").peak_demand.value * 1e-3},
         {"peak total", s.peak_total_demand.value * 1e-3},
         {"engine share", s.peak_total_demand.value * 1e-3 / 180.0},
         {"energy", s.energy_demand_J * 1e-3},
         {"mean", s.mean_power_W * 1e-3},
         {"recoverable, braking at the wheels",
-         (act("lift").energy_recoverable_J + act("tilt").energy_recoverable_J + wheelBraking) *
+         (r.actuator("lift").energy_recoverable_J + r.actuator("tilt").energy_recoverable_J +
+          wheelBraking) *
              1e-3},
         {"braking at the wheels", wheelBraking * 1e-3},
         {"recoverable", s.energy_recoverable_J * 1e-3},
-        {"recoverable braking", act("drive").energy_recoverable_J * 1e-3},
-        {"recoverable lift", act("lift").energy_recoverable_J * 1e-3},
-        {"recoverable tilt", act("tilt").energy_recoverable_J * 1e-3},
+        {"recoverable braking", r.actuator("drive").energy_recoverable_J * 1e-3},
+        {"recoverable lift", r.actuator("lift").energy_recoverable_J * 1e-3},
+        {"recoverable tilt", r.actuator("tilt").energy_recoverable_J * 1e-3},
         {"peak penetration force", r.col("penetration_force_kN").maxCoeff() * 1e-3},
-        {"lift pressure", act("lift").peak_pressure->value * 1e-5},
-        {"tilt pressure", act("tilt").peak_pressure->value * 1e-5},
+        {"lift pressure", r.actuator("lift").peak_pressure->value * 1e-5},
+        {"tilt pressure", r.actuator("tilt").peak_pressure->value * 1e-5},
     };
     QNEAR_REL(computed.at(quantity), expected, 0.03);
     QCOMPARE(r.messages.count(Severity::Warning), std::size_t(0));
-}
-
-void TestWheelLoader::exampleIsCanonical() {
-    std::string error;
-    const auto bytes = io::readFile(examplePath("wheel_loader_v_cycle"), error);
-    QVERIFY2(bytes, error.c_str());
-    const io::LoadedPlan l = io::loadPlanFile(examplePath("wheel_loader_v_cycle"), presets());
-    QVERIFY(l.ok());
-    QCOMPARE(QString::fromStdString(io::planText(l.plan)), QString::fromStdString(*bytes));
 }
 
 // The payload through the cycle: penetration 0.6·5580·(x − 7)/1.2 beyond the pile face, the
@@ -328,14 +288,9 @@ void TestWheelLoader::payload() {
 }
 
 void TestWheelLoader::planChecks_data() {
-    QTest::addColumn<QString>("machine");
-    QTest::addColumn<QString>("pose");
-    QTest::addColumn<QString>("tasks");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("field");
-    QTest::addColumn<int>("severity");
+    addPlanCheckColumns();
     const QString preset = QString::fromStdString(kPreset);
-    const QString pose = QStringLiteral(R"("travel": 0, "lift": 0, "bucket": 0)");
+    const QString pose = QStringLiteral(R"({"travel": 0, "lift": 0, "bucket": 0})");
     const QString full =
         QStringLiteral(R"({"task": "wait", "params": {"duration": 1, "load": 5580}})");
     // θ1 = 50°: γ = 135°, l = √(3.25 + 3·0.7071) = 2.318 m > 2.27 m.
@@ -356,7 +311,7 @@ void TestWheelLoader::planChecks_data() {
                            << "machine.p_max_bar" << int(Severity::Warning);
     // Blasted rock: F_pen up to 60 kN/m²·3 m·1.2 m = 216 kN > 0.6·(19 070 + 3348)·9.81 = 132 kN.
     QTest::newRow("traction above adhesion")
-        << preset << QStringLiteral(R"("travel": 0, "lift": -32, "bucket": 0)")
+        << preset << QStringLiteral(R"({"travel": 0, "lift": -32, "bucket": 0})")
         << R"({"task": "dig", "params": {"duration": 5.5, "value_ini": 0, "value_fin": 8.2, "velocity_max": 2.49, "ramp %": 0.4, "s_p": 1.2, "material": "blasted_rock"}})"
         << "mechanics.adhesion"
         << "drive" << int(Severity::Warning);
@@ -397,18 +352,11 @@ void TestWheelLoader::planChecks_data() {
 
 // The plan checks of machines.md §2 and the parameter and task validation.
 void TestWheelLoader::planChecks() {
-    QFETCH(QString, machine);
-    QFETCH(QString, pose);
-    QFETCH(QString, tasks);
+    std::vector<Message> found;
+    checkPlanMessage(&found);
+    if (QTest::currentTestFailed())
+        return;
     QFETCH(QString, code);
-    QFETCH(QString, field);
-    QFETCH(int, severity);
-    const Run r = runText(planText(machine.toStdString(), pose.toStdString(), tasks.toStdString()));
-    const auto found = withCode(r.messages, code.toStdString());
-    bool match = false;
-    for (const Message& m : found)
-        match = match || (m.field == field.toStdString() && int(m.severity) == severity);
-    QVERIFY2(match, qPrintable(allTexts(r.messages)));
     if (code == QLatin1String("mechanics.adhesion")) {
         // Reported with its time, inside the dig.
         QVERIFY(found.front().time_s && *found.front().time_s > 3 && *found.front().time_s < 5.5);
@@ -419,24 +367,18 @@ void TestWheelLoader::planChecks() {
 void TestWheelLoader::scaling() {
     const auto ref = presets().find("wheel_loader_19t");
     const auto scaled = scaleMachine(*ref, 2 * 19070);
-    auto num = [](const Machine& m, const char* key) {
-        const int i = m.findParameter(key);
-        if (i < 0)
-            qFatal("no parameter %s", key);
-        return m.number(static_cast<std::size_t>(i));
-    };
     const double l = std::cbrt(2.0);
-    QNEAR_REL(num(*scaled, "bucket.volume"), 3.1 * 2, 1e-12);
-    QNEAR_REL(num(*scaled, "bucket.width"), 3.0 * l, 1e-12);
-    QNEAR_REL(num(*scaled, "L_arm"), 3.1 * l, 1e-12);
-    QNEAR_REL(num(*scaled, "tilt_cylinder.rho"), 0.3 * l, 1e-12);
-    QNEAR_REL(num(*scaled, "lift_cylinder.bore_mm"), 140 * std::sqrt(2.0), 1e-12);
-    QCOMPARE(num(*scaled, "K_p_gravel_kN_m2"), 28.0);
-    QCOMPARE(num(*scaled, "k_c_pile_kPa"), 50.0);
-    QCOMPARE(num(*scaled, "f_pen"), 0.6);
-    QCOMPARE(num(*scaled, "eta_drive"), 0.9);
+    QNEAR_REL(parameter(*scaled, "bucket.volume"), 3.1 * 2, 1e-12);
+    QNEAR_REL(parameter(*scaled, "bucket.width"), 3.0 * l, 1e-12);
+    QNEAR_REL(parameter(*scaled, "L_arm"), 3.1 * l, 1e-12);
+    QNEAR_REL(parameter(*scaled, "tilt_cylinder.rho"), 0.3 * l, 1e-12);
+    QNEAR_REL(parameter(*scaled, "lift_cylinder.bore_mm"), 140 * std::sqrt(2.0), 1e-12);
+    QCOMPARE(parameter(*scaled, "K_p_gravel_kN_m2"), 28.0);
+    QCOMPARE(parameter(*scaled, "k_c_pile_kPa"), 50.0);
+    QCOMPARE(parameter(*scaled, "f_pen"), 0.6);
+    QCOMPARE(parameter(*scaled, "eta_drive"), 0.9);
 
-    const std::string pose = R"("travel": 0, "lift": -32, "bucket": 0)";
+    const std::string pose = R"({"travel": 0, "lift": -32, "bucket": 0})";
     auto tasks = [](double load) {
         return task("lift_raise",
                     R"("duration": 5, "value_ini": -32, "value_fin": 40, )"
@@ -453,22 +395,14 @@ void TestWheelLoader::scaling() {
     const Run a = runText(planText(kPreset, pose, tasks(5000)));
     const Run b = runText(
         planText(R"({"preset": "wheel_loader_19t", "scale_to_mass": 38140})", pose, tasks(10000)));
-    QVERIFY2(a.ok(), qPrintable(allTexts(a.messages)));
-    QVERIFY2(b.ok(), qPrintable(allTexts(b.messages)));
-    for (const char* c : {"lift_cyl_pressure_bar", "tilt_cyl_pressure_bar"}) {
-        const double d = (a.col(c) - b.col(c)).abs().maxCoeff();
-        QVERIFY2(d <= 1e-9 * a.col(c).abs().maxCoeff(),
-                 qPrintable(QStringLiteral("%1 changes by %2 Pa").arg(QLatin1String(c)).arg(d)));
-    }
+    checkSameColumns(a, b, {"lift_cyl_pressure_bar", "tilt_cyl_pressure_bar"}, 1e-9, true);
 }
 
 // The drawing uses the mechanics' geometry: tip = T, the lift cylinder between its pins at the
 // modelled length, colour keys = actuator ids.
 void TestWheelLoader::drawing() {
     const auto m = presets().find("wheel_loader_19t");
-    std::set<std::string> actuators{""};
-    for (const ChannelSpec& c : m->channels())
-        actuators.insert(c.actuator);
+    const std::set<std::string> actuators = actuatorKeys(*m);
     for (const auto& [th, psi] :
          {std::pair{-32.0, 0.0}, std::pair{44.0, -45.0}, std::pair{0.0, 45.0}}) {
         const std::vector<double> q{3.0, th * kDeg, psi * kDeg};
@@ -476,9 +410,10 @@ void TestWheelLoader::drawing() {
         QNEAR_ABS(d.tip.x, kL * std::cos(q[1]) + kLk * std::cos(q[2]), 1e-12);
         QNEAR_ABS(d.tip.y, kL * std::sin(q[1]) + kLk * std::sin(q[2]), 1e-12);
         QVERIFY(!d.has_top);
+        QVERIFY2(unknownColourKey(d, actuators).isEmpty(),
+                 qPrintable(unknownColourKey(d, actuators)));
         bool lift = false, tilt = false, wheel = false;
         for (const PoseShape& sh : d.side) {
-            QVERIFY2(actuators.count(sh.actuator), sh.actuator.c_str());
             wheel = wheel || sh.kind == ShapeKind::Wheel;
             if (sh.kind != ShapeKind::Cylinder)
                 continue;
@@ -499,16 +434,9 @@ void TestWheelLoader::drawing() {
 // The payload state does not depend on the block size; repeated cycles dig and dump alike.
 void TestWheelLoader::sequentialBlocks() {
     const Run a = runExample("wheel_loader_v_cycle");
-    ComputeOptions o;
-    o.block_size = 64;
-    o.threads = 2;
-    const Run b = runExample("wheel_loader_v_cycle", o);
-    QVERIFY2(a.ok() && b.ok(), qPrintable(allTexts(b.messages)));
-    for (std::size_t c = 0; c < a.c.profile.columns.size(); ++c)
-        // Bit for bit, but for the cumulative energy, whose block offsets add in another order.
-        QVERIFY2((a.c.profile.columns[c] - b.c.profile.columns[c]).abs().maxCoeff() <=
-                     1e-12 * a.c.profile.columns[c].abs().maxCoeff(),
-                 a.c.profile.layout.specs[c].name.c_str());
+    checkBlocksAgree(a, "wheel_loader_v_cycle");
+    if (QTest::currentTestFailed())
+        return;
     ComputeOptions two;
     two.schedule.cycle_repeats = 2;
     const Run c = runExample("wheel_loader_v_cycle", two);

@@ -3,6 +3,7 @@
 // Shared helpers of the UI tests: the presets of the build tree, loading an example into a
 // document, and settings that do not touch the user's.
 
+#include "modeltest.h"
 #include "plandocument.h"
 
 #include "core/messages.h"
@@ -36,15 +37,9 @@ inline void isolateSettings() {
     QCoreApplication::setApplicationName(QStringLiteral("LPG-tests"));
 }
 
+//! The presets of the build tree, loaded once (the model tests' loader).
 inline std::shared_ptr<const PresetCatalog> presets() {
-    static const std::shared_ptr<const PresetCatalog> catalog = [] {
-        Messages m;
-        auto c = std::make_shared<const PresetCatalog>(io::loadPresets(m));
-        if (m.hasErrors())
-            qFatal("presets could not be loaded");
-        return c;
-    }();
-    return catalog;
+    return lpgtest::sharedPresets();
 }
 
 inline QString examplePath(const char* id) {
