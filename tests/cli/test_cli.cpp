@@ -2,10 +2,13 @@
 // by hand from model.md §2, bad input fails with a one-line reason and writes nothing, and the
 // exit codes are 0 ok, 1 plan errors, 2 usage, 3 I/O.
 
+#include "bundledexamples.h"
+
 #include <QtTest>
 
 #include <QDir>
 #include <QFile>
+#include <QMap>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -17,7 +20,7 @@ namespace {
 const QString kBinary = QStringLiteral(LPG_BINARY_DIR "/bin/lpg-cli");
 const QString kBad = QStringLiteral(LPG_TEST_DATA_DIR "/bad/");
 const QString kListings = QStringLiteral(LPG_SOURCE_DIR "/resources/listings/");
-const QString kExamples = QStringLiteral(LPG_SOURCE_DIR "/resources/examples/");
+const QString kExamples = lpgtest::exampleDirectory() + QLatin1Char('/');
 
 struct Result {
     int code = -1; //!< exit code, -1 if the program crashed or did not finish
@@ -197,6 +200,7 @@ private slots:
     void exitCodes_data();
     void exitCodes();
     void importThenRun();
+    void formatIsCanonical_data();
     void formatIsCanonical();
 
 private:
@@ -208,36 +212,64 @@ void TestCli::initTestCase() {
     QVERIFY(tmp_.isValid());
 }
 
+// Every bundled example (resources/examples/*.lpg.json) runs; each needs its cycle line below
+// (a new example without one fails, as does a line for an example that is gone).
 void TestCli::runExamples_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<QString>("cycleLine");
-    // Cycle times by hand (model.md §2):
-    // material_handler_listing2: 4.1667 (unreachable, r 0.25) + 5.7143 (unreachable) + 3 + 15.1515
-    // (Eq. 2)
-    //   + 2.195 (a_max: 15/8 + 8/25) + 3 + 15.1515 + 8.5714 (unreachable) + 5 (unreachable)
-    //   = 61.9504 s
+    // Cycle times by hand (model.md §2: D' = |S|/(v·(1 − r)) where v·D·(1 − r) < |S|, else D;
+    // "append" starts at the latest end so far, "simultan" with the previous task):
+    // material_handler_cycle: 3 + 3 + 3 + 5.0505 (Eq. 2) + 2 + 3 + 5.0505 + 4 + 3 = 31.101 s
+    // material_handler_listing2: 4.1667 (unreachable, r 0.25) + 5.7143 (unreachable) + 3
+    //   + 15.1515 (Eq. 2) + 2.195 (a_max: 15/8 + 8/25) + 3 + 15.1515 + 8.5714 (unreachable)
+    //   + 5 (unreachable) = 61.9504 s
     // forest_forwarder_cycle: 5.8333 (35/(8·0.75)) + 8 (triangle) + 3 + 8 + 6 (90/(20·0.75)) + 5
-    // = 35.8333 s forest_forwarder_listing3: 5.8333 + 3 + 5.7143 (30/(7·0.75)) + 6.6667
-    // (35/(7·0.75))
+    //   = 35.8333 s
+    // forest_forwarder_listing3: 5.8333 + 3 + 5.7143 (30/(7·0.75)) + 6.6667 (35/(7·0.75))
     //   + 8.3333 (90/(18·0.6)) + 3 + 8.3333 = 40.881 s
+    // excavator_truck_loading: dig 70/(15.9·0.8) = 5.50314; from there boom_lift 5 (as set),
+    //   rotate 90/(32.7·0.55) = 5.00417 (to 10.50731), arm_out 30/(10.7·0.7) = 4.00534; the
+    //   dump at 10.5 s ends at 12.5; the return rotate 5.00417 from 12.5 (boom_lower 4.01003,
+    //   arm_out 3.50570, bucket_curl 1.50060 end earlier) ends at 17.50417; the wait 0.5 →
+    //   18.0042 s
+    // wheel_loader_v_cycle: dig 5.5 (slowed down); curl 45/(25.7·0.7) = 2.50139 and
+    //   lift_raise 10/(5.7·0.7) = 2.50627 → 8.00627; drive 5.5 (slowed) | lift 32/(9.1·0.7)
+    //   = 5.02355 → 13.50627; drive 5.5 | lift 34/(8.8·0.7) = 5.51948 → 19.02575; dump 2
+    //   (slowed) → 21.02575; drive 8.2/(2.29·0.65) = 5.50890 | lift_lower 4.50504, curl
+    //   2.00267 → 26.53465; wait 2.5 → 29.0346 s
+    // tractor_ploughing_pass: 200/(1.949·0.95) = 108.01761 + 0.45/(0.257·0.7) = 2.50139
+    //   + 28/(1.944·0.8) = 18.00412 + 0.45/(0.321·0.7) = 2.00267 = 130.526 s
+    // forklift_vdi60_cycle: lift_raise 1.7/(0.444·0.85) = 4.50450 + 2 + 4 (as set) + 6.5; the
+    //   drive 13 (slowed down) to 30.00450 (the tilts end at 18.5051 and 30.0006); again
+    //   4.50450 + 2 + 4 + 6.5 + 13 = 60.009 s (the last tilt ends at 60.0006 s)
     // samples: ⌈T/0.01⌉ + 1
-    QTest::newRow("material_handler_cycle")
-        << "material_handler_cycle"
-        << "cycle time: 31.101 s, 1 cycle(s), end 31.101 s, 3112 samples at 0.01 s";
-    QTest::newRow("material_handler_listing2")
-        << "material_handler_listing2"
-        << "cycle time: 61.9504 s, 1 cycle(s), end 61.9504 s, 6197 samples at 0.01 s";
-    QTest::newRow("forest_forwarder_cycle")
-        << "forest_forwarder_cycle"
-        << "cycle time: 35.8333 s, 1 cycle(s), end 35.8333 s, 3585 samples at 0.01 s";
-    QTest::newRow("forest_forwarder_listing3")
-        << "forest_forwarder_listing3"
-        << "cycle time: 40.881 s, 1 cycle(s), end 40.881 s, 4090 samples at 0.01 s";
+    const QMap<QString, QString> cycleLines = {
+        {"material_handler_cycle",
+         "cycle time: 31.101 s, 1 cycle(s), end 31.101 s, 3112 samples at 0.01 s"},
+        {"material_handler_listing2",
+         "cycle time: 61.9504 s, 1 cycle(s), end 61.9504 s, 6197 samples at 0.01 s"},
+        {"forest_forwarder_cycle",
+         "cycle time: 35.8333 s, 1 cycle(s), end 35.8333 s, 3585 samples at 0.01 s"},
+        {"forest_forwarder_listing3",
+         "cycle time: 40.881 s, 1 cycle(s), end 40.881 s, 4090 samples at 0.01 s"},
+        {"excavator_truck_loading",
+         "cycle time: 18.0042 s, 1 cycle(s), end 18.0042 s, 1802 samples at 0.01 s"},
+        {"wheel_loader_v_cycle",
+         "cycle time: 29.0346 s, 1 cycle(s), end 29.0346 s, 2905 samples at 0.01 s"},
+        {"tractor_ploughing_pass",
+         "cycle time: 130.526 s, 1 cycle(s), end 130.526 s, 13054 samples at 0.01 s"},
+        {"forklift_vdi60_cycle",
+         "cycle time: 60.009 s, 1 cycle(s), end 60.009 s, 6002 samples at 0.01 s"},
+    };
+    for (const QString& example : lpgtest::exampleRows(cycleLines.keys()))
+        QTest::newRow(qPrintable(example)) << example << cycleLines.value(example);
 }
 
 void TestCli::runExamples() {
     QFETCH(QString, example);
     QFETCH(QString, cycleLine);
+    QVERIFY2(lpgtest::exampleIds().contains(example), "the table names no bundled example");
+    QVERIFY2(!cycleLine.isEmpty(), "no cycle line for this example: derive it by hand, add it");
     const Result byId = lpg({QStringLiteral("run"), example});
     QCOMPARE(byId.code, 0);
     QVERIFY2(byId.out.split(QLatin1Char('\n')).contains(cycleLine), qPrintable(byId.out));
@@ -603,17 +635,22 @@ void TestCli::importThenRun() {
     QCOMPARE(renamed, b.out);
 }
 
+void TestCli::formatIsCanonical_data() {
+    QTest::addColumn<QString>("example");
+    for (const QString& e : lpgtest::exampleIds())
+        QTest::newRow(qPrintable(e)) << e;
+}
+
+// `format` writes every bundled example as it is (stdout and -o).
 void TestCli::formatIsCanonical() {
-    for (const char* e : {"material_handler_cycle", "material_handler_listing2",
-                          "forest_forwarder_cycle", "forest_forwarder_listing3"}) {
-        const QString file = kExamples + QLatin1String(e) + QStringLiteral(".lpg.json");
-        const Result r = lpg({QStringLiteral("format"), file});
-        QCOMPARE(r.code, 0);
-        QCOMPARE(r.out.toUtf8(), readAll(file));
-        const QString out = tmp_.filePath(QLatin1String(e) + QStringLiteral(".lpg.json"));
-        QCOMPARE(lpg({QStringLiteral("format"), file, QStringLiteral("-o"), out}).code, 0);
-        QCOMPARE(readAll(out), readAll(file));
-    }
+    QFETCH(QString, example);
+    const QString file = kExamples + example + QStringLiteral(".lpg.json");
+    const Result r = lpg({QStringLiteral("format"), file});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(r.out.toUtf8(), readAll(file));
+    const QString out = tmp_.filePath(example + QStringLiteral(".lpg.json"));
+    QCOMPARE(lpg({QStringLiteral("format"), file, QStringLiteral("-o"), out}).code, 0);
+    QCOMPARE(readAll(out), readAll(file));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
