@@ -51,11 +51,14 @@ add_library(lpg_model STATIC
     plan/plan.h
     plan/planjson.cpp plan/planjson.h
     plan/planvalidator.cpp plan/planvalidator.h
+    plan/tasktsv.cpp plan/tasktsv.h
     profile/channel.h
     profile/compute.cpp profile/compute.h
     profile/decimate.cpp profile/decimate.h
     profile/profile.cpp profile/profile.h
+    profile/profilequery.cpp profile/profilequery.h
     profile/summary.cpp profile/summary.h
+    profile/summaryfields.cpp profile/summaryfields.h
     schedule/scheduler.cpp schedule/scheduler.h
 )
 add_library(lpg::model ALIAS lpg_model)

@@ -1,8 +1,10 @@
-# One Qt Test executable per unit; every test sees the build tree's data directory.
+# One Qt Test executable per unit; every test sees the build tree's data directory and the shared
+# test headers in model/ (bundled presets and examples, machine-test helpers).
 function(lpg_add_test name source)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
     target_compile_definitions(${name} PRIVATE
         LPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -22,6 +24,7 @@ set(LPG_MODEL_TESTS
     scheduler
     validation
     listing
+    tasktsv
     mechanics
     energy
     scaling
@@ -32,6 +35,8 @@ set(LPG_MODEL_TESTS
     wheelloader
     decimate
     parameterdocs
+    profilequery
+    machineparts
     powertrain
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
@@ -50,6 +55,7 @@ target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSIO
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
         autosave
+        chartlayout
         chartpanel
         german
         machineeditor
@@ -62,6 +68,7 @@ if(LPG_BUILD_GUI)
         taskclipboard
         taskparameters
         taskselector
+        timewindow
     )
     foreach(t IN LISTS LPG_UI_TESTS)
         lpg_add_test(test_ui_${t} ui/test_${t}.cpp LIBS lpg::ui)

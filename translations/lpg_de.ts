@@ -2769,7 +2769,7 @@
     <name>Messages</name>
     <message>
         <source>info</source>
-        <translation>Hinweis</translation>
+        <translation>Info</translation>
     </message>
     <message>
         <source>adjusted</source>
@@ -4010,22 +4010,6 @@
 <context>
     <name>lpg::ui::CheckMessageModel</name>
     <message>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <source>warning</source>
-        <translation>Warnung</translation>
-    </message>
-    <message>
-        <source>adjusted</source>
-        <translation>angepasst</translation>
-    </message>
-    <message>
-        <source>info</source>
-        <translation>Info</translation>
-    </message>
-    <message>
         <source>plan</source>
         <translation>Plan</translation>
     </message>
@@ -4063,6 +4047,149 @@
     <message>
         <source>Also list facts such as derived ramps</source>
         <translation>Auch Hinweise wie abgeleitete Rampen auflisten</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::DocumentFiles</name>
+    <message>
+        <source>LPG plans (*.lpg.json);;JSON files (*.json);;All files (*)</source>
+        <translation>LPG-Pläne (*.lpg.json);;JSON-Dateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source> (example)</source>
+        <translation> (Beispiel)</translation>
+    </message>
+    <message>
+        <source>… and more</source>
+        <translation>… und weitere</translation>
+    </message>
+    <message>
+        <source>Could not open %1:
+
+%2</source>
+        <translation>%1 konnte nicht geöffnet werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>%1 (example)</source>
+        <translation>%1 (Beispiel)</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>The example plan %1 was not found: LPG&apos;s data directory (share/lpg) is missing; set LPG_DATA_DIR.</source>
+        <translation>Der Beispielplan %1 wurde nicht gefunden: Das Datenverzeichnis von LPG (share/lpg) fehlt; setzen Sie LPG_DATA_DIR.</translation>
+    </message>
+    <message>
+        <source>Could not save %1:
+
+%2</source>
+        <translation>%1 konnte nicht gespeichert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Could not import %1:
+
+%2</source>
+        <translation>%1 konnte nicht importiert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The plan %1 has unsaved changes. Save them?</source>
+        <translation>Der Plan %1 hat ungespeicherte Änderungen. Möchten Sie sie speichern?</translation>
+    </message>
+    <message>
+        <source>New plan</source>
+        <translation>Neuer Plan</translation>
+    </message>
+    <message>
+        <source>Open Plan</source>
+        <translation>Plan öffnen</translation>
+    </message>
+    <message>
+        <source>Save Plan</source>
+        <translation>Plan speichern</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>Save Plan As</source>
+        <translation>Plan speichern unter</translation>
+    </message>
+    <message>
+        <source>Import Paper Listing</source>
+        <translation>Listing aus dem Paper importieren</translation>
+    </message>
+    <message>
+        <source>Paper listings (task_list = [...]) (*.txt *.py);;All files (*)</source>
+        <translation>Listings aus dem Paper (task_list = [...]) (*.txt *.py);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>No machine presets were found.</source>
+        <translation>Es wurden keine Maschinenvorlagen gefunden.</translation>
+    </message>
+    <message>
+        <source>The listing gives only the tasks. Machine to run them on:</source>
+        <translation>Das Listing enthält nur die Aufgaben. Maschine, die sie ausführen soll:</translation>
+    </message>
+    <message>
+        <source>(no recent plans)</source>
+        <translation>(keine zuletzt geöffneten Pläne)</translation>
+    </message>
+    <message>
+        <source>Clear List</source>
+        <translation>Liste leeren</translation>
+    </message>
+    <message>
+        <source>(no examples found)</source>
+        <translation>(keine Beispiele gefunden)</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Plan</source>
+        <translation>Ungespeicherten Plan wiederherstellen</translation>
+    </message>
+    <message>
+        <source>LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were autosaved at %2.
+
+Restore them?</source>
+        <translation>LPG wurde beim letzten Mal nicht ordnungsgemäß beendet. Der Plan %1 hatte ungespeicherte Änderungen; sie wurden am %2 automatisch gesichert.
+
+Möchten Sie sie wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>(untitled)</source>
+        <translation>(unbenannt)</translation>
+    </message>
+    <message>
+        <source>Restored the autosaved plan %1</source>
+        <translation>Automatisch gesicherten Plan %1 wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>The autosave could not be read:
+
+%1</source>
+        <translation>Die automatische Sicherung konnte nicht gelesen werden:
+
+%1</translation>
     </message>
 </context>
 <context>
@@ -4235,10 +4362,6 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
 <context>
     <name>lpg::ui::MainWindow</name>
     <message>
-        <source>LPG plans (*.lpg.json);;JSON files (*.json);;All files (*)</source>
-        <translation>LPG-Pläne (*.lpg.json);;JSON-Dateien (*.json);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Working Tasks</source>
         <translation>Arbeitsaufgaben</translation>
     </message>
@@ -4367,172 +4490,8 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <translation>Spielzeit %1 · %2 Arbeitsspiel(e) · %3 Abtastwerte, Schrittweite %4 · %5</translation>
     </message>
     <message>
-        <source>… and more</source>
-        <translation>… und weitere</translation>
-    </message>
-    <message>
-        <source>Could not open %1:
-
-%2</source>
-        <translation>%1 konnte nicht geöffnet werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>%1 (example)</source>
-        <translation>%1 (Beispiel)</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>%1 geöffnet</translation>
-    </message>
-    <message>
-        <source>The example plan %1 was not found: LPG&apos;s data directory (share/lpg) is missing; set LPG_DATA_DIR.</source>
-        <translation>Der Beispielplan %1 wurde nicht gefunden: Das Datenverzeichnis von LPG (share/lpg) fehlt; setzen Sie LPG_DATA_DIR.</translation>
-    </message>
-    <message>
-        <source>Could not save %1:
-
-%2</source>
-        <translation>%1 konnte nicht gespeichert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <source>Could not import %1:
-
-%2</source>
-        <translation>%1 konnte nicht importiert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Could not export %1:
-
-%2</source>
-        <translation>%1 konnte nicht exportiert werden:
-
-%2</translation>
-    </message>
-    <message>
-        <source>Exported %1 and %2</source>
-        <translation>%1 und %2 exportiert</translation>
-    </message>
-    <message>
-        <source>Unsaved Changes</source>
-        <translation>Ungespeicherte Änderungen</translation>
-    </message>
-    <message>
-        <source>The plan %1 has unsaved changes. Save them?</source>
-        <translation>Der Plan %1 hat ungespeicherte Änderungen. Möchten Sie sie speichern?</translation>
-    </message>
-    <message>
-        <source>New plan</source>
-        <translation>Neuer Plan</translation>
-    </message>
-    <message>
-        <source>Open Plan</source>
-        <translation>Plan öffnen</translation>
-    </message>
-    <message>
-        <source>Save Plan</source>
-        <translation>Plan speichern</translation>
-    </message>
-    <message>
-        <source> (example)</source>
-        <translation> (Beispiel)</translation>
-    </message>
-    <message>
-        <source>Untitled</source>
-        <translation>Unbenannt</translation>
-    </message>
-    <message>
-        <source>Save Plan As</source>
-        <translation>Plan speichern unter</translation>
-    </message>
-    <message>
-        <source>Import Paper Listing</source>
-        <translation>Listing aus dem Paper importieren</translation>
-    </message>
-    <message>
-        <source>Paper listings (task_list = [...]) (*.txt *.py);;All files (*)</source>
-        <translation>Listings aus dem Paper (task_list = [...]) (*.txt *.py);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>%1 — %2</source>
-        <translation>%1 — %2</translation>
-    </message>
-    <message>
-        <source>No machine presets were found.</source>
-        <translation>Es wurden keine Maschinenvorlagen gefunden.</translation>
-    </message>
-    <message>
-        <source>The listing gives only the tasks. Machine to run them on:</source>
-        <translation>Das Listing enthält nur die Aufgaben. Maschine, die sie ausführen soll:</translation>
-    </message>
-    <message>
-        <source>CSV, comma-separated, decimal point (*.csv)</source>
-        <translation>CSV, kommagetrennt, Dezimalpunkt (*.csv)</translation>
-    </message>
-    <message>
-        <source>CSV for German spreadsheets, semicolon, decimal comma (*.csv)</source>
-        <translation>CSV für deutsche Tabellenkalkulation, Semikolon, Dezimalkomma (*.csv)</translation>
-    </message>
-    <message>
-        <source>Export CSV Report</source>
-        <translation>CSV-Bericht exportieren</translation>
-    </message>
-    <message>
-        <source>Wrote %1 (%2 rows)</source>
-        <translation>%1 geschrieben (%2 Zeilen)</translation>
-    </message>
-    <message>
-        <source>(no recent plans)</source>
-        <translation>(keine zuletzt geöffneten Pläne)</translation>
-    </message>
-    <message>
-        <source>Clear List</source>
-        <translation>Liste leeren</translation>
-    </message>
-    <message>
-        <source>(no examples found)</source>
-        <translation>(keine Beispiele gefunden)</translation>
-    </message>
-    <message>
         <source>About LPG</source>
         <translation>Über LPG</translation>
-    </message>
-    <message>
-        <source>Restore Unsaved Plan</source>
-        <translation>Ungespeicherten Plan wiederherstellen</translation>
-    </message>
-    <message>
-        <source>LPG did not exit cleanly last time. The plan %1 had unsaved changes; they were autosaved at %2.
-
-Restore them?</source>
-        <translation>LPG wurde beim letzten Mal nicht ordnungsgemäß beendet. Der Plan %1 hatte ungespeicherte Änderungen; sie wurden am %2 automatisch gesichert.
-
-Möchten Sie sie wiederherstellen?</translation>
-    </message>
-    <message>
-        <source>(untitled)</source>
-        <translation>(unbenannt)</translation>
-    </message>
-    <message>
-        <source>Restored the autosaved plan %1</source>
-        <translation>Automatisch gesicherten Plan %1 wiederhergestellt</translation>
-    </message>
-    <message>
-        <source>The autosave could not be read:
-
-%1</source>
-        <translation>Die automatische Sicherung konnte nicht gelesen werden:
-
-%1</translation>
     </message>
     <message>
         <source>&amp;Model Documentation</source>
@@ -4569,14 +4528,6 @@ Möchten Sie sie wiederherstellen?</translation>
     <message>
         <source>Surface, grade, implement, soil … of the selected task</source>
         <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
-    </message>
-    <message>
-        <source>Writing %1 …</source>
-        <translation>%1 wird geschrieben …</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
     </message>
 </context>
 <context>
@@ -4802,22 +4753,6 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
 <context>
     <name>lpg::ui::PlanTableModel</name>
     <message>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <source>warning</source>
-        <translation>Warnung</translation>
-    </message>
-    <message>
-        <source>adjusted</source>
-        <translation>angepasst</translation>
-    </message>
-    <message>
-        <source>info</source>
-        <translation>Info</translation>
-    </message>
-    <message>
         <source>No plan-check messages for this task.</source>
         <translation>Keine Meldungen der Planprüfung für diese Aufgabe.</translation>
     </message>
@@ -5026,6 +4961,45 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     <message>
         <source>Top view</source>
         <translation>Draufsicht</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::ReportExporter</name>
+    <message>
+        <source>Could not export %1:
+
+%2</source>
+        <translation>%1 konnte nicht exportiert werden:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Writing %1 …</source>
+        <translation>%1 wird geschrieben …</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Export CSV Report</source>
+        <translation>CSV-Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>Exported %1 and %2</source>
+        <translation>%1 und %2 exportiert</translation>
+    </message>
+    <message>
+        <source>CSV, comma-separated, decimal point (*.csv)</source>
+        <translation>CSV, kommagetrennt, Dezimalpunkt (*.csv)</translation>
+    </message>
+    <message>
+        <source>CSV for German spreadsheets, semicolon, decimal comma (*.csv)</source>
+        <translation>CSV für deutsche Tabellenkalkulation, Semikolon, Dezimalkomma (*.csv)</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 rows)</source>
+        <translation>%1 geschrieben (%2 Zeilen)</translation>
     </message>
 </context>
 <context>
@@ -5254,10 +5228,6 @@ Doppelklicken, Eingabetaste drücken oder in den Plan ziehen, um sie nach der au
         <translation>LPG — Lastprofil-Generator für mobile Arbeitsmaschinen.</translation>
     </message>
     <message>
-        <source>Plan to open: a *.lpg.json file or the id of a bundled example (default: material_handler_cycle).</source>
-        <translation>Zu öffnender Plan: eine *.lpg.json-Datei oder die ID eines mitgelieferten Beispiels (Standard: material_handler_cycle).</translation>
-    </message>
-    <message>
         <source>Machine Presets</source>
         <translation>Maschinenvorlagen</translation>
     </message>
@@ -5280,6 +5250,10 @@ Doppelklicken, Eingabetaste drücken oder in den Plan ziehen, um sie nach der au
     <message>
         <source>The %1 translation was not found in %2; LPG runs in English.</source>
         <translation>Die Übersetzung %1 wurde in %2 nicht gefunden; LPG läuft auf Englisch.</translation>
+    </message>
+    <message>
+        <source>Plan to open: a *.lpg.json file or the id of a bundled example (default: %1).</source>
+        <translation>Zu öffnender Plan: eine *.lpg.json-Datei oder die ID eines mitgelieferten Beispiels (Standard: %1).</translation>
     </message>
 </context>
 </TS>

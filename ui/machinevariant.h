@@ -1,6 +1,6 @@
 #pragma once
 
-// Machine-type variants of the working-task selector (machines.md §5: "Excavator (crawler |
+// Machine-type variants of the working-task selector (machines.md §5: "<type> (crawler |
 // wheeled)") mapped onto the machine's parameters: each variant of a MachineType names the
 // choice parameter and the value it sets. No machine type is named here.
 

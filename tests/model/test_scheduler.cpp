@@ -9,6 +9,8 @@
 // Most tasks are chosen "as set" (ramp given and v·D·(1 − r) = |S|) so that D, v and r are
 // exactly the plan's values; the forest forwarder preset has no acceleration limits (a_max 0).
 
+#include "modeltest.h"
+
 #include "core/messages.h"
 #include "io/library.h"
 #include "plan/planvalidator.h"
@@ -22,22 +24,13 @@
 #include <random>
 
 using namespace lpg;
+using lpgtest::allTexts;
+using lpgtest::presets;
 
 namespace {
 
 constexpr int kBoom = 0, kArm = 1, kSwing = 2, kTravel = 3; // DOF order of both presets
 constexpr double kDeg = std::numbers::pi / 180;
-
-const PresetCatalog& presets() {
-    static const PresetCatalog catalog = [] {
-        Messages m;
-        PresetCatalog c = io::loadPresets(m);
-        if (m.hasErrors())
-            qFatal("cannot load the presets: %s", m.items().front().text.c_str());
-        return c;
-    }();
-    return catalog;
-}
 
 //! A plan document around a task list; `extra` holds further top-level members ending in ",".
 //! `machine` is a preset id or, starting with "{", a whole "machine" value.
@@ -89,13 +82,6 @@ QStringList texts(const Messages& m, const std::string& code) {
     return out;
 }
 
-QString allTexts(const Messages& m) {
-    QStringList out;
-    for (const Message& msg : m.items())
-        out << QString::fromStdString(msg.text);
-    return out.join(QLatin1Char('\n'));
-}
-
 #define SCHEDULE(var, text)                                                                        \
     const Scheduled var = scheduleText(text);                                                      \
     QVERIFY2(var.ok, qPrintable(allTexts(var.messages) + allTexts(var.s.messages)))
@@ -140,6 +126,7 @@ private slots:
     void overlapError();
     void initialValues_data();
     void initialValues();
+    void initialValuesOutOfTimeOrder();
     void payloadTimeline();
     void grid_data();
     void grid();
@@ -449,6 +436,48 @@ void TestScheduler::initialValues() {
     QCOMPARE(texts(r.s.messages, "schedule.jump"), jumps);
 }
 
+// The rule of the timelines as a function (the GUI uses it for a task inserted first): start
+// times by the start modes, then per joint the value_ini of the first task in time — not in
+// the list — or the default pose when that task has none.
+void TestScheduler::initialValuesOutOfTimeOrder() {
+    const std::string tasks =
+        R"({"task": "boom_lift", "params": {"time_ini": 10, "duration": 5, "value_ini": 40, "value_fin": 65, "velocity_max": 8}},
+           {"task": "boom_lower", "params": {"time_ini": 0, "duration": 5, "value_ini": 62, "value_fin": 40, "velocity_max": 8}},
+           {"task": "arm_lift", "params": {"duration": 4, "value_ini": 100, "value_fin": 110, "velocity_max": 5}},
+           {"task": "rotate", "params": {"time_ini": "simultan", "duration": 5, "value_ini": 10, "value_fin": 40, "velocity_max": 8}},
+           {"task": "drive", "params": {"time_ini": 0, "duration": 4, "velocity_max": 1}},
+           {"task": "drive", "params": {"duration": 5, "value_ini": 30, "value_fin": 35, "velocity_max": 2}})";
+    const std::string machine =
+        R"({"preset": "forest_forwarder_crane", "overrides": {"default_pose": {"travel": 5}}})";
+    SCHEDULE(r, planText(tasks, "", machine));
+    const Plan& plan = r.plan;
+    // Starts: 10 and 0 as given; "append" after the latest end so far, max(10 + 5, 0 + 5) = 15;
+    // "simultan" with it, 15; 0 as given; "append" after max(15, 5, 15 + 4, 15 + 5, 0 + 4) = 20.
+    const std::vector<double> durations{5, 5, 4, 5, 4, 5};
+    const std::vector<double> starts = taskStartTimes(plan, durations);
+    QCOMPARE(starts, (std::vector<double>{10, 0, 15, 15, 0, 20}));
+    const std::vector<int> dofs{kBoom, kBoom, kArm, kSwing, kTravel, kTravel};
+    // Boom: task 2 (t = 0) before task 1 (t = 10), so 62, not 40. Arm and swing: their only
+    // task. Travel: the first drive in time (t = 0) has no value_ini, so the default pose 5 —
+    // not the 30 of the later drive.
+    const std::vector<double> expected{62, 100, 10, 5};
+    QCOMPARE(initialDofValues(plan, dofs, starts), expected);
+    // The scheduler's timelines start there (its durations are the set ones: no rule applies).
+    for (std::size_t d = 0; d < expected.size(); ++d)
+        QCOMPARE(r.s.timelines[d].initial, expected[d]);
+    // On a tie the earlier task in the list wins: all at t = 0 gives the boom 40, and the travel
+    // still the default (its first task has no value_ini).
+    QCOMPARE(initialDofValues(plan, dofs, std::vector<double>(6, 0.0)),
+             (std::vector<double>{40, 100, 10, 5}));
+    // initial_pose beats every task.
+    Plan posed = plan;
+    posed.initial_pose = {{"boom", 50}, {"travel", 2}};
+    QCOMPARE(initialDofValues(posed, dofs, starts), (std::vector<double>{50, 100, 10, 2}));
+    // A DOF no task moves: the default pose (forwarder boom 65, arm 120, swing 0).
+    QCOMPARE(initialDofValues(plan, std::vector<int>(6, -1), starts),
+             (std::vector<double>{65, 120, 0, 5}));
+}
+
 // load sets the payload from the task's start on until a later task sets it again; initial 0.
 void TestScheduler::payloadTimeline() {
     const std::string tasks =
@@ -710,20 +739,16 @@ bool compareRandomSplit(const Schedule& s, std::mt19937_64& rng, QString& why) {
 void TestScheduler::blockSamplingOfExamples_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<double>("dt"); // 0: the plan's
-    for (const char* e : {"material_handler_cycle", "material_handler_listing2",
-                          "forest_forwarder_cycle", "forest_forwarder_listing3"}) {
+    for (const QString& e : lpgtest::exampleIds()) {
         for (double dt : {0.0, 0.001, 0.05, 0.37})
-            QTest::newRow(qPrintable(QStringLiteral("%1 dt %2").arg(QLatin1String(e)).arg(dt)))
-                << QString::fromLatin1(e) << dt;
+            QTest::newRow(qPrintable(QStringLiteral("%1 dt %2").arg(e).arg(dt))) << e << dt;
     }
 }
 
 void TestScheduler::blockSamplingOfExamples() {
     QFETCH(QString, example);
     QFETCH(double, dt);
-    const std::string path =
-        std::string(LPG_SOURCE_DIR "/resources/examples/") + example.toStdString() + ".lpg.json";
-    io::LoadedPlan l = io::loadPlanFile(path, presets());
+    io::LoadedPlan l = io::loadPlanFile(lpgtest::examplePath(example.toStdString()), presets());
     QVERIFY(l.ok());
     QVERIFY(!validatePlan(l.plan).hasErrors());
     ScheduleOptions o;
