@@ -236,8 +236,8 @@ double emPower(const Model& m, double P_m, double P_r, double P_nl) {
     return eMachinePower(P_m, P_r, P_nl, m.minus);
 }
 
-//! The Sankey flows as accumulators: ids registered once, energies added per sample.
-class FlowBook {
+//! The Sankey flows of a variant: (from, to) pairs registered once, by id.
+class FlowNames {
 public:
     int id(const std::string& from, const std::string& to) {
         for (std::size_t i = 0; i < flows_.size(); ++i)
@@ -246,17 +246,75 @@ public:
         flows_.push_back({from, to, 0});
         return static_cast<int>(flows_.size() - 1);
     }
-    //! Adds v·w (w: the sample's integration weight) to flow i.
-    void add(int i, double v) {
-        if (v != 0)
-            flows_[static_cast<std::size_t>(i)].value += v * w;
-    }
-    double w = 0;
-    std::vector<Flow> take() { return std::move(flows_); }
+    const std::vector<Flow>& flows() const { return flows_; }
 
 private:
     std::vector<Flow> flows_;
 };
+
+//! What a stretch of samples adds up to: the ledger's sums, the flows, the warnings' first times.
+struct Acc {
+    Ledger L;
+    std::vector<double> flows;
+    double w = 0; //!< integration weight of the current sample [s]
+    double peakPm = 0;
+    double residualA = 0, residualB = 0;
+    Warning flow{"powertrain.flow"}, saturated{"powertrain.saturated"},
+        overload{"powertrain.overload"}, emOver{"powertrain.e_machine"}, cPeak{"powertrain.c_rate"},
+        empty{"powertrain.soc"};
+    void add(int i, double v) {
+        if (v != 0)
+            flows[static_cast<std::size_t>(i)] += v * w;
+    }
+};
+
+void mergeWarning(Warning& into, const Warning& next) {
+    if (next.count == 0)
+        return;
+    if (into.count == 0) {
+        into.time = next.time;
+        into.value = next.value;
+    }
+    into.count += next.count;
+}
+
+//! Folds a later stretch into `into` (sums add, first times stay).
+void mergeAcc(Acc& into, const Acc& n) {
+    Ledger& a = into.L;
+    const Ledger& b = n.L;
+    a.carrier += b.carrier;
+    a.work += b.work;
+    a.recoverable += b.recoverable;
+    a.recovered += b.recovered;
+    a.aux += b.aux;
+    a.standby += b.standby;
+    for (std::size_t l = 0; l < kLossCount; ++l)
+        a.loss[l] += b.loss[l];
+    a.fuel_kg += b.fuel_kg;
+    a.h2_kg += b.h2_kg;
+    a.fc_out += b.fc_out;
+    a.grid += b.grid;
+    a.battery_terminal += b.battery_terminal;
+    a.battery_chemical += b.battery_chemical;
+    a.prime_mover += b.prime_mover;
+    a.pump_shaft += b.pump_shaft;
+    a.pump_hydraulic += b.pump_hydraulic;
+    a.traction += b.traction;
+    a.pto += b.pto;
+    if (into.flows.size() < n.flows.size())
+        into.flows.resize(n.flows.size(), 0.0);
+    for (std::size_t i = 0; i < n.flows.size(); ++i)
+        into.flows[i] += n.flows[i];
+    into.peakPm = std::max(into.peakPm, n.peakPm);
+    into.residualA = std::max(into.residualA, n.residualA);
+    into.residualB = std::max(into.residualB, n.residualB);
+    mergeWarning(into.flow, n.flow);
+    mergeWarning(into.saturated, n.saturated);
+    mergeWarning(into.overload, n.overload);
+    mergeWarning(into.emOver, n.emOver);
+    mergeWarning(into.cPeak, n.cPeak);
+    mergeWarning(into.empty, n.empty);
+}
 
 std::string lossNode(Loss l) {
     return "loss:" + std::string(lossKey(l));
@@ -349,11 +407,9 @@ PortFlow portFlow(const ActuatorPort& port, const PortSamples& s, std::size_t k,
 //! One variant on one run: the model, the flow ids, the per-sample stages.
 class Evaluator {
 public:
-    Evaluator(const PowertrainConfig& cfg, const Sizing& sz, std::span<const ActuatorPort> ports,
-              std::span<const PortSamples> samples)
+    Evaluator(const PowertrainConfig& cfg, const Sizing& sz, std::span<const ActuatorPort> ports)
         : m_(makeModel(cfg, sz, ports))
-        , ports_(ports)
-        , samples_(samples) {
+        , ports_(ports) {
         const PowertrainConfig& c = m_.c;
         const std::string feed = m_.bus ? "bus" : "shaft";
         const std::string fuel(fuelNode(c));
@@ -362,83 +418,85 @@ public:
         case Drive::Hvo:
         case Drive::H2Engine:
         case Drive::DieselElectric:
-            fFuel_ = book.id(fuel, "engine");
-            fEngineLoss_ = book.id("engine", lossNode(Loss::Engine));
-            fEngineShaft_ = book.id("engine", "shaft");
-            fShaftEngine_ = book.id("shaft", "engine");
-            fShaftCurtailed_ = book.id("shaft", lossNode(Loss::Curtailed));
+            fFuel_ = names_.id(fuel, "engine");
+            fEngineLoss_ = names_.id("engine", lossNode(Loss::Engine));
+            fEngineShaft_ = names_.id("engine", "shaft");
+            fShaftEngine_ = names_.id("shaft", "engine");
+            fShaftCurtailed_ = names_.id("shaft", lossNode(Loss::Curtailed));
             if (c.drive == Drive::DieselElectric) {
-                fShaftBus_ = book.id("shaft", "bus");
-                fGenLoss_ = book.id("shaft", lossNode(Loss::EMachine));
+                fShaftBus_ = names_.id("shaft", "bus");
+                fGenLoss_ = names_.id("shaft", lossNode(Loss::EMachine));
             }
             break;
         case Drive::Grid:
-            fGrid_ = book.id("grid", "inverter");
-            fInverterLoss_ = book.id("inverter", lossNode(Loss::Inverter));
-            fInverterBus_ = book.id("inverter", "bus");
+            fGrid_ = names_.id("grid", "inverter");
+            fInverterLoss_ = names_.id("inverter", lossNode(Loss::Inverter));
+            fInverterBus_ = names_.id("inverter", "bus");
             break;
         case Drive::FuelCell:
-            fH2_ = book.id("h2", "fuel_cell");
-            fFcLoss_ = book.id("fuel_cell", lossNode(Loss::FuelCell));
-            fFcBus_ = book.id("fuel_cell", "bus");
+            fH2_ = names_.id("h2", "fuel_cell");
+            fFcLoss_ = names_.id("fuel_cell", lossNode(Loss::FuelCell));
+            fFcBus_ = names_.id("fuel_cell", "bus");
             [[fallthrough]];
         case Drive::Battery:
-            fBatteryBus_ = book.id("battery", "bus");
-            fBusBattery_ = book.id("bus", "battery");
-            fBatteryLoss_ = book.id("battery", lossNode(Loss::Battery));
+            fBatteryBus_ = names_.id("battery", "bus");
+            fBusBattery_ = names_.id("bus", "battery");
+            fBatteryLoss_ = names_.id("battery", lossNode(Loss::Battery));
             break;
         }
         if (m_.bus)
-            fBusCurtailed_ = book.id("bus", lossNode(Loss::Curtailed));
-        fAux_ = book.id(feed, "aux");
+            fBusCurtailed_ = names_.id("bus", lossNode(Loss::Curtailed));
+        fAux_ = names_.id(feed, "aux");
         if (!m_.eh) {
-            fPump_ = book.id(feed, "pump");
-            fPumpLoss_ = book.id("pump", lossNode(Loss::Pump));
-            fPumpEm_ = book.id("pump", lossNode(Loss::EMachine));
-            fPumpValves_ = book.id("pump", "valves");
-            fThrottling_ = book.id("valves", lossNode(Loss::Throttling));
-            fBypass_ = book.id("valves", lossNode(Loss::BypassBleed));
+            fPump_ = names_.id(feed, "pump");
+            fPumpLoss_ = names_.id("pump", lossNode(Loss::Pump));
+            fPumpEm_ = names_.id("pump", lossNode(Loss::EMachine));
+            fPumpValves_ = names_.id("pump", "valves");
+            fThrottling_ = names_.id("valves", lossNode(Loss::Throttling));
+            fBypass_ = names_.id("valves", lossNode(Loss::BypassBleed));
         } else {
-            fUnits_ = book.id("bus", "units");
-            fUnitsBus_ = book.id("units", "bus");
-            fUnitsLoss_ = book.id("units", lossNode(Loss::Pump));
-            fUnitsEm_ = book.id("units", lossNode(Loss::EMachine));
+            fUnits_ = names_.id("bus", "units");
+            fUnitsBus_ = names_.id("units", "bus");
+            fUnitsLoss_ = names_.id("units", lossNode(Loss::Pump));
+            fUnitsEm_ = names_.id("units", lossNode(Loss::EMachine));
         }
         ids_.resize(ports.size());
         for (std::size_t i = 0; i < ports.size(); ++i) {
             const ActuatorPort& p = ports[i];
             PortIds& d = ids_[i];
-            d.load = book.id("load", p.id);
-            d.work = book.id(p.id, "work");
-            d.friction = book.id(p.id, lossNode(Loss::ActuatorFriction));
+            d.load = names_.id("load", p.id);
+            d.work = names_.id(p.id, "work");
+            d.friction = names_.id(p.id, lossNode(Loss::ActuatorFriction));
             if (isHydraulic(p)) {
                 if (!m_.eh) {
-                    d.supplied = book.id("valves", p.id);
-                    d.meterout = book.id(p.id, lossNode(Loss::MeterOut));
-                    d.fillLoss = book.id(p.id, lossNode(Loss::Fill));
+                    d.supplied = names_.id("valves", p.id);
+                    d.meterout = names_.id(p.id, lossNode(Loss::MeterOut));
+                    d.fillLoss = names_.id(p.id, lossNode(Loss::Fill));
                 } else {
-                    d.supplied = book.id("units", p.id);
-                    d.toUnits = book.id(p.id, "units");
+                    d.supplied = names_.id("units", p.id);
+                    d.toUnits = names_.id(p.id, "units");
                 }
             } else {
                 const std::string node = p.kind == ActuatorKind::Traction ? "traction" : "pto";
-                d.supplied = book.id(node, p.id);
-                d.back = book.id(p.id, node);
-                d.brakes = book.id(p.id, lossNode(Loss::Brakes));
-                d.transmission = book.id(p.id, lossNode(Loss::Transmission));
+                d.supplied = names_.id(node, p.id);
+                d.back = names_.id(p.id, node);
+                d.brakes = names_.id(p.id, lossNode(Loss::Brakes));
+                d.transmission = names_.id(p.id, lossNode(Loss::Transmission));
             }
         }
-        fTraction_ = book.id(feed, "traction");
-        fTractionBus_ = book.id("traction", "bus");
-        fTractionEm_ = book.id("traction", lossNode(Loss::EMachine));
-        fPto_ = book.id(feed, "pto");
-        fPtoEm_ = book.id("pto", lossNode(Loss::EMachine));
+        fTraction_ = names_.id(feed, "traction");
+        fTractionBus_ = names_.id("traction", "bus");
+        fTractionEm_ = names_.id("traction", lossNode(Loss::EMachine));
+        fPto_ = names_.id(feed, "pto");
+        fPtoEm_ = names_.id("pto", lossNode(Loss::EMachine));
     }
 
     const Model& model() const { return m_; }
-    FlowBook book;
+    const std::vector<Flow>& flowNames() const { return names_.flows(); }
+    std::span<const ActuatorPort> ports() const { return ports_; }
 
-    SampleA stageA(std::size_t k, std::vector<double>* ehShaft) {
+    SampleA stageA(Acc& acc, std::span<const PortSamples> samples, std::size_t k,
+                   std::vector<double>* ehShaft) const {
         SampleA a;
         const PowertrainConfig& c = m_.c;
         const double etaCyl = eta(m_, c.eta_cylinder);
@@ -447,7 +505,7 @@ public:
         auto loss = [&](Loss l, double v) { a.loss[static_cast<std::size_t>(l)] += v; };
         for (std::size_t i = 0; i < ports_.size(); ++i) {
             const ActuatorPort& port = ports_[i];
-            const PortSamples& s = samples_[i];
+            const PortSamples& s = samples[i];
             const PortIds& d = ids_[i];
             const double P = at(s.power, k);
             const double R = at(s.recoverable, k);
@@ -455,8 +513,8 @@ public:
             const double work = P > 0 ? P : 0.0;
             a.P_work += work;
             a.P_rec += R;
-            book.add(d.work, work);
-            book.add(d.load, R);
+            acc.add(d.work, work);
+            acc.add(d.load, R);
             if (isHydraulic(port)) {
                 if (at(s.speed, k) == 0)
                     continue; // holding: load-holding valves, no flow, no power
@@ -467,19 +525,19 @@ public:
                     Qsum += f.Q;
                     pMax = std::max(pMax, f.p);
                     hydIn += f.H;
-                    book.add(d.supplied, f.H);
+                    acc.add(d.supplied, f.H);
                     if (f.driving) {
                         loss(Loss::ActuatorFriction, f.H - work);
-                        book.add(d.friction, f.H - work);
+                        acc.add(d.friction, f.H - work);
                     } else {
                         // The fill is lost; the load's energy is burnt in the meter-out orifice
                         // (η_a·R) and in friction ((1 − η_a)·R).
                         loss(Loss::Fill, f.H);
                         loss(Loss::MeterOut, etaA * R);
                         loss(Loss::ActuatorFriction, R - etaA * R);
-                        book.add(d.fillLoss, f.H);
-                        book.add(d.meterout, etaA * R);
-                        book.add(d.friction, R - etaA * R);
+                        acc.add(d.fillLoss, f.H);
+                        acc.add(d.meterout, etaA * R);
+                        acc.add(d.friction, R - etaA * R);
                     }
                     continue;
                 }
@@ -496,24 +554,24 @@ public:
                     a.emOver = true;
                 loss(Loss::Pump, ploss);
                 loss(Loss::EMachine, el - shaft);
-                book.add(fUnitsLoss_, ploss);
-                book.add(fUnitsEm_, el - shaft);
+                acc.add(fUnitsLoss_, ploss);
+                acc.add(fUnitsEm_, el - shaft);
                 P_bus += el;
                 a.pump_shaft += shaft;
                 if (ehShaft)
                     (*ehShaft)[i] = shaft;
                 if (el >= 0)
-                    book.add(fUnits_, el);
+                    acc.add(fUnits_, el);
                 else
-                    book.add(fUnitsBus_, -el);
+                    acc.add(fUnitsBus_, -el);
                 if (f.driving) {
                     loss(Loss::ActuatorFriction, f.H - work);
-                    book.add(d.supplied, f.H);
-                    book.add(d.friction, f.H - work);
+                    acc.add(d.supplied, f.H);
+                    acc.add(d.friction, f.H - work);
                 } else {
                     loss(Loss::ActuatorFriction, R + f.H);
-                    book.add(d.friction, R + f.H);
-                    book.add(d.toUnits, -f.H);
+                    acc.add(d.friction, R + f.H);
+                    acc.add(d.toUnits, -f.H);
                     if (el < 0)
                         a.P_recovered += -el;
                 }
@@ -526,8 +584,8 @@ public:
                 const double Pin = D / etaX;
                 (traction ? a.P_tr : a.P_pto) += Pin;
                 loss(Loss::Transmission, Pin - work);
-                book.add(d.supplied, Pin);
-                book.add(d.transmission, Pin - work);
+                acc.add(d.supplied, Pin);
+                acc.add(d.transmission, Pin - work);
             }
             if (R > 0) {
                 a.moving = true;
@@ -535,11 +593,11 @@ public:
                     const double back = R * etaX;
                     a.P_tr -= back;
                     loss(Loss::Transmission, R - back);
-                    book.add(d.back, back);
-                    book.add(d.transmission, R - back);
+                    acc.add(d.back, back);
+                    acc.add(d.transmission, R - back);
                 } else {
                     loss(Loss::Brakes, R);
-                    book.add(d.brakes, R);
+                    acc.add(d.brakes, R);
                 }
             }
         }
@@ -590,36 +648,36 @@ public:
             loss(Loss::Throttling, throttling);
             loss(Loss::BypassBleed, bypass);
             loss(Loss::Pump, ploss);
-            book.add(fPumpLoss_, ploss);
-            book.add(fPumpValves_, pp * Qp);
-            book.add(fThrottling_, throttling);
-            book.add(fBypass_, bypass);
+            acc.add(fPumpLoss_, ploss);
+            acc.add(fPumpValves_, pp * Qp);
+            acc.add(fThrottling_, throttling);
+            acc.add(fBypass_, bypass);
             double pumpIn = a.pump_shaft;
             if (m_.bus) {
                 const double el = emPower(m_, a.pump_shaft, m_.P_em, m_.P_nl);
                 if (!m_.ideal && a.pump_shaft > m_.P_em * (1 + 1e-9))
                     a.emOver = true;
                 loss(Loss::EMachine, el - a.pump_shaft);
-                book.add(fPumpEm_, el - a.pump_shaft);
+                acc.add(fPumpEm_, el - a.pump_shaft);
                 P_bus += el;
                 pumpIn = el;
             }
-            book.add(fPump_, pumpIn);
+            acc.add(fPump_, pumpIn);
         }
 
         a.P_aux = m_.P_aux;
-        book.add(fAux_, a.P_aux);
+        acc.add(fAux_, a.P_aux);
         if (m_.bus) {
             if (a.P_tr != 0) {
                 const double el = emPower(m_, a.P_tr, m_.P_tr_em, 0.0);
                 if (!m_.ideal && std::fabs(a.P_tr) > m_.P_tr_em * (1 + 1e-9))
                     a.emOver = true;
                 loss(Loss::EMachine, el - a.P_tr);
-                book.add(fTractionEm_, el - a.P_tr);
+                acc.add(fTractionEm_, el - a.P_tr);
                 if (el >= 0)
-                    book.add(fTraction_, el);
+                    acc.add(fTraction_, el);
                 else {
-                    book.add(fTractionBus_, -el);
+                    acc.add(fTractionBus_, -el);
                     a.P_recovered += -el;
                 }
                 P_bus += el;
@@ -627,20 +685,20 @@ public:
             if (a.P_pto != 0) {
                 const double el = emPower(m_, a.P_pto, m_.P_em, 0.0);
                 loss(Loss::EMachine, el - a.P_pto);
-                book.add(fPtoEm_, el - a.P_pto);
-                book.add(fPto_, el);
+                acc.add(fPtoEm_, el - a.P_pto);
+                acc.add(fPto_, el);
                 P_bus += el;
             }
             a.shaft = P_bus + a.P_aux;
         } else {
-            book.add(fTraction_, a.P_tr);
-            book.add(fPto_, a.P_pto);
+            acc.add(fTraction_, a.P_tr);
+            acc.add(fPto_, a.P_pto);
             a.shaft = a.pump_shaft + a.P_tr + a.P_pto + a.P_aux;
         }
         return a;
     }
 
-    SampleB stageB(double P, double dt, Storage& st) {
+    SampleB stageB(Acc& acc, double P, double dt, Storage& st) const {
         SampleB b;
         const PowertrainConfig& c = m_.c;
         auto engine = [&](double P_e) {
@@ -656,9 +714,9 @@ public:
                 b.carrier += Pf;
                 b.loss[static_cast<std::size_t>(Loss::Engine)] += Pf - P_e;
                 b.fuel_kg_s = Pf / m_.fuel.LHV_J_kg;
-                book.add(fFuel_, Pf);
-                book.add(fEngineLoss_, Pf - P_e);
-                book.add(fEngineShaft_, P_e);
+                acc.add(fFuel_, Pf);
+                acc.add(fEngineLoss_, Pf - P_e);
+                acc.add(fEngineShaft_, P_e);
             } else {
                 // Overrun: fuel cut; the engine absorbs up to P_0·η_i, the rest is curtailed.
                 const double absorb =
@@ -666,9 +724,9 @@ public:
                 const double e = std::min(-P_e, absorb);
                 b.loss[static_cast<std::size_t>(Loss::Engine)] += e;
                 b.curtailed += -P_e - e;
-                book.add(fShaftEngine_, e);
-                book.add(fEngineLoss_, e);
-                book.add(fShaftCurtailed_, -P_e - e);
+                acc.add(fShaftEngine_, e);
+                acc.add(fEngineLoss_, e);
+                acc.add(fShaftCurtailed_, -P_e - e);
             }
             if (c.drive == Drive::H2Engine)
                 b.h2_kg_s = b.fuel_kg_s;
@@ -677,7 +735,7 @@ public:
             const double limit = -cCharge * m_.P_1C; // what the battery cannot take is curtailed
             if (Pt < limit) {
                 b.curtailed += limit - Pt;
-                book.add(fBusCurtailed_, limit - Pt);
+                acc.add(fBusCurtailed_, limit - Pt);
                 Pt = limit;
             }
             const double loss = m_.P_1C > 0 ? m_.chem.r_1C * Pt * Pt / m_.P_1C : 0.0;
@@ -685,11 +743,11 @@ public:
             b.P_chem = Pt + loss;
             b.loss[static_cast<std::size_t>(Loss::Battery)] += loss;
             b.carrier += b.P_chem;
-            book.add(fBatteryLoss_, loss);
+            acc.add(fBatteryLoss_, loss);
             if (Pt >= 0)
-                book.add(fBatteryBus_, Pt);
+                acc.add(fBatteryBus_, Pt);
             else
-                book.add(fBusBattery_, -Pt);
+                acc.add(fBusBattery_, -Pt);
             st.E -= b.P_chem * dt;
             b.soc = m_.E_nom > 0 ? st.E / m_.E_nom : 0.0;
             b.c_rate = m_.P_1C > 0 ? std::fabs(Pt) / m_.P_1C : 0.0;
@@ -722,14 +780,14 @@ public:
             double Pbus = P;
             if (Pbus < 0) { // no storage: the surplus goes to the brake resistor
                 b.curtailed += -Pbus;
-                book.add(fBusCurtailed_, -Pbus);
+                acc.add(fBusCurtailed_, -Pbus);
                 Pbus = 0;
             }
             const double Pm =
                 m_.ideal ? Pbus : Pbus / eMachineEfficiency(m_.P_em > 0 ? Pbus / m_.P_em : 0.0);
             b.loss[static_cast<std::size_t>(Loss::EMachine)] += Pm - Pbus;
-            book.add(fGenLoss_, Pm - Pbus);
-            book.add(fShaftBus_, Pbus);
+            acc.add(fGenLoss_, Pm - Pbus);
+            acc.add(fShaftBus_, Pbus);
             engine(Pm);
             break;
         }
@@ -737,15 +795,15 @@ public:
             double Pbus = P;
             if (Pbus < 0) {
                 b.curtailed += -Pbus;
-                book.add(fBusCurtailed_, -Pbus);
+                acc.add(fBusCurtailed_, -Pbus);
                 Pbus = 0;
             }
             b.grid = m_.ideal ? Pbus : Pbus / kEtaGrid;
             b.loss[static_cast<std::size_t>(Loss::Inverter)] += b.grid - Pbus;
             b.carrier += b.grid;
-            book.add(fGrid_, b.grid);
-            book.add(fInverterLoss_, b.grid - Pbus);
-            book.add(fInverterBus_, Pbus);
+            acc.add(fGrid_, b.grid);
+            acc.add(fInverterLoss_, b.grid - Pbus);
+            acc.add(fInverterBus_, Pbus);
             break;
         }
         case Drive::Battery:
@@ -769,9 +827,9 @@ public:
             b.h2_kg_s = Ph2 / kH2LHV;
             b.carrier += Ph2;
             b.loss[static_cast<std::size_t>(Loss::FuelCell)] += Ph2 - cmd;
-            book.add(fH2_, Ph2);
-            book.add(fFcLoss_, Ph2 - cmd);
-            book.add(fFcBus_, cmd);
+            acc.add(fH2_, Ph2);
+            acc.add(fFcLoss_, Ph2 - cmd);
+            acc.add(fFcBus_, cmd);
             battery(P - cmd, m_.chem.c_charge);
             break;
         }
@@ -782,7 +840,7 @@ public:
 private:
     Model m_;
     std::span<const ActuatorPort> ports_;
-    std::span<const PortSamples> samples_;
+    FlowNames names_;
     std::vector<PortIds> ids_;
     int fFuel_ = -1, fEngineLoss_ = -1, fEngineShaft_ = -1, fShaftEngine_ = -1,
         fShaftCurtailed_ = -1, fShaftBus_ = -1, fGenLoss_ = -1;
@@ -886,12 +944,9 @@ std::vector<ChannelSpec> powertrainChannels(const PowertrainConfig& c,
     return channelsOf(c, ports, ix);
 }
 
-PowertrainRun::PowertrainRun(const ChannelLayout& layout, std::span<const double* const> columns,
-                             std::size_t n, double dt, double cycles)
-    : ports_(layout.actuators)
-    , n_(n)
-    , dt_(dt)
-    , cycles_(cycles) {
+std::vector<PortSamples> portSamplesOf(std::span<const ActuatorPort> ports,
+                                       const ChannelLayout& layout,
+                                       std::span<const double* const> columns) {
     auto col = [&](const std::string& name) -> const double* {
         if (name.empty())
             return nullptr;
@@ -900,10 +955,300 @@ PowertrainRun::PowertrainRun(const ChannelLayout& layout, std::span<const double
                    ? columns[static_cast<std::size_t>(i)]
                    : nullptr;
     };
-    for (const ActuatorPort& p : ports_)
-        samples_.push_back(
+    std::vector<PortSamples> out;
+    for (const ActuatorPort& p : ports)
+        out.push_back(
             {col(p.speed), col(p.effort), col(p.power), col(p.demand), col(p.recoverable)});
-    time_ = col("time_s");
+    return out;
+}
+
+// --- VariantStage ------------------------------------------------------------------------------
+
+struct VariantStage::Sums {
+    Acc acc;
+};
+
+struct VariantStage::Impl {
+    Evaluator ev;
+    OutIndex ix;
+    std::vector<ChannelSpec> specs;
+    std::size_t N = 0;
+    double dt = 0, cycles = 1;
+    Storage st;
+    Impl(const PowertrainConfig& c, const Sizing& sz, std::span<const ActuatorPort> ports)
+        : ev(c, sz, ports) {
+        specs = channelsOf(ev.model().c, ports, ix);
+    }
+};
+
+VariantStage::VariantStage(const PowertrainConfig& c, const Sizing& sizing,
+                           std::vector<ActuatorPort> ports, std::size_t N, double dt, double cycles)
+    : ports_(std::move(ports))
+    , config_(c)
+    , sizing_(sizing) {
+    d_ = std::make_unique<Impl>(c, sizing, ports_);
+    d_->N = N;
+    d_->dt = dt;
+    d_->cycles = cycles;
+}
+
+VariantStage::~VariantStage() = default;
+
+const std::vector<ChannelSpec>& VariantStage::channels() const {
+    return d_->specs;
+}
+
+bool VariantStage::hasStorage() const {
+    return config_.drive == Drive::Battery || config_.drive == Drive::FuelCell;
+}
+
+std::unique_ptr<VariantStage::Sums> VariantStage::newSums() const {
+    auto s = std::make_unique<Sums>();
+    s->acc.flows.assign(d_->ev.flowNames().size(), 0.0);
+    return s;
+}
+
+void VariantStage::merge(Sums& into, const Sums& next) const {
+    mergeAcc(into.acc, next.acc);
+}
+
+namespace {
+
+//! The sample's weight in the trapezoid integrals (the first and the last count half).
+double weight(std::size_t k, std::size_t N, double dt) {
+    return (k == 0 || k + 1 == N) && N > 1 ? 0.5 * dt : dt;
+}
+
+//! Sums and writes what stage B decided for one sample (both evaluate() and storage()).
+void accountB(Acc& acc, const Model& m, const OutIndex& ix, const SampleB& b, double Pin,
+              double recoveredA, double t, std::span<double* const> ch, std::size_t i,
+              bool fuelDrive) {
+    Ledger& L = acc.L;
+    const double w = acc.w;
+    double lossB = b.curtailed;
+    for (std::size_t l = 0; l < kLossCount; ++l) {
+        L.loss[l] += b.loss[l] * w;
+        lossB += b.loss[l];
+    }
+    L.loss[static_cast<std::size_t>(Loss::Curtailed)] += b.curtailed * w;
+    L.carrier += b.carrier * w;
+    const double recovered = std::max(0.0, recoveredA - b.curtailed);
+    L.recovered += recovered * w;
+    const bool h2Engine = m.c.drive == Drive::H2Engine;
+    L.fuel_kg += (fuelDrive && !h2Engine ? b.fuel_kg_s : 0.0) * w;
+    L.h2_kg += b.h2_kg_s * w;
+    L.fc_out += b.fc * w;
+    L.grid += b.grid * w;
+    L.battery_terminal += b.P_t * w;
+    L.battery_chemical += b.P_chem * w;
+    // Stage B closes: carrier = what the bus or shaft needs + its own losses.
+    acc.residualB =
+        std::max(acc.residualB, std::fabs(b.carrier - Pin - lossB) /
+                                    std::max(std::fabs(b.carrier) + std::fabs(Pin), 1.0));
+    if (b.overload)
+        acc.overload.hit(t, b.P_e);
+    if (m.P_1C > 0 && b.c_rate > m.chem.c_peak * (1 + 1e-9))
+        acc.cPeak.hit(t, b.c_rate);
+    if (m.E_nom > 0 && b.soc < 0)
+        acc.empty.hit(t, b.soc);
+    if (fuelDrive) {
+        L.prime_mover += b.P_e * w;
+        acc.peakPm = std::max(acc.peakPm, b.P_e);
+    }
+    if (ch.empty())
+        return;
+    auto put = [&](int c, double v) {
+        if (c >= 0)
+            ch[static_cast<std::size_t>(c)][i] = v;
+    };
+    if (fuelDrive)
+        put(ix.prime_mover, b.P_e);
+    put(ix.engine_speed, b.n_rpm);
+    put(ix.engine_torque, b.torque);
+    put(ix.fuel_g_s, b.fuel_kg_s);
+    const double lps = m.fuel.rho_kg_l > 0 ? b.fuel_kg_s / m.fuel.rho_kg_l : 0.0;
+    put(ix.fuel_l_h, lps * kHour);
+    put(ix.co2_g_s, lps * m.fuel.co2_fossil_kg_l);
+    put(ix.battery, b.P_t);
+    put(ix.soc, b.soc);
+    put(ix.c_rate, b.c_rate);
+    put(ix.fc, b.fc);
+    put(ix.h2, b.h2_kg_s);
+    put(ix.recovered, recovered);
+    put(ix.curtailed, b.curtailed);
+    if (ix.em_loss >= 0)
+        ch[static_cast<std::size_t>(ix.em_loss)][i] +=
+            b.loss[static_cast<std::size_t>(Loss::EMachine)];
+}
+
+} // namespace
+
+void VariantStage::evaluate(Sums& sums, std::size_t k0, std::size_t n,
+                            std::span<const PortSamples> ports, const double* time,
+                            std::span<double* const> channels, double* bus) const {
+    Acc& acc = sums.acc;
+    const Evaluator& ev = d_->ev;
+    const Model& m = ev.model();
+    const OutIndex& ix = d_->ix;
+    const bool write = !channels.empty() && channels.size() >= d_->specs.size();
+    const std::span<double* const> ch = write ? channels : std::span<double* const>{};
+    const bool storage = hasStorage();
+    const bool fuelDrive = m.engineShaft || config_.drive == Drive::DieselElectric;
+    std::vector<double> ehShaft(ports_.size(), 0.0);
+    Storage none;
+    Ledger& L = acc.L;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = k0 + i;
+        acc.w = weight(k, d_->N, d_->dt);
+        const double w = acc.w;
+        const double t = time ? time[i] : static_cast<double>(k) * d_->dt;
+        if (write)
+            std::fill(ehShaft.begin(), ehShaft.end(), 0.0);
+        const SampleA a = ev.stageA(acc, ports, i, write ? &ehShaft : nullptr);
+        double lossA = 0;
+        for (std::size_t l = 0; l < kLossCount; ++l) {
+            L.loss[l] += a.loss[l] * w;
+            lossA += a.loss[l];
+        }
+        L.work += a.P_work * w;
+        L.recoverable += a.P_rec * w;
+        L.aux += a.P_aux * w;
+        L.pump_shaft += a.pump_shaft * w;
+        L.pump_hydraulic += a.pump_hyd * w;
+        L.traction += a.P_tr * w;
+        L.pto += a.P_pto * w;
+        // Stage A closes: what the shaft or bus delivers + recoverable = work + aux + losses.
+        acc.residualA =
+            std::max(acc.residualA, std::fabs(a.shaft + a.P_rec - a.P_work - a.P_aux - lossA) /
+                                        std::max(std::fabs(a.shaft) + a.P_rec, 1.0));
+        if (!a.moving)
+            L.standby += lossA * w;
+        if (a.flowOver)
+            acc.flow.hit(t, a.flowValue);
+        if (a.saturated)
+            acc.saturated.hit(t, a.flowValue);
+        if (a.emOver)
+            acc.emOver.hit(t, a.shaft);
+        if (!fuelDrive) {
+            L.prime_mover += a.shaft * w;
+            acc.peakPm = std::max(acc.peakPm, a.shaft);
+        }
+        if (write) {
+            auto put = [&](int c, double v) {
+                if (c >= 0)
+                    ch[static_cast<std::size_t>(c)][i] = v;
+            };
+            auto lossOf = [&](Loss l) { return a.loss[static_cast<std::size_t>(l)]; };
+            put(ix.pump_pressure, a.pump_p);
+            put(ix.pump_flow, a.pump_Q);
+            put(ix.pump_shaft, a.pump_shaft);
+            put(ix.throttling, lossOf(Loss::Throttling));
+            put(ix.bypass, lossOf(Loss::BypassBleed));
+            put(ix.pump_loss, lossOf(Loss::Pump));
+            put(ix.meterout, lossOf(Loss::MeterOut));
+            for (std::size_t j = 0; j < ix.eh.size(); ++j)
+                put(ix.eh[j], ehShaft[j]);
+            put(ix.em_loss, lossOf(Loss::EMachine));
+            put(ix.aux, a.P_aux);
+            if (!fuelDrive)
+                put(ix.prime_mover, a.shaft);
+            put(ix.bus, a.shaft);
+        }
+        if (storage) {
+            // The battery or fuel cell follows in grid order (storage()); keep what it needs.
+            bus[2 * i] = a.shaft;
+            bus[2 * i + 1] = a.P_recovered;
+            continue;
+        }
+        // Engines, diesel-electric, grid: no state, the rest of the sample here.
+        Storage& st = none;
+        const SampleB b = ev.stageB(acc, a.shaft, d_->dt, st);
+        accountB(acc, m, ix, b, a.shaft, a.P_recovered, t, ch, i, fuelDrive);
+    }
+}
+
+void VariantStage::storage(Sums& sums, std::size_t k0, std::size_t n, const double* bus,
+                           const double* time, std::span<double* const> channels) {
+    Acc& acc = sums.acc;
+    const Evaluator& ev = d_->ev;
+    const bool write = !channels.empty() && channels.size() >= d_->specs.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = k0 + i;
+        acc.w = weight(k, d_->N, d_->dt);
+        const double t = time ? time[i] : static_cast<double>(k) * d_->dt;
+        const SampleB b = ev.stageB(acc, bus[2 * i], d_->dt, d_->st);
+        accountB(acc, ev.model(), d_->ix, b, bus[2 * i], bus[2 * i + 1], t,
+                 write ? channels : std::span<double* const>{}, i, false);
+    }
+}
+
+VariantResult VariantStage::finish(const Sums& total) const {
+    VariantResult r;
+    r.config = config_;
+    r.sizing = sizing_;
+    r.cycles = d_->cycles;
+    const Acc& acc = total.acc;
+    r.ledger = acc.L;
+    r.ledger.seconds = static_cast<double>(d_->N) * d_->dt;
+    r.ledger.residual = acc.residualA + acc.residualB;
+    const std::vector<Flow>& names = d_->ev.flowNames();
+    for (std::size_t i = 0; i < names.size(); ++i)
+        r.flows.push_back({names[i].from, names[i].to, i < acc.flows.size() ? acc.flows[i] : 0.0});
+    const Model& m = d_->ev.model();
+    const PowertrainConfig& cfg = config_;
+    auto warn = [&](const Warning& wv, const std::string& text) {
+        if (wv.count == 0)
+            return;
+        r.messages.add(
+            {Severity::Warning,
+             substitute(translate("Powertrain", "variant %1: at t = %2 s: %3 (%4 samples)"),
+                        {cfg.id, formatRounded(wv.time, 6), text, std::to_string(wv.count)}),
+             -1, "powertrain", wv.time, wv.code});
+    };
+    warn(acc.flow,
+         substitute(translate("Powertrain", "the flow demand exceeds the unit (%1 of its rating)"),
+                    {formatRounded(acc.flow.value, 3)}));
+    warn(acc.saturated,
+         substitute(
+             translate("Powertrain", "flow saturated: the actuators need %1 × the pump's flow"),
+             {formatRounded(acc.saturated.value, 3)}));
+    warn(acc.overload,
+         substitute(translate("Powertrain", "the engine is overloaded at %1 kW (lug curve)"),
+                    {formatRounded(acc.overload.value * 1e-3, 4)}));
+    warn(acc.emOver,
+         substitute(translate("Powertrain", "an e-machine runs above its rating (%1 kW)"),
+                    {formatRounded(acc.emOver.value * 1e-3, 4)}));
+    warn(acc.cPeak,
+         substitute(translate("Powertrain", "the battery's C-rate %1 exceeds its peak limit %2"),
+                    {formatRounded(acc.cPeak.value, 3), formatRounded(m.chem.c_peak, 3)}));
+    warn(acc.empty,
+         substitute(translate("Powertrain", "the battery runs empty (state of charge %1 %)"),
+                    {formatRounded(acc.empty.value * 100, 3)}));
+    const Storage& st = d_->st;
+    if (m.P_1C > 0 && st.c60 > m.chem.c_cont * (1 + 1e-9))
+        r.messages.add(
+            {Severity::Warning,
+             substitute(translate("Powertrain", "variant %1: the battery's 60 s mean C-rate %2 "
+                                                "exceeds its continuous limit %3"),
+                        {cfg.id, formatRounded(st.c60, 3), formatRounded(m.chem.c_cont, 3)}),
+             -1, "powertrain", std::nullopt, "powertrain.c_rate_60s"});
+    shiftFigures(r, m, st, acc.peakPm);
+    return r;
+}
+
+// --- PowertrainRun: one in-memory run --------------------------------------------------------
+
+PowertrainRun::PowertrainRun(const ChannelLayout& layout, std::span<const double* const> columns,
+                             std::size_t n, double dt, double cycles)
+    : ports_(layout.actuators)
+    , n_(n)
+    , dt_(dt)
+    , cycles_(cycles) {
+    samples_ = portSamplesOf(ports_, layout, columns);
+    const int t = layout.find("time_s");
+    time_ = t >= 0 && static_cast<std::size_t>(t) < columns.size()
+                ? columns[static_cast<std::size_t>(t)]
+                : nullptr;
 }
 
 PowertrainRun::PowertrainRun(std::vector<ActuatorPort> ports, std::vector<PortSamples> samples,
@@ -913,6 +1258,60 @@ PowertrainRun::PowertrainRun(std::vector<ActuatorPort> ports, std::vector<PortSa
     , n_(n)
     , dt_(dt)
     , cycles_(cycles) {}
+
+VariantResult PowertrainRun::run(const PowertrainConfig& cfg, const Sizing& sizing,
+                                 std::span<double* const> channels, EngineSeconds* seconds) const {
+    VariantStage stage(cfg, sizing, ports_, n_, dt_, cycles_);
+    auto sums = stage.newSums();
+    std::vector<double> bus(stage.hasStorage() ? 2 * n_ : 0);
+    stage.evaluate(*sums, 0, n_, samples_, time_, channels, bus.data());
+    if (stage.hasStorage())
+        stage.storage(*sums, 0, n_, bus.data(), time_, channels);
+    VariantResult r = stage.finish(*sums);
+    if (seconds && !channels.empty()) {
+        // 1-s means of the engine from its channels: second [j, j + 1).
+        const auto& specs = stage.channels();
+        const double* P = nullptr;
+        const double* nn = nullptr;
+        for (std::size_t c = 0; c < specs.size() && c < channels.size(); ++c) {
+            if (specs[c].name == "prime_mover_kW")
+                P = channels[c];
+            if (specs[c].name == "engine_speed_rpm")
+                nn = channels[c];
+        }
+        if (P && nn)
+            *seconds = engineSeconds(P, nn, time_, n_, dt_);
+    }
+    return r;
+}
+
+EngineSeconds engineSeconds(const double* P_e, const double* n_rpm, const double* time,
+                            std::size_t n, double dt) {
+    EngineSeconds s;
+    double sp = 0, sn = 0;
+    std::size_t count = 0;
+    double end = 1;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double t = time ? time[k] : static_cast<double>(k) * dt;
+        while (t >= end - 1e-9) {
+            if (count > 0) {
+                s.P_e.push_back(sp / static_cast<double>(count));
+                s.n.push_back(sn / static_cast<double>(count));
+            }
+            sp = sn = 0;
+            count = 0;
+            end += 1;
+        }
+        sp += P_e[k];
+        sn += n_rpm[k];
+        ++count;
+    }
+    if (count > 0) {
+        s.P_e.push_back(sp / static_cast<double>(count));
+        s.n.push_back(sn / static_cast<double>(count));
+    }
+    return s;
+}
 
 Sizing PowertrainRun::size(const PowertrainConfig& cfg) const {
     Sizing sz;
@@ -940,10 +1339,12 @@ Sizing PowertrainRun::size(const PowertrainConfig& cfg) const {
         return sz;
     // The bus power without storage: its mean starts the FC filter and rates the cell.
     {
-        Evaluator probe(c, sz, ports_, samples_);
+        const Evaluator probe(c, sz, ports_);
+        Acc acc;
+        acc.flows.assign(probe.flowNames().size(), 0.0);
         double sum = 0;
         for (std::size_t k = 0; k < n_; ++k)
-            sum += probe.stageA(k, nullptr).shaft;
+            sum += probe.stageA(acc, samples_, k, nullptr).shaft;
         sz.mean_bus = n_ > 0 ? sum / static_cast<double>(n_) : 0.0;
     }
     const double T = std::max(static_cast<double>(n_) * dt_, 1e-300);
@@ -971,173 +1372,6 @@ Sizing PowertrainRun::size(const PowertrainConfig& cfg) const {
     sz.battery_E_nom = E;
     (void)T;
     return sz;
-}
-
-VariantResult PowertrainRun::run(const PowertrainConfig& cfg, const Sizing& sizing,
-                                 std::span<double* const> channels, EngineSeconds* seconds) const {
-    VariantResult r;
-    r.config = cfg;
-    r.sizing = sizing;
-    r.cycles = cycles_;
-    Evaluator ev(cfg, sizing, ports_, samples_);
-    const Model& m = ev.model();
-    OutIndex ix;
-    const std::vector<ChannelSpec> specs = channelsOf(m.c, ports_, ix);
-    const bool writeChannels = !channels.empty() && channels.size() >= specs.size();
-    auto put = [&](int i, std::size_t k, double v) {
-        if (writeChannels && i >= 0)
-            channels[static_cast<std::size_t>(i)][k] = v;
-    };
-    Ledger& L = r.ledger;
-    Storage st;
-    Warning flow{"powertrain.flow"}, saturated{"powertrain.saturated"},
-        overload{"powertrain.overload"}, emOver{"powertrain.e_machine"}, cPeak{"powertrain.c_rate"},
-        empty{"powertrain.soc"};
-    std::vector<double> ehShaft(ports_.size(), 0.0);
-    double peakPm = 0;
-    double secP = 0, secN = 0;
-    std::size_t secCount = 0;
-    double secEnd = 1;
-    const bool fuelDrive = m.engineShaft || cfg.drive == Drive::DieselElectric;
-    const bool h2Engine = cfg.drive == Drive::H2Engine;
-    for (std::size_t k = 0; k < n_; ++k) {
-        // Trapezoid weights, as LPG's energies (the first and the last sample count half).
-        const double w = (k == 0 || k + 1 == n_) && n_ > 1 ? 0.5 * dt_ : dt_;
-        ev.book.w = w;
-        const double t = time_ ? time_[k] : static_cast<double>(k) * dt_;
-        if (writeChannels)
-            std::fill(ehShaft.begin(), ehShaft.end(), 0.0);
-        const SampleA a = ev.stageA(k, writeChannels ? &ehShaft : nullptr);
-        const SampleB b = ev.stageB(a.shaft, dt_, st);
-        double lossSum = 0;
-        for (std::size_t l = 0; l < kLossCount; ++l) {
-            const double x = a.loss[l] + b.loss[l] +
-                             (l == static_cast<std::size_t>(Loss::Curtailed) ? b.curtailed : 0.0);
-            L.loss[l] += x * w;
-            lossSum += x;
-        }
-        L.carrier += b.carrier * w;
-        L.work += a.P_work * w;
-        L.recoverable += a.P_rec * w;
-        L.aux += a.P_aux * w;
-        const double recovered = std::max(0.0, a.P_recovered - b.curtailed);
-        L.recovered += recovered * w;
-        if (!a.moving)
-            L.standby += lossSum * w;
-        L.fuel_kg += (fuelDrive && !h2Engine ? b.fuel_kg_s : 0.0) * w;
-        L.h2_kg += b.h2_kg_s * w;
-        L.fc_out += b.fc * w;
-        L.grid += b.grid * w;
-        L.battery_terminal += b.P_t * w;
-        L.battery_chemical += b.P_chem * w;
-        const double Ppm = fuelDrive ? b.P_e : a.shaft;
-        L.prime_mover += Ppm * w;
-        peakPm = std::max(peakPm, Ppm);
-        L.pump_shaft += a.pump_shaft * w;
-        L.pump_hydraulic += a.pump_hyd * w;
-        L.traction += a.P_tr * w;
-        L.pto += a.P_pto * w;
-        // T1: carrier + recoverable = work + aux + Σ loss, in every sample.
-        const double res = std::fabs(b.carrier + a.P_rec - a.P_work - a.P_aux - lossSum);
-        L.residual = std::max(L.residual, res / std::max(std::fabs(b.carrier) + a.P_rec, 1.0));
-        if (a.flowOver)
-            flow.hit(t, a.flowValue);
-        if (a.saturated)
-            saturated.hit(t, a.flowValue);
-        if (a.emOver)
-            emOver.hit(t, a.shaft);
-        if (b.overload)
-            overload.hit(t, b.P_e);
-        if (m.P_1C > 0 && b.c_rate > m.chem.c_peak * (1 + 1e-9))
-            cPeak.hit(t, b.c_rate);
-        if (m.E_nom > 0 && b.soc < 0)
-            empty.hit(t, b.soc);
-        if (writeChannels) {
-            auto lossOf = [&](Loss l) { return a.loss[static_cast<std::size_t>(l)]; };
-            put(ix.pump_pressure, k, a.pump_p);
-            put(ix.pump_flow, k, a.pump_Q);
-            put(ix.pump_shaft, k, a.pump_shaft);
-            put(ix.throttling, k, lossOf(Loss::Throttling));
-            put(ix.bypass, k, lossOf(Loss::BypassBleed));
-            put(ix.pump_loss, k, lossOf(Loss::Pump));
-            put(ix.meterout, k, lossOf(Loss::MeterOut));
-            for (std::size_t i = 0; i < ix.eh.size(); ++i)
-                put(ix.eh[i], k, ehShaft[i]);
-            put(ix.em_loss, k,
-                lossOf(Loss::EMachine) + b.loss[static_cast<std::size_t>(Loss::EMachine)]);
-            put(ix.aux, k, a.P_aux);
-            put(ix.prime_mover, k, Ppm);
-            put(ix.engine_speed, k, b.n_rpm);
-            put(ix.engine_torque, k, b.torque);
-            put(ix.fuel_g_s, k, b.fuel_kg_s);
-            const double lps = m.fuel.rho_kg_l > 0 ? b.fuel_kg_s / m.fuel.rho_kg_l : 0.0;
-            put(ix.fuel_l_h, k, lps * kHour);
-            put(ix.co2_g_s, k, lps * m.fuel.co2_fossil_kg_l);
-            put(ix.bus, k, a.shaft);
-            put(ix.battery, k, b.P_t);
-            put(ix.soc, k, b.soc);
-            put(ix.c_rate, k, b.c_rate);
-            put(ix.fc, k, b.fc);
-            put(ix.h2, k, b.h2_kg_s);
-            put(ix.recovered, k, recovered);
-            put(ix.curtailed, k, b.curtailed);
-        }
-        if (seconds) { // 1-s means of the engine: second [j, j + 1)
-            while (t >= secEnd - 1e-9) {
-                if (secCount > 0) {
-                    seconds->P_e.push_back(secP / static_cast<double>(secCount));
-                    seconds->n.push_back(secN / static_cast<double>(secCount));
-                }
-                secP = secN = 0;
-                secCount = 0;
-                secEnd += 1;
-            }
-            secP += b.P_e;
-            secN += b.n_rpm;
-            ++secCount;
-        }
-    }
-    if (seconds && secCount > 0) {
-        seconds->P_e.push_back(secP / static_cast<double>(secCount));
-        seconds->n.push_back(secN / static_cast<double>(secCount));
-    }
-    L.seconds = static_cast<double>(n_) * dt_;
-    r.flows = ev.book.take();
-
-    auto warn = [&](const Warning& wv, const std::string& text) {
-        if (wv.count == 0)
-            return;
-        r.messages.add(
-            {Severity::Warning,
-             substitute(translate("Powertrain", "variant %1: at t = %2 s: %3 (%4 samples)"),
-                        {cfg.id, formatRounded(wv.time, 6), text, std::to_string(wv.count)}),
-             -1, "powertrain", wv.time, wv.code});
-    };
-    warn(flow,
-         substitute(translate("Powertrain", "the flow demand exceeds the unit (%1 of its rating)"),
-                    {formatRounded(flow.value, 3)}));
-    warn(saturated, substitute(translate("Powertrain",
-                                         "flow saturated: the actuators need %1 × the pump's flow"),
-                               {formatRounded(saturated.value, 3)}));
-    warn(overload,
-         substitute(translate("Powertrain", "the engine is overloaded at %1 kW (lug curve)"),
-                    {formatRounded(overload.value * 1e-3, 4)}));
-    warn(emOver, substitute(translate("Powertrain", "an e-machine runs above its rating (%1 kW)"),
-                            {formatRounded(emOver.value * 1e-3, 4)}));
-    warn(cPeak,
-         substitute(translate("Powertrain", "the battery's C-rate %1 exceeds its peak limit %2"),
-                    {formatRounded(cPeak.value, 3), formatRounded(m.chem.c_peak, 3)}));
-    warn(empty, substitute(translate("Powertrain", "the battery runs empty (state of charge %1 %)"),
-                           {formatRounded(empty.value * 100, 3)}));
-    if (m.P_1C > 0 && st.c60 > m.chem.c_cont * (1 + 1e-9))
-        r.messages.add(
-            {Severity::Warning,
-             substitute(translate("Powertrain", "variant %1: the battery's 60 s mean C-rate %2 "
-                                                "exceeds its continuous limit %3"),
-                        {cfg.id, formatRounded(st.c60, 3), formatRounded(m.chem.c_cont, 3)}),
-             -1, "powertrain", std::nullopt, "powertrain.c_rate_60s"});
-    shiftFigures(r, m, st, peakPm);
-    return r;
 }
 
 std::vector<VariantResult> PowertrainRun::runAll(std::span<const PowertrainConfig> variants) const {

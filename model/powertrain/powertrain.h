@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -125,6 +126,53 @@ std::vector<ChannelSpec> powertrainChannels(const PowertrainConfig& c,
 struct EngineSeconds {
     std::vector<double> P_e; //!< [W]
     std::vector<double> n;   //!< [rpm]
+};
+
+//! The port samples of a block: the channels the ports name, in `columns` (layout order).
+std::vector<PortSamples> portSamplesOf(std::span<const ActuatorPort> ports,
+                                       const ChannelLayout& layout,
+                                       std::span<const double* const> columns);
+
+//! 1-s means of an engine's power [W] and speed [rpm] (second [j, j + 1)).
+EngineSeconds engineSeconds(const double* P_e, const double* n_rpm, const double* time,
+                            std::size_t n, double dt);
+
+//! One variant evaluated block by block, so that one mechanics run feeds every variant and a
+//! long plan never needs its whole profile in memory. evaluate() is const: blocks may run on
+//! several threads into their own Sums, merged in grid order. Battery and fuel-cell drives
+//! carry a state: evaluate() leaves them the bus power (2 values per sample) and storage()
+//! finishes the samples, in grid order.
+class VariantStage {
+public:
+    struct Sums;
+    VariantStage(const PowertrainConfig& c, const Sizing& sizing, std::vector<ActuatorPort> ports,
+                 std::size_t N, double dt, double cycles);
+    ~VariantStage();
+    VariantStage(const VariantStage&) = delete;
+    VariantStage& operator=(const VariantStage&) = delete;
+
+    //! The §3.1 channels of the variant (what evaluate() and storage() write).
+    const std::vector<ChannelSpec>& channels() const;
+    bool hasStorage() const;
+    std::unique_ptr<Sums> newSums() const;
+    //! Samples k0 … k0 + n − 1: `ports` the block's port samples, `time` its times, `channels`
+    //! (optional) the variant's channels for the block, `bus` (storage drives) 2·n values.
+    void evaluate(Sums& sums, std::size_t k0, std::size_t n, std::span<const PortSamples> ports,
+                  const double* time, std::span<double* const> channels, double* bus) const;
+    //! Folds a later block's sums into `into`.
+    void merge(Sums& into, const Sums& next) const;
+    //! Battery and fuel cell: the samples k0 … k0 + n − 1 from evaluate()'s `bus`, in grid order.
+    void storage(Sums& sums, std::size_t k0, std::size_t n, const double* bus, const double* time,
+                 std::span<double* const> channels);
+    //! The result from the sums of the whole run.
+    VariantResult finish(const Sums& total) const;
+
+private:
+    struct Impl;
+    std::vector<ActuatorPort> ports_;
+    PowertrainConfig config_;
+    Sizing sizing_;
+    std::unique_ptr<Impl> d_;
 };
 
 //! Evaluates variants on one computed profile. `columns` are the profile's channels (layout
