@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6 qt6-translations-l10n
   fonts-dejavu-core xvfb xauth
-  dpkg-dev file desktop-file-utils appstream clang-format
+  dpkg-dev file desktop-file-utils appstream clang-format lintian
 )
 
 missing=()

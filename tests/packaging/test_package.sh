@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Packaging test: the desktop file and the AppStream metainfo validate; CPack builds the .deb;
-# the .deb unpacked into a scratch directory (dpkg -x) runs its lpg-cli on an installed example.
+# lintian (Debian's package checker) reports no error and no warning on it; the .deb unpacked
+# into a scratch directory (dpkg -x) runs its lpg-cli on an installed example.
 # Usage: test_package.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1
@@ -19,15 +20,35 @@ dpkg-deb --info "$deb" | grep -E "Package|Version|Section|Depends"
 dpkg-deb --field "$deb" Section | grep -qx science
 dpkg-deb --field "$deb" Depends | grep -q libqt6core6
 
+# Debian's own checks: any E: (error) or W: (warning) line fails the test; I: and the like
+# are printed only.
+if command -v lintian >/dev/null 2>&1; then
+  lintian --fail-on none "$deb" >"$scratch/lintian.log" 2>&1 || { cat "$scratch/lintian.log"; exit 1; }
+  cat "$scratch/lintian.log"
+  if grep -qE '^[EW]: ' "$scratch/lintian.log"; then
+    echo "lintian reports errors or warnings on $(basename "$deb")"
+    exit 1
+  fi
+  echo "lintian: no errors, no warnings"
+else
+  echo "SKIPPED the lintian check: lintian is not installed (scripts/deps.sh installs it)"
+fi
+
 dpkg -x "$deb" "$scratch/root"
 root="$scratch/root/usr"
 for f in bin/lpg-cli share/lpg/machines/material_handler_35t.json share/lpg/examples/material_handler_cycle.lpg.json \
          share/applications/org.lpgnrmm.lpg.desktop share/metainfo/org.lpgnrmm.lpg.metainfo.xml \
-         share/icons/hicolor/scalable/apps/org.lpgnrmm.lpg.svg share/man/man1/lpg-cli.1 share/doc/lpg/model.md; do
+         share/icons/hicolor/scalable/apps/org.lpgnrmm.lpg.svg share/man/man1/lpg-cli.1.gz share/doc/lpg/model.md \
+         share/doc/lpg/copyright share/doc/lpg/changelog.gz; do
   [ -e "$root/$f" ] || { echo "missing in the package: $f"; exit 1; }
 done
+# The changelog's version is the package's.
+version=$(dpkg-deb --field "$deb" Version)
+zcat "$root/share/doc/lpg/changelog.gz" | head -n 1 | grep -qF "lpg ($version) " ||
+  { echo "the changelog's first entry is not version $version"; exit 1; }
 if [ -e "$build/bin/lpg" ]; then
   [ -x "$root/bin/lpg" ] || { echo "missing in the package: bin/lpg"; exit 1; }
+  [ -e "$root/share/man/man1/lpg.1.gz" ] || { echo "missing in the package: share/man/man1/lpg.1.gz"; exit 1; }
   # The German translation, LPG's and Qt's own.
   for f in share/lpg/translations/lpg_de.qm share/lpg/translations/qtbase_de.qm; do
     [ -s "$root/$f" ] || { echo "missing in the package: $f"; exit 1; }
