@@ -38,8 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 namespace {
 
 // The input being run, for the crash handler (it may only use async-signal-safe calls).
-const std::string* g_current = nullptr;
-char g_crashFile[256] = "crash-input";
+const std::string* volatile g_current = nullptr;
+char g_crashFile[4096] = "crash-input";
 
 void writeAll(int fd, const char* data, std::size_t size) {
     while (size > 0) {
@@ -342,7 +342,11 @@ int main(int argc, char** argv) {
         return 1;
     }
 
-    const std::string name = std::filesystem::path(argv[0]).filename().string();
+    // Crash files go to the working directory, named with its full path in the message.
+    std::error_code ec;
+    const std::string prefix = (std::filesystem::current_path(ec) /
+                                ("crash-" + std::filesystem::path(argv[0]).filename().string()))
+                                   .string();
     for (int sig : {SIGABRT, SIGSEGV, SIGILL, SIGFPE, SIGBUS})
         std::signal(sig, onCrash);
     std::signal(SIGALRM, onTimeout);
@@ -350,16 +354,15 @@ int main(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t n = 0; n < inputs.size(); ++n) {
-        std::snprintf(g_crashFile, sizeof g_crashFile, "crash-%s-input%zu", name.c_str(), n);
+        std::snprintf(g_crashFile, sizeof g_crashFile, "%s-input%zu", prefix.c_str(), n);
         run(inputs[n], limit);
     }
     const Mutator mutator(inputs);
     Rng rng(seed);
     for (std::uint64_t n = 0; n < mutations; ++n) {
         const std::string input = mutator.next(rng);
-        std::snprintf(g_crashFile, sizeof g_crashFile, "crash-%s-seed%llu-mutation%llu",
-                      name.c_str(), static_cast<unsigned long long>(seed),
-                      static_cast<unsigned long long>(n));
+        std::snprintf(g_crashFile, sizeof g_crashFile, "%s-seed%llu-mutation%llu", prefix.c_str(),
+                      static_cast<unsigned long long>(seed), static_cast<unsigned long long>(n));
         run(input, limit);
     }
     const double seconds =
