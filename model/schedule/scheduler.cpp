@@ -495,6 +495,19 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
              -1, "cycle_repeats", std::nullopt, "schedule.too_many"});
         return s;
     }
+    // A tiny velocity_max stretches a task to astronomical durations: refuse before sampling.
+    if (!(s.end_time_s / s.dt < kMaxSamples)) {
+        s.messages.add(
+            {Severity::Error,
+             substitute(translate("Schedule", "the plan lasts %1 s: at Δt = %2 s that is more "
+                                              "than %3 samples, the most LPG supports (check "
+                                              "velocity_max and duration, or raise the sample "
+                                              "interval)"),
+                        {formatNumber(s.end_time_s), formatNumber(s.dt),
+                         formatNumber(kMaxSamples)}),
+             -1, "task_list", std::nullopt, "schedule.too_long"});
+        return s;
+    }
     s.samples = sampleCount(s.end_time_s, s.dt);
 
     // 2. Instances of cycle 0, then the other cycles shifted by c·T_cycle.

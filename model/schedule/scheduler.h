@@ -111,6 +111,8 @@ struct Schedule {
 
 //! The most task instances (copies × cycles) a plan may expand to.
 inline constexpr std::size_t kMaxInstances = 5'000'000;
+//! The most samples a plan may have (a year at 0.01 s is 3.2e9: far beyond any shift).
+inline constexpr double kMaxSamples = 1e9;
 
 struct ScheduleOptions {
     std::optional<double> sample_interval_s; //!< overrides the plan's Δt (lpg-cli --dt)
