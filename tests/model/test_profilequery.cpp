@@ -211,7 +211,7 @@ void TestProfileQuery::poseState() {
     const Profile p = handProfile();
     // The forwarder crane: boom, arm, swing (angles), travel (metres); default pose 65°,
     // 120°, 0°, 0 m (resources/machines/forest_forwarder_crane.json).
-    const auto machine = test::presets().find("forest_forwarder_crane");
+    const auto machine = lpgtest::presets().find("forest_forwarder_crane");
     QVERIFY(machine);
     QCOMPARE(machine->dofs().size(), std::size_t(4));
     QCOMPARE(positionChannel(p.layout, "boom"), 1);
@@ -232,7 +232,7 @@ void TestProfileQuery::poseState() {
 }
 
 void TestProfileQuery::poseStateOfAnEmptyProfile() {
-    const auto machine = test::presets().find("forest_forwarder_crane");
+    const auto machine = lpgtest::presets().find("forest_forwarder_crane");
     QVERIFY(machine);
     const PoseState s = lpg::poseState(Profile(), *machine, 0);
     QCOMPARE(s.q.size(), std::size_t(4));
