@@ -9,7 +9,9 @@
 #include "machines/machinejson.h"
 #include "plan/planjson.h"
 #include "plan/planvalidator.h"
+#include "powertrain/nrtc.h"
 #include "profile/compute.h"
+#include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
 #include <cmath>
@@ -46,9 +48,11 @@ LPG — Load Profile Generator for non-road mobile machinery (headless runner).
 
 Commands:
   run PLAN [--csv FILE] [--summary FILE] [--dt S] [--repeat N] [--locale de]
+          [--powertrain SUPPLY:DRIVE|FILE.json|none]... [--sankey FILE] [--nrtc FILE]
         Compute the plan; print the plan check and a summary; optionally write the
         time-series CSV (model.md §8 columns) and the summary (CSV, or JSON if FILE
-        ends in .json).
+        ends in .json). With a powertrain (the plan's "powertrain"/"compare", or
+        --powertrain) also the fuel, battery or hydrogen per hour and per shift.
   check PLAN
         Print every adjustment, warning and error of the plan.
   import LISTING --machine PRESET -o PLAN
@@ -72,6 +76,11 @@ Options:
   --dt S          sample interval in seconds (1e-4 … 1), overrides the plan
   --repeat N      number of cycles, overrides the plan's cycle_repeats
   --locale de     CSV with ';' separator and decimal comma (German spreadsheets)
+  --powertrain X  a powertrain variant instead of the plan's: SUPPLY:DRIVE (e.g.
+                  load_sensing:diesel, electro_hydraulic:battery; repeatable, the first is
+                  the reference), a variant file FILE.json, or none (actuator level only)
+  --sankey FILE   write the energy flows of every variant (JSON, kWh per cycle)
+  --nrtc FILE     write the NRTC-like normalised cycle of the first engine variant (CSV)
   -o, --output F  output file of import/format
   --machine ID    machine preset for import
   -q, --quiet     print errors only
@@ -86,6 +95,7 @@ struct Args {
     std::string command;
     std::vector<std::string> positional;
     std::map<std::string, std::string> options;
+    std::vector<std::string> powertrains; //!< every --powertrain, in order
     bool quiet = false;
 };
 
@@ -96,9 +106,9 @@ int usageError(const std::string& why) {
 
 std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
     Args a;
-    static const std::vector<std::string> withValue = {"--csv",    "--summary", "--dt",
-                                                       "--repeat", "--locale",  "-o",
-                                                       "--output", "--machine", "--mass"};
+    static const std::vector<std::string> withValue = {
+        "--csv",    "--summary", "--dt",   "--repeat",     "--locale", "-o",
+        "--output", "--machine", "--mass", "--powertrain", "--sankey", "--nrtc"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -135,6 +145,8 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
             }
             if (s == "-o")
                 s = "--output";
+            if (s == "--powertrain")
+                a.powertrains.push_back(value);
             a.options[s] = value;
             continue;
         }
@@ -261,6 +273,73 @@ void printScheduleSummary(const Plan& plan, const Computation& c) {
     }
 }
 
+//! The powertrain variants of a run: --powertrain replaces the plan's "powertrain"/"compare".
+//! Errors go to `msgs`.
+std::vector<pt::PowertrainConfig> runVariants(const Args& a, const Plan& plan, Messages& msgs) {
+    const pt::PowertrainDefaults defaults = io::loadPowertrainDefaults(msgs);
+    const std::string type(plan.machine.machine->type().id);
+    std::vector<pt::PowertrainConfig> variants;
+    if (!a.powertrains.empty()) {
+        for (const std::string& w : a.powertrains) {
+            if (w == "none") {
+                if (a.powertrains.size() > 1)
+                    msgs.add({Severity::Error,
+                              "--powertrain none cannot be combined with other variants", -1,
+                              "powertrain", std::nullopt, "powertrain.combination"});
+                return {};
+            }
+            pt::PowertrainConfig c;
+            if (w.size() > 5 && w.compare(w.size() - 5, 5, ".json") == 0) {
+                std::string error;
+                const auto text = io::readFile(w, error);
+                if (!text) {
+                    msgs.add({Severity::Error, error, -1, "powertrain", std::nullopt, "io.read"});
+                    continue;
+                }
+                const json::ParseResult r = json::parse(*text);
+                if (!r) {
+                    msgs.add({Severity::Error, w + ": " + r.error->toString(), -1, "powertrain",
+                              std::nullopt, "io.syntax"});
+                    continue;
+                }
+                std::vector<pt::PowertrainConfig> v =
+                    pt::planVariants(&r.value, nullptr, type, defaults, msgs);
+                if (v.empty())
+                    continue;
+                c = v.front();
+                if (!r.value.find("id"))
+                    c.id = std::filesystem::path(w).stem().string();
+            } else if (!pt::variantFromWords(w, type, defaults, c, msgs)) {
+                continue;
+            }
+            for (const pt::PowertrainConfig& other : variants)
+                if (other.id == c.id)
+                    msgs.add({Severity::Error,
+                              "--powertrain: the variant id \"" + c.id + "\" is used twice", -1,
+                              "powertrain", std::nullopt, "powertrain.duplicate"});
+            variants.push_back(c);
+        }
+    } else if (!plan.powertrain.isNull() || !plan.compare.isNull()) {
+        variants =
+            pt::planVariants(plan.powertrain.isNull() ? nullptr : &plan.powertrain,
+                             plan.compare.isNull() ? nullptr : &plan.compare, type, defaults, msgs);
+    }
+    const std::vector<ActuatorPort> ports = plan.machine.machine->actuators();
+    for (const pt::PowertrainConfig& c : variants)
+        pt::checkPowertrain(c, ports, msgs, c.id);
+    return variants;
+}
+
+//! Writes `text` to `path` atomically; prints the error and returns false on failure.
+bool writeText(const std::string& path, const std::string& text) {
+    std::string error;
+    if (!io::writeFileAtomically(path, text, error)) {
+        std::cerr << "error: " << error << "\n";
+        return false;
+    }
+    return true;
+}
+
 int cmdRun(const Args& a, bool checkOnly) {
     if (a.positional.size() != 1)
         return usageError(std::string(checkOnly ? "check" : "run") + " needs exactly one PLAN");
@@ -296,13 +375,18 @@ int cmdRun(const Args& a, bool checkOnly) {
             return kIoError;
         }
     }
-    std::string summaryPath;
-    if (auto it = a.options.find("--summary"); it != a.options.end()) {
+    std::string summaryPath, sankeyPath, nrtcPath;
+    for (auto [option, path] :
+         {std::pair{"--summary", &summaryPath}, std::pair{"--sankey", &sankeyPath},
+          std::pair{"--nrtc", &nrtcPath}}) {
+        auto it = a.options.find(option);
+        if (it == a.options.end())
+            continue;
         if (checkOnly)
-            return usageError("check does not write files; use run --summary");
-        summaryPath = it->second;
+            return usageError(std::string("check does not write files; use run ") + option);
+        *path = it->second;
         std::string error;
-        if (!io::checkWritable(summaryPath, error)) {
+        if (!io::checkWritable(*path, error)) {
             std::cerr << "error: " << error << "\n";
             return kIoError;
         }
@@ -312,6 +396,18 @@ int cmdRun(const Args& a, bool checkOnly) {
         return l.exitCode;
     const Plan& plan = l.plan.plan;
     printMessages(l.plan.messages, a.quiet);
+    {
+        Messages ptMessages;
+        opt.powertrains = runVariants(a, plan, ptMessages);
+        printMessages(ptMessages, a.quiet);
+        if (ptMessages.hasErrors()) {
+            std::cerr << countsLine(ptMessages) << "; no file was written\n";
+            return kPlanError;
+        }
+        if (opt.powertrains.empty() && (!sankeyPath.empty() || !nrtcPath.empty()))
+            return usageError("--sankey and --nrtc need a powertrain (the plan's \"powertrain\" "
+                              "or --powertrain)");
+    }
 
     Computation c;
     if (!csvPath.empty()) {
@@ -355,21 +451,39 @@ int cmdRun(const Args& a, bool checkOnly) {
         std::string error;
         Messages all = l.plan.messages;
         all.append(c.messages);
-        if (!io::writeSummary(summaryPath, plan, c.summary, all, format, error)) {
+        if (!io::writeSummary(summaryPath, plan, c.summary, all, format, error, c.powertrain)) {
             std::cerr << "error: " << error << "\n";
             return kIoError;
         }
+    }
+    if (!sankeyPath.empty() && !writeText(sankeyPath, json::write(io::sankeyJson(c.powertrain))))
+        return kIoError;
+    if (!nrtcPath.empty()) {
+        const pt::VariantResult* engine = nullptr;
+        for (const pt::VariantResult& r : c.powertrain)
+            if (!engine && !r.engine.P_e.empty())
+                engine = &r;
+        if (!engine) {
+            std::cerr << "error: --nrtc needs a variant with a combustion engine\n";
+            return kPlanError;
+        }
+        if (!writeText(nrtcPath,
+                       pt::nrtcCsv(pt::nrtcExport(engine->config.engine, engine->engine))))
+            return kIoError;
     }
     if (!a.quiet) {
         if (!checkOnly) {
             printScheduleSummary(plan, c);
             std::cout << io::summaryText(plan, c.summary);
+            if (!c.powertrain.empty())
+                std::cout << io::powertrainText(c.powertrain);
         }
         std::cout << countsLine(c.messages) << "\n";
         if (!csvPath.empty())
             std::cout << "wrote " << csvPath << " (" << c.schedule.samples << " rows)\n";
-        if (!summaryPath.empty())
-            std::cout << "wrote " << summaryPath << "\n";
+        for (const std::string* p : {&summaryPath, &sankeyPath, &nrtcPath})
+            if (!p->empty())
+                std::cout << "wrote " << *p << "\n";
     }
     return kOk;
 }

@@ -127,8 +127,8 @@ pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages) {
         pt::PowertrainConfig check;
         if (!id || !id->isString() || !pt::readPowertrain(r.value, check, messages, path)) {
             if (!id || !id->isString())
-                messages.add({Severity::Error, path + ": " + translate("Files", "no \"id\""),
-                              -1, "", std::nullopt, "io.syntax"});
+                messages.add({Severity::Error, path + ": " + translate("Files", "no \"id\""), -1,
+                              "", std::nullopt, "io.syntax"});
             continue;
         }
         defaults.emplace(id->toString(), r.value);

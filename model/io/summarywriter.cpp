@@ -7,6 +7,8 @@
 #include "json/jsonwriter.h"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace lpg::io {
 
@@ -69,10 +71,165 @@ json::Value opt(const std::optional<double>& v) {
     return v ? num(*v) : json::Value();
 }
 
+//! One figure of a variant: its group in §6.2 ("per_hour", "per_cycle_kJ", "shift", …), key,
+//! unit and value (NaN: does not apply).
+struct Quantity {
+    const char* group;
+    std::string key;
+    const char* unit;
+    double value;
+};
+
+std::vector<Quantity> quantities(const pt::VariantResult& r) {
+    const pt::ShiftFigures& f = r.figures;
+    const pt::Ledger& L = r.ledger;
+    const double perCycle = r.cycles > 0 ? 1e-3 / r.cycles : 1e-3; // J → kJ per cycle
+    std::vector<Quantity> q = {
+        {"per_hour", "fuel_l", "l", f.fuel_l},
+        {"per_hour", "fuel_kg", "kg", f.fuel_kg},
+        {"per_hour", "co2_fossil_kg", "kg", f.co2_fossil_kg},
+        {"per_hour", "co2_biogenic_kg", "kg", f.co2_biogenic_kg},
+        {"per_hour", "battery_terminal_kWh", "kWh", f.battery_terminal_kWh},
+        {"per_hour", "battery_chemical_kWh", "kWh", f.battery_chemical_kWh},
+        {"per_hour", "grid_kWh", "kWh", f.grid_kWh},
+        {"per_hour", "h2_kg", "kg", f.h2_kg},
+        {"per_hour", "h2_kg_soc_corrected", "kg", f.h2_kg_soc_corrected},
+        {"per_hour", "prime_mover_mean_kW", "kW", f.prime_mover_mean_kW},
+        {"per_hour", "prime_mover_peak_kW", "kW", f.prime_mover_peak_kW},
+        {"per_hour", "engine_load_factor", "", f.engine_load_factor},
+        {"per_cycle_kJ", "carrier", "kJ", L.carrier * perCycle},
+        {"per_cycle_kJ", "work", "kJ", L.work * perCycle},
+        {"per_cycle_kJ", "recoverable", "kJ", L.recoverable * perCycle},
+        {"per_cycle_kJ", "recovered", "kJ", L.recovered * perCycle},
+        {"per_cycle_kJ", "curtailed", "kJ",
+         L.loss[static_cast<std::size_t>(pt::Loss::Curtailed)] * perCycle},
+        {"per_cycle_kJ", "aux", "kJ", L.aux * perCycle},
+        {"per_cycle_kJ", "standby", "kJ", L.standby * perCycle},
+    };
+    for (std::size_t l = 0; l < pt::kLossCount; ++l)
+        if (static_cast<pt::Loss>(l) != pt::Loss::Curtailed)
+            q.push_back({"per_cycle_kJ", std::string(pt::lossKey(static_cast<pt::Loss>(l))), "kJ",
+                         L.loss[l] * perCycle});
+    const std::vector<Quantity> shift = {
+        {"shift", "fuel_l", "l", f.shift_fuel_l},
+        {"shift", "battery_kWh_bol", "kWh", f.battery_kWh_bol},
+        {"shift", "battery_kWh_eol", "kWh", f.battery_kWh_eol},
+        {"shift", "battery_mass_kg", "kg", f.battery_mass_kg},
+        {"shift", "battery_volume_l", "l", f.battery_volume_l},
+        {"shift", "peak_c_rate", "1/h", f.peak_c_rate},
+        {"shift", "c_rate_60s", "1/h", f.c_rate_60s},
+        {"shift", "soc_min", "", f.soc_min},
+        {"shift", "fc_rating_kW", "kW", f.fc_rating_kW},
+        {"shift", "h2_kg", "kg", f.shift_h2_kg},
+        {"shift", "h2_tank_mass_kg", "kg", f.h2_tank_mass_kg},
+        {"shift", "h2_tank_volume_l", "l", f.h2_tank_volume_l},
+    };
+    q.insert(q.end(), shift.begin(), shift.end());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    q.push_back(
+        {"saving_vs_first", "carrier_energy", "", r.saving_carrier ? *r.saving_carrier : nan});
+    q.push_back({"saving_vs_first", "fuel", "", r.saving_fuel ? *r.saving_fuel : nan});
+    q.push_back({"", "closure_residual", "", r.ledger.residual});
+    return q;
+}
+
+json::Value finiteOrNull(double v) {
+    return std::isfinite(v) ? json::Value(v) : json::Value();
+}
+
 } // namespace
 
+json::Value powertrainJson(std::span<const pt::VariantResult> variants) {
+    json::Value o{json::Object{}};
+    const pt::ShiftParams shift =
+        variants.empty() ? pt::ShiftParams{} : variants.front().config.shift;
+    o.set("shift_hours", json::Value(shift.hours));
+    o.set("work_share", json::Value(shift.work_share));
+    json::Array list;
+    for (const pt::VariantResult& r : variants) {
+        json::Value v{json::Object{}};
+        v.set("id", json::Value(r.config.id));
+        v.set("supply", json::Value(std::string(pt::supplyName(r.config.supply))));
+        v.set("drive", json::Value(std::string(pt::driveName(r.config.drive))));
+        for (const Quantity& q : quantities(r)) {
+            if (*q.group == 0) {
+                v.set(q.key, finiteOrNull(q.value));
+                continue;
+            }
+            if (!v.find(q.group))
+                v.set(q.group, json::Value(json::Object{}));
+            v.find(q.group)->set(q.key, finiteOrNull(q.value));
+        }
+        list.push_back(std::move(v));
+    }
+    o.set("variants", json::Value(std::move(list)));
+    return o;
+}
+
+json::Value sankeyJson(std::span<const pt::VariantResult> variants) {
+    json::Value o{json::Object{}};
+    o.set("format", json::Value("lpg-sankey"));
+    o.set("version", json::Value(1));
+    json::Array list;
+    for (const pt::VariantResult& r : variants) {
+        json::Value v{json::Object{}};
+        v.set("id", json::Value(r.config.id));
+        v.set("unit", json::Value("kWh"));
+        v.set("basis", json::Value("cycle"));
+        json::Array flows;
+        for (const pt::Flow& f : pt::sankeyFlows(r)) {
+            json::Value x{json::Object{}};
+            x.set("from", json::Value(f.from));
+            x.set("to", json::Value(f.to));
+            x.set("value", json::Value(f.value / 3.6e6));
+            flows.push_back(std::move(x));
+        }
+        v.set("flows", json::Value(std::move(flows)));
+        list.push_back(std::move(v));
+    }
+    o.set("variants", json::Value(std::move(list)));
+    return o;
+}
+
+std::string powertrainText(std::span<const pt::VariantResult> variants) {
+    std::string out;
+    char line[256];
+    auto cell = [](double v, int decimals) {
+        if (!std::isfinite(v))
+            return std::string("–");
+        char b[32];
+        std::snprintf(b, sizeof b, "%.*f", decimals, v);
+        return std::string(b);
+    };
+    std::snprintf(line, sizeof line, "%-24s %-32s %8s %8s %9s %8s %8s %10s %9s\n", "variant",
+                  "supply:drive", "fuel l/h", "CO₂ kg/h", "batt kWh/h", "grid kWh", "H₂ kg/h",
+                  "per shift", "saving");
+    out += line;
+    for (const pt::VariantResult& r : variants) {
+        const pt::ShiftFigures& f = r.figures;
+        std::string shift;
+        if (std::isfinite(f.shift_fuel_l))
+            shift = cell(f.shift_fuel_l, 1) + " l";
+        else if (std::isfinite(f.shift_h2_kg))
+            shift = cell(f.shift_h2_kg, 2) + " kg H₂";
+        else if (std::isfinite(f.battery_kWh_bol))
+            shift = cell(f.battery_kWh_bol, 0) + " kWh";
+        const double saving =
+            r.saving_fuel ? *r.saving_fuel : (r.saving_carrier ? *r.saving_carrier : 0.0);
+        const std::string words = std::string(pt::supplyName(r.config.supply)) + ":" +
+                                  std::string(pt::driveName(r.config.drive));
+        std::snprintf(line, sizeof line, "%-24s %-32s %8s %8s %9s %8s %8s %10s %8s%%\n",
+                      r.config.id.c_str(), words.c_str(), cell(f.fuel_l, 2).c_str(),
+                      cell(f.co2_fossil_kg, 1).c_str(), cell(f.battery_chemical_kWh, 1).c_str(),
+                      cell(f.grid_kWh, 1).c_str(), cell(f.h2_kg, 3).c_str(), shift.c_str(),
+                      cell(100 * saving, 1).c_str());
+        out += line;
+    }
+    return out;
+}
+
 std::string summaryCsv(const Plan& plan, const Summary& s, const Messages& messages,
-                       CsvFormat format) {
+                       CsvFormat format, std::span<const pt::VariantResult> powertrain) {
     CsvBuilder c(format);
     c.text("section").text("quantity").text("value").text("unit");
     c.endRow();
@@ -157,10 +314,39 @@ std::string summaryCsv(const Plan& plan, const Summary& s, const Messages& messa
         c.text(m.field).opt(m.time_s).text(m.code).text(m.text);
         c.endRow();
     }
+    if (!powertrain.empty()) {
+        // powertrain: one row per variant and quantity (§6.2 groups and keys); empty = null.
+        c.blank();
+        c.text("powertrain")
+            .text("variant")
+            .text("supply")
+            .text("drive")
+            .text("group")
+            .text("quantity")
+            .text("unit")
+            .text("value");
+        c.endRow();
+        for (const pt::VariantResult& r : powertrain)
+            for (const Quantity& q : quantities(r)) {
+                c.text("powertrain")
+                    .text(r.config.id)
+                    .text(std::string(pt::supplyName(r.config.supply)))
+                    .text(std::string(pt::driveName(r.config.drive)))
+                    .text(q.group)
+                    .text(q.key)
+                    .text(q.unit);
+                if (std::isfinite(q.value))
+                    c.num(q.value);
+                else
+                    c.opt(std::nullopt);
+                c.endRow();
+            }
+    }
     return c.str();
 }
 
-json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& messages) {
+json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& messages,
+                        std::span<const pt::VariantResult> powertrain) {
     json::Value o{json::Object{}};
     o.set("format", json::Value("lpg-summary"));
     o.set("version", json::Value(1));
@@ -229,14 +415,17 @@ json::Value summaryJson(const Plan& plan, const Summary& s, const Messages& mess
         msgs.push_back(std::move(x));
     }
     o.set("messages", json::Value(std::move(msgs)));
+    if (!powertrain.empty())
+        o.set("powertrain", powertrainJson(powertrain));
     return o;
 }
 
 bool writeSummary(const std::string& path, const Plan& plan, const Summary& summary,
-                  const Messages& messages, CsvFormat format, std::string& error) {
+                  const Messages& messages, CsvFormat format, std::string& error,
+                  std::span<const pt::VariantResult> powertrain) {
     const bool isJson = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-    const std::string text = isJson ? json::write(summaryJson(plan, summary, messages))
-                                    : summaryCsv(plan, summary, messages, format);
+    const std::string text = isJson ? json::write(summaryJson(plan, summary, messages, powertrain))
+                                    : summaryCsv(plan, summary, messages, format, powertrain);
     return writeFileAtomically(path, text, error);
 }
 

@@ -103,6 +103,10 @@ struct PlanSettings {
 struct Plan : PlanSettings {
     MachineRef machine;      //!< the machine the plan runs on
     std::vector<Task> tasks; //!< task_list
+    //! "powertrain" and "compare" as written (powertrain.md §6.1): null when absent; resolved
+    //! over the machine type's defaults when the plan is computed (pt::planVariants).
+    json::Value powertrain;
+    json::Value compare;
 
     PlanSettings& settings() { return *this; }
     const PlanSettings& settings() const { return *this; }

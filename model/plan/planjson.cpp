@@ -13,8 +13,8 @@ namespace lpg {
 namespace {
 
 constexpr std::string_view kTopKeys[] = {
-    "format",       "version",       "name",     "machine",      "sample_interval_s",
-    "default_ramp", "cycle_repeats", "dynamics", "initial_pose", "task_list"};
+    "format",        "version",  "name",         "machine",   "sample_interval_s", "default_ramp",
+    "cycle_repeats", "dynamics", "initial_pose", "task_list", "powertrain",        "compare"};
 constexpr std::string_view kTaskKeys[] = {"task", "task_repeats", "params"};
 
 std::string taskPrefix(int index, const std::string& name) {
@@ -296,6 +296,26 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
             }
         }
     }
+    if (const json::Value* p = doc.find("powertrain")) {
+        if (!p->isObject())
+            planError(messages, "powertrain",
+                      substitute(translate("Plan", "\"powertrain\" must be an object {\"supply\": "
+                                                   "…, \"drive\": …}, got %1"),
+                                 {gotText(*p)}),
+                      "plan.type");
+        else
+            plan.powertrain = *p;
+    }
+    if (const json::Value* c = doc.find("compare")) {
+        if (!c->isArray())
+            planError(messages, "compare",
+                      substitute(translate("Plan", "\"compare\" must be a list of variant "
+                                                   "objects, got %1"),
+                                 {gotText(*c)}),
+                      "plan.type");
+        else
+            plan.compare = *c;
+    }
     if (const json::Value* m = doc.find("machine"))
         plan.machine = resolveMachine(*m, presets, messages);
     else
@@ -373,6 +393,10 @@ json::Value planToJson(const Plan& plan) {
             pose.set(p.dof, json::Value(p.value));
         o.set("initial_pose", std::move(pose));
     }
+    if (!plan.powertrain.isNull())
+        o.set("powertrain", plan.powertrain);
+    if (!plan.compare.isNull())
+        o.set("compare", plan.compare);
     json::Array tasks;
     tasks.reserve(plan.tasks.size());
     for (const Task& t : plan.tasks)

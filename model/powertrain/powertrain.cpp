@@ -257,6 +257,25 @@ struct Acc {
     Ledger L;
     std::vector<double> flows;
     double w = 0; //!< integration weight of the current sample [s]
+    // Engines: per second j (samples with j ≤ t < j + 1) the sums of P_e and n, and the count.
+    std::size_t secFirst = 0;
+    std::vector<double> secP, secN, secC;
+    void second(double t, double P, double n) {
+        const auto j = static_cast<std::size_t>(std::max(0.0, std::floor(t + 1e-9)));
+        if (secC.empty())
+            secFirst = j;
+        if (j < secFirst)
+            return; // blocks are in grid order within a Sums
+        const std::size_t i = j - secFirst;
+        if (i >= secC.size()) {
+            secP.resize(i + 1, 0.0);
+            secN.resize(i + 1, 0.0);
+            secC.resize(i + 1, 0.0);
+        }
+        secP[i] += P;
+        secN[i] += n;
+        secC[i] += 1;
+    }
     double peakPm = 0;
     double residualA = 0, residualB = 0;
     Warning flow{"powertrain.flow"}, saturated{"powertrain.saturated"},
@@ -308,6 +327,23 @@ void mergeAcc(Acc& into, const Acc& n) {
     into.peakPm = std::max(into.peakPm, n.peakPm);
     into.residualA = std::max(into.residualA, n.residualA);
     into.residualB = std::max(into.residualB, n.residualB);
+    if (!n.secC.empty()) {
+        if (into.secC.empty())
+            into.secFirst = n.secFirst;
+        const std::size_t end = n.secFirst + n.secC.size();
+        if (end > into.secFirst + into.secC.size()) {
+            const std::size_t size = end - into.secFirst;
+            into.secP.resize(size, 0.0);
+            into.secN.resize(size, 0.0);
+            into.secC.resize(size, 0.0);
+        }
+        for (std::size_t i = 0; i < n.secC.size(); ++i) {
+            const std::size_t j = n.secFirst + i - into.secFirst;
+            into.secP[j] += n.secP[i];
+            into.secN[j] += n.secN[i];
+            into.secC[j] += n.secC[i];
+        }
+    }
     mergeWarning(into.flow, n.flow);
     mergeWarning(into.saturated, n.saturated);
     mergeWarning(into.overload, n.overload);
@@ -962,6 +998,29 @@ std::vector<PortSamples> portSamplesOf(std::span<const ActuatorPort> ports,
     return out;
 }
 
+std::vector<PortColumns> portColumnsOf(std::span<const ActuatorPort> ports,
+                                       const ChannelLayout& layout) {
+    std::vector<PortColumns> out;
+    auto find = [&](const std::string& name) { return name.empty() ? -1 : layout.find(name); };
+    for (const ActuatorPort& p : ports)
+        out.push_back(
+            {find(p.speed), find(p.effort), find(p.power), find(p.demand), find(p.recoverable)});
+    return out;
+}
+
+void portSamplesAt(std::span<const PortColumns> ports, std::span<const double* const> columns,
+                   std::vector<PortSamples>& out) {
+    out.resize(ports.size());
+    auto at = [&](int c) -> const double* {
+        return c >= 0 && static_cast<std::size_t>(c) < columns.size()
+                   ? columns[static_cast<std::size_t>(c)]
+                   : nullptr;
+    };
+    for (std::size_t i = 0; i < ports.size(); ++i)
+        out[i] = {at(ports[i].speed), at(ports[i].effort), at(ports[i].power), at(ports[i].demand),
+                  at(ports[i].recoverable)};
+}
+
 // --- VariantStage ------------------------------------------------------------------------------
 
 struct VariantStage::Sums {
@@ -1002,8 +1061,12 @@ bool VariantStage::hasStorage() const {
     return config_.drive == Drive::Battery || config_.drive == Drive::FuelCell;
 }
 
-std::unique_ptr<VariantStage::Sums> VariantStage::newSums() const {
-    auto s = std::make_unique<Sums>();
+void VariantStage::SumsDeleter::operator()(Sums* s) const {
+    delete s;
+}
+
+VariantStage::SumsPtr VariantStage::newSums() const {
+    SumsPtr s(new Sums);
     s->acc.flows.assign(d_->ev.flowNames().size(), 0.0);
     return s;
 }
@@ -1054,6 +1117,7 @@ void accountB(Acc& acc, const Model& m, const OutIndex& ix, const SampleB& b, do
     if (fuelDrive) {
         L.prime_mover += b.P_e * w;
         acc.peakPm = std::max(acc.peakPm, b.P_e);
+        acc.second(t, b.P_e, b.n_rpm);
     }
     if (ch.empty())
         return;
@@ -1233,6 +1297,11 @@ VariantResult VariantStage::finish(const Sums& total) const {
                         {cfg.id, formatRounded(st.c60, 3), formatRounded(m.chem.c_cont, 3)}),
              -1, "powertrain", std::nullopt, "powertrain.c_rate_60s"});
     shiftFigures(r, m, st, acc.peakPm);
+    for (std::size_t i = 0; i < acc.secC.size(); ++i)
+        if (acc.secC[i] > 0) {
+            r.engine.P_e.push_back(acc.secP[i] / acc.secC[i]);
+            r.engine.n.push_back(acc.secN[i] / acc.secC[i]);
+        }
     return r;
 }
 
@@ -1376,21 +1445,22 @@ Sizing PowertrainRun::size(const PowertrainConfig& cfg) const {
 
 std::vector<VariantResult> PowertrainRun::runAll(std::span<const PowertrainConfig> variants) const {
     std::vector<VariantResult> out;
-    for (const PowertrainConfig& c : variants) {
-        VariantResult r = run(c, size(c));
-        r.cycles = cycles_;
-        out.push_back(std::move(r));
-    }
-    if (!out.empty()) {
-        const VariantResult& first = out.front();
-        for (VariantResult& r : out) {
-            if (first.ledger.carrier != 0)
-                r.saving_carrier = 1 - r.ledger.carrier / first.ledger.carrier;
-            if (first.ledger.fuel_kg > 0 && std::isfinite(r.figures.fuel_kg))
-                r.saving_fuel = 1 - r.ledger.fuel_kg / first.ledger.fuel_kg;
-        }
-    }
+    for (const PowertrainConfig& c : variants)
+        out.push_back(run(c, size(c)));
+    fillSavings(out);
     return out;
+}
+
+void fillSavings(std::vector<VariantResult>& results) {
+    if (results.empty())
+        return;
+    const Ledger& first = results.front().ledger;
+    for (VariantResult& r : results) {
+        if (first.carrier != 0)
+            r.saving_carrier = 1 - r.ledger.carrier / first.carrier;
+        if (first.fuel_kg > 0 && std::isfinite(r.figures.fuel_kg))
+            r.saving_fuel = 1 - r.ledger.fuel_kg / first.fuel_kg;
+    }
 }
 
 std::vector<Flow> sankeyFlows(const VariantResult& r) {

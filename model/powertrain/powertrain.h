@@ -105,6 +105,12 @@ struct Flow {
     double value = 0;
 };
 
+//! 1-s means of the engine for the NRTC export (§3.4).
+struct EngineSeconds {
+    std::vector<double> P_e; //!< [W]
+    std::vector<double> n;   //!< [rpm]
+};
+
 //! The result of one variant.
 struct VariantResult {
     PowertrainConfig config; //!< as given (ideal applied); `sizing` holds the auto sizes
@@ -114,24 +120,29 @@ struct VariantResult {
     ShiftFigures figures;
     std::optional<double> saving_carrier; //!< 1 − E_carrier/E_carrier,first
     std::optional<double> saving_fuel;    //!< 1 − fuel/fuel_first
-    std::vector<Flow> flows;              //!< Sankey, per cycle
+    std::vector<Flow> flows;              //!< Sankey, over the run (sankeyFlows(): per cycle)
     Messages messages;                    //!< warnings with their time (flow, overload, SoC …)
+    EngineSeconds engine;                 //!< engine drives: the 1-s means for the NRTC export
 };
 
 //! The §3.1 channels a variant adds to the profile (ids, units, scales; SI values).
 std::vector<ChannelSpec> powertrainChannels(const PowertrainConfig& c,
                                             std::span<const ActuatorPort> ports);
 
-//! 1-s means of the engine for the NRTC export (§3.4).
-struct EngineSeconds {
-    std::vector<double> P_e; //!< [W]
-    std::vector<double> n;   //!< [rpm]
-};
-
 //! The port samples of a block: the channels the ports name, in `columns` (layout order).
 std::vector<PortSamples> portSamplesOf(std::span<const ActuatorPort> ports,
                                        const ChannelLayout& layout,
                                        std::span<const double* const> columns);
+
+//! The layout columns of a port's channels (−1 = none), looked up once per run.
+struct PortColumns {
+    int speed = -1, effort = -1, power = -1, demand = -1, recoverable = -1;
+};
+std::vector<PortColumns> portColumnsOf(std::span<const ActuatorPort> ports,
+                                       const ChannelLayout& layout);
+//! The port samples of a block from its column pointers.
+void portSamplesAt(std::span<const PortColumns> ports, std::span<const double* const> columns,
+                   std::vector<PortSamples>& out);
 
 //! 1-s means of an engine's power [W] and speed [rpm] (second [j, j + 1)).
 EngineSeconds engineSeconds(const double* P_e, const double* n_rpm, const double* time,
@@ -145,6 +156,10 @@ EngineSeconds engineSeconds(const double* P_e, const double* n_rpm, const double
 class VariantStage {
 public:
     struct Sums;
+    struct SumsDeleter {
+        void operator()(Sums* s) const;
+    };
+    using SumsPtr = std::unique_ptr<Sums, SumsDeleter>;
     VariantStage(const PowertrainConfig& c, const Sizing& sizing, std::vector<ActuatorPort> ports,
                  std::size_t N, double dt, double cycles);
     ~VariantStage();
@@ -154,7 +169,7 @@ public:
     //! The §3.1 channels of the variant (what evaluate() and storage() write).
     const std::vector<ChannelSpec>& channels() const;
     bool hasStorage() const;
-    std::unique_ptr<Sums> newSums() const;
+    SumsPtr newSums() const;
     //! Samples k0 … k0 + n − 1: `ports` the block's port samples, `time` its times, `channels`
     //! (optional) the variant's channels for the block, `bus` (storage drives) 2·n values.
     void evaluate(Sums& sums, std::size_t k0, std::size_t n, std::span<const PortSamples> ports,
@@ -205,6 +220,9 @@ private:
     double cycles_ = 1;
     const double* time_ = nullptr;
 };
+
+//! Fills every result's savings against the first (carrier energy, fuel).
+void fillSavings(std::vector<VariantResult>& results);
 
 //! The Sankey flows of a ledger, per cycle [J]; every inner node balances.
 std::vector<Flow> sankeyFlows(const VariantResult& r);

@@ -180,6 +180,115 @@ void eventsToMessages(const std::vector<EvalEvent>& events, const Plan& plan, co
 
 } // namespace
 
+//! The powertrain variants of a computation (powertrain.md): sized on one cycle of the plan,
+//! then evaluated block by block on the same mechanics; the first variant's channels are
+//! appended to the layout.
+class PowertrainStages {
+public:
+    using Sums = pt::VariantStage::Sums;
+
+    PowertrainStages(const Plan& plan, const ComputeOptions& options, const Schedule& s,
+                     ChannelLayout& layout) {
+        if (options.powertrains.empty())
+            return;
+        // Sizing (EH units, fuel-cell rating, battery energy, the FC filter's start) on one
+        // cycle: the cycles of a plan repeat, so it stands for the shift.
+        ComputeOptions one = options;
+        one.powertrains.clear();
+        one.keep_profile = true;
+        one.recycle = nullptr;
+        one.schedule.cycle_repeats = 1;
+        const Computation c = compute(plan, one);
+        std::vector<const double*> cols;
+        for (const auto& col : c.profile.columns)
+            cols.push_back(col.data());
+        const pt::PowertrainRun run(c.profile.layout, cols, c.profile.size, c.profile.dt, 1);
+        first_ = layout.specs.size();
+        for (std::size_t v = 0; v < options.powertrains.size(); ++v) {
+            const pt::PowertrainConfig& cfg = options.powertrains[v];
+            stages_.push_back(std::make_unique<pt::VariantStage>(cfg, run.size(cfg),
+                                                                 layout.actuators, s.samples, s.dt,
+                                                                 static_cast<double>(s.cycles)));
+        }
+        for (const ChannelSpec& spec : stages_.front()->channels())
+            layout.specs.push_back(spec);
+        count_ = stages_.front()->channels().size();
+        ports_ = pt::portColumnsOf(layout.actuators, layout);
+        time_ = layout.time;
+        storage_ = false;
+        for (const auto& st : stages_)
+            storage_ = storage_ || st->hasStorage();
+    }
+
+    bool empty() const { return stages_.empty(); }
+    bool hasStorage() const { return storage_; }
+    std::size_t variants() const { return stages_.size(); }
+
+    //! Sums per variant for one block or chunk.
+    std::vector<pt::VariantStage::SumsPtr> newSums() const {
+        std::vector<pt::VariantStage::SumsPtr> v;
+        for (const auto& st : stages_)
+            v.push_back(st->newSums());
+        return v;
+    }
+
+    //! The block k0 … k0 + n − 1 (its layout columns `cols`); `bus(v)` the storage variants'
+    //! bus buffer for this block (2·n values), or null.
+    template <class Bus>
+    void evaluate(std::vector<pt::VariantStage::SumsPtr>& sums, std::size_t k0, std::size_t n,
+                  const std::vector<double*>& cols, Bus bus) const {
+        thread_local std::vector<pt::PortSamples> samples;
+        thread_local std::vector<const double*> ccols;
+        ccols.assign(cols.begin(), cols.end());
+        pt::portSamplesAt(ports_, ccols, samples);
+        for (std::size_t v = 0; v < stages_.size(); ++v) {
+            const std::span<double* const> ch =
+                v == 0 ? std::span<double* const>(cols.data() + first_, count_)
+                       : std::span<double* const>{};
+            stages_[v]->evaluate(*sums[v], k0, n, samples, cols[time_], ch, bus(v));
+        }
+    }
+
+    //! The storage part of block k0 … k0 + n − 1, in grid order.
+    template <class Bus>
+    void storage(std::vector<pt::VariantStage::SumsPtr>& sums, std::size_t k0, std::size_t n,
+                 const std::vector<double*>* cols, Bus bus) {
+        for (std::size_t v = 0; v < stages_.size(); ++v)
+            if (stages_[v]->hasStorage()) {
+                const std::span<double* const> ch =
+                    v == 0 && cols ? std::span<double* const>(cols->data() + first_, count_)
+                                   : std::span<double* const>{};
+                stages_[v]->storage(*sums[v], k0, n, bus(v), cols ? (*cols)[time_] : nullptr, ch);
+            }
+    }
+
+    void merge(std::vector<pt::VariantStage::SumsPtr>& into,
+               const std::vector<pt::VariantStage::SumsPtr>& next) const {
+        for (std::size_t v = 0; v < stages_.size(); ++v)
+            stages_[v]->merge(*into[v], *next[v]);
+    }
+
+    //! The results (savings against the first) and their warnings into `messages`.
+    std::vector<pt::VariantResult> finish(const std::vector<pt::VariantStage::SumsPtr>& total,
+                                          Messages& messages) const {
+        std::vector<pt::VariantResult> out;
+        for (std::size_t v = 0; v < stages_.size(); ++v) {
+            out.push_back(stages_[v]->finish(*total[v]));
+            messages.append(out.back().messages);
+        }
+        pt::fillSavings(out);
+        return out;
+    }
+
+    bool storageOf(std::size_t v) const { return stages_[v]->hasStorage(); }
+
+private:
+    std::vector<std::unique_ptr<pt::VariantStage>> stages_;
+    std::vector<pt::PortColumns> ports_;
+    std::size_t first_ = 0, count_ = 0, time_ = 0;
+    bool storage_ = false;
+};
+
 Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink) {
     Computation out;
     out.messages = validatePlan(plan);
@@ -212,6 +321,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     const std::unique_ptr<MachineEvaluator> evaluator = machine.prepare(plan);
     const Schedule& s = out.schedule;
     ChannelLayout layout = channelLayout(machine);
+    PowertrainStages pts(plan, options, s, layout);
     const std::size_t N = s.samples;
     // A summary-only block (every channel, per-thread scratch) fits the core's L2 cache.
     const std::size_t B = std::max<std::size_t>(
@@ -224,6 +334,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     if (sink)
         sink->begin(layout, s);
     out.evaluated = true;
+    Messages ptMessages; // the variants' warnings follow the plan check
 
     const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
     ThreadPool pool(threads);
@@ -240,6 +351,11 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             resizeColumn(c, static_cast<Eigen::Index>(N));
         std::vector<BlockStats> stats(blocks);
         std::vector<std::vector<EvalEvent>> blockEvents(blocks);
+        std::vector<std::vector<pt::VariantStage::SumsPtr>> ptSums(pts.empty() ? 0 : blocks);
+        std::vector<std::vector<double>> ptBus(pts.variants());
+        for (std::size_t v = 0; v < pts.variants(); ++v)
+            if (pts.storageOf(v))
+                ptBus[v].resize(2 * N);
         pool.run(blocks, [&](std::size_t b) {
             const std::size_t k0 = b * B;
             const std::size_t n = std::min(B, N - k0);
@@ -248,11 +364,27 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             for (std::size_t c = 0; c < channels; ++c)
                 ccols[c] = cols[c] = p.columns[c].data() + k0;
             evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b]);
+            if (!pts.empty()) {
+                ptSums[b] = pts.newSums();
+                pts.evaluate(ptSums[b], k0, n, cols, [&](std::size_t v) {
+                    return ptBus[v].empty() ? nullptr : ptBus[v].data() + 2 * k0;
+                });
+            }
             summary.reduce(k0, n, ccols, stats[b]);
         });
         for (std::size_t b = 0; b < blocks; ++b) {
             summary.merge(stats[b]);
             mergeEvents(events, blockEvents[b]);
+        }
+        if (!pts.empty()) {
+            auto total = pts.newSums();
+            for (std::size_t b = 0; b < blocks; ++b)
+                pts.merge(total, ptSums[b]);
+            std::vector<double*> cols(channels);
+            for (std::size_t c = 0; c < channels; ++c)
+                cols[c] = p.columns[c].data();
+            pts.storage(total, 0, N, &cols, [&](std::size_t v) { return ptBus[v].data(); });
+            out.powertrain = pts.finish(total, ptMessages);
         }
         if (layout.hasTotals()) {
             // Join the per-block cumulative energies.
@@ -268,6 +400,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         }
         eventsToMessages(events, plan, s, out.messages);
         out.summary = summary.finish(out.messages); // before the layout it refers to moves
+        out.messages.append(ptMessages);
         p.active = s.activeTasks();
         p.layout = std::move(layout);
         if (sink) {
@@ -292,6 +425,14 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         const std::size_t chunks = (blocks + perChunk - 1) / perChunk;
         std::vector<BlockStats> stats(chunks);
         std::vector<std::vector<EvalEvent>> chunkEvents(chunks);
+        std::vector<std::vector<pt::VariantStage::SumsPtr>> ptSums(pts.empty() ? 0 : chunks);
+        std::vector<std::vector<double>> ptBus(pts.variants());
+        for (std::size_t v = 0; v < pts.variants(); ++v)
+            if (pts.storageOf(v))
+                ptBus[v].resize(2 * N);
+        if (!pts.empty())
+            for (auto& x : ptSums)
+                x = pts.newSums();
         pool.run(chunks, [&](std::size_t ch) {
             thread_local std::vector<double> scratch;
             thread_local std::vector<double*> cols;
@@ -309,6 +450,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 const std::size_t n = std::min(B, N - k0);
                 ev.clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &ev, false);
+                if (!pts.empty())
+                    pts.evaluate(ptSums[ch], k0, n, cols, [&](std::size_t v) {
+                        return ptBus[v].empty() ? nullptr : ptBus[v].data() + 2 * k0;
+                    });
                 summary.reduce(k0, n, ccols, one);
                 stats[ch].append(one);
                 mergeEvents(chunkEvents[ch], ev);
@@ -317,6 +462,13 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         for (std::size_t ch = 0; ch < chunks; ++ch) {
             summary.merge(stats[ch]);
             mergeEvents(events, chunkEvents[ch]);
+        }
+        if (!pts.empty()) {
+            auto total = pts.newSums();
+            for (std::size_t ch = 0; ch < chunks; ++ch)
+                pts.merge(total, ptSums[ch]);
+            pts.storage(total, 0, N, nullptr, [&](std::size_t v) { return ptBus[v].data(); });
+            out.powertrain = pts.finish(total, ptMessages);
         }
     } else {
         // Streaming to a sink: groups of blocks are evaluated (and prepared) in parallel, then
@@ -330,6 +482,13 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         std::vector<BlockStats> stats(G);
         std::vector<std::vector<EvalEvent>> blockEvents(G);
         std::vector<std::shared_ptr<void>> prepared(G);
+        // Powertrain: sums per group slot, folded in grid order; storage variants' bus buffers.
+        std::vector<std::vector<pt::VariantStage::SumsPtr>> ptSums(pts.empty() ? 0 : G);
+        std::vector<std::vector<double>> ptBus(pts.variants());
+        for (std::size_t v = 0; v < pts.variants(); ++v)
+            if (pts.storageOf(v))
+                ptBus[v].resize(2 * G * B);
+        auto ptTotal = pts.newSums();
         auto columnsOf = [&](std::size_t g) {
             std::vector<const double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
@@ -348,6 +507,12 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                     cols[c] = scratchOf(g) + c * B;
                 blockEvents[g].clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[g], true);
+                if (!pts.empty()) {
+                    ptSums[g] = pts.newSums();
+                    pts.evaluate(ptSums[g], k0, n, cols, [&](std::size_t v) {
+                        return ptBus[v].empty() ? nullptr : ptBus[v].data() + 2 * g * B;
+                    });
+                }
                 summary.reduce(k0, n, columnsOf(g), stats[g]);
             });
             for (std::size_t g = 0; g < group && layout.hasTotals(); ++g) {
@@ -362,6 +527,16 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 lastEnergy = e[n - 1];
                 lastDemand = dem[n - 1];
             }
+            for (std::size_t g = 0; g < group && !pts.empty(); ++g) {
+                // In grid order: the battery and the fuel cell carry their state.
+                const std::size_t k0 = (b0 + g) * B;
+                pts.merge(ptTotal, ptSums[g]);
+                std::vector<double*> cols(channels);
+                for (std::size_t c = 0; c < channels; ++c)
+                    cols[c] = scratchOf(g) + c * B;
+                pts.storage(ptTotal, k0, std::min(B, N - k0), &cols,
+                            [&](std::size_t v) { return ptBus[v].data() + 2 * g * B; });
+            }
             if (sink->prepares())
                 pool.run(group, [&](std::size_t g) {
                     const std::size_t k0 = (b0 + g) * B;
@@ -375,9 +550,12 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                                       std::move(prepared[g]));
             }
         }
+        if (!pts.empty())
+            out.powertrain = pts.finish(ptTotal, ptMessages);
     }
     eventsToMessages(events, plan, s, out.messages);
     out.summary = summary.finish(out.messages);
+    out.messages.append(ptMessages);
     out.profile.dt = s.dt;
     out.profile.size = N;
     out.profile.layout = std::move(layout);

@@ -5,6 +5,7 @@
 
 #include "core/messages.h"
 #include "plan/plan.h"
+#include "powertrain/powertrain.h"
 #include "profile/profile.h"
 #include "profile/summary.h"
 #include "schedule/scheduler.h"
@@ -54,13 +55,17 @@ struct ComputeOptions {
     unsigned threads = 0;       //!< worker threads, 0 = all cores
     std::size_t block_size = 0; //!< samples per block, 0 = automatic
     Profile* recycle = nullptr; //!< a previous profile whose column memory may be reused
+    //! Powertrain variants evaluated on the same mechanics (powertrain.md); the first one's
+    //! §3.1 channels are appended to the profile. Empty: actuator level only.
+    std::vector<pt::PowertrainConfig> powertrains;
 };
 
 struct Computation {
-    Messages messages;      //!< validation, schedule and plan-check messages, in that order
-    Schedule schedule;      //!< empty if validation failed
-    Profile profile;        //!< columns empty unless keep_profile (and no errors)
-    Summary summary;        //!< per actuator, per task, per plan
+    Messages messages; //!< validation, schedule and plan-check messages, in that order
+    Schedule schedule; //!< empty if validation failed
+    Profile profile;   //!< columns empty unless keep_profile (and no errors)
+    Summary summary;   //!< per actuator, per task, per plan
+    std::vector<pt::VariantResult> powertrain; //!< one per ComputeOptions::powertrains entry
     bool evaluated = false; //!< the mechanics ran (no validation or schedule errors)
     bool ok() const { return !messages.hasErrors(); }
 };
