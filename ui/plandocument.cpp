@@ -1,5 +1,7 @@
 #include "plandocument.h"
 
+#include "io/library.h"
+
 #include <QCoreApplication>
 #include <QDeadlineTimer>
 #include <QFileInfo>
@@ -14,6 +16,11 @@ PlanDocument::PlanDocument(std::shared_ptr<const PresetCatalog> presets, QObject
     , presets_(std::move(presets)) {
     if (!presets_)
         presets_ = std::make_shared<const PresetCatalog>();
+    {
+        Messages m; // a broken defaults file shows as an unknown preset where it is used
+        powertrainDefaults_ =
+            std::make_shared<const pt::PowertrainDefaults>(io::loadPowertrainDefaults(m));
+    }
     recomputeTimer_.setSingleShot(true);
     recomputeTimer_.setInterval(0);
     connect(&recomputeTimer_, &QTimer::timeout, this, &PlanDocument::startComputation);
@@ -136,26 +143,42 @@ void PlanDocument::startComputation() {
     }
     spare_.reset();
     // The worker gets its own snapshot; the machine is shared but immutable (copy-on-write).
-    watcher_.setFuture(QtConcurrent::run([plan = plan_, options, generation, recycled]() {
-        ComputeOptions o = options;
-        o.recycle = recycled.get();
-        auto c = std::make_shared<Computation>();
-        // Machine files are checked when they are read; a machine edited here is checked now
-        // (ranges and the cross-parameter rules) and is not computed while it has errors.
-        Messages machineMessages;
-        if (plan.machine.machine)
-            plan.machine.machine->validate(machineMessages);
-        if (machineMessages.hasErrors()) {
-            c->messages = std::move(machineMessages);
-        } else {
-            *c = compute(plan, o); // moves: the schedule's internal pointers stay valid
-            if (!machineMessages.empty()) {
-                machineMessages.append(c->messages);
-                c->messages = std::move(machineMessages);
+    watcher_.setFuture(QtConcurrent::run(
+        [plan = plan_, options, generation, recycled, defaults = powertrainDefaults_]() {
+            ComputeOptions o = options;
+            o.recycle = recycled.get();
+            auto c = std::make_shared<Computation>();
+            // Machine files are checked when they are read; a machine edited here is checked now
+            // (ranges and the cross-parameter rules) and is not computed while it has errors.
+            Messages machineMessages;
+            if (plan.machine.machine)
+                plan.machine.machine->validate(machineMessages);
+            // The plan's powertrain variants over the machine type's defaults; with errors the plan
+            // computes at the actuator level and the messages say why.
+            Messages ptMessages;
+            if (plan.machine.machine && (!plan.powertrain.isNull() || !plan.compare.isNull())) {
+                o.powertrains =
+                    pt::planVariants(plan.powertrain.isNull() ? nullptr : &plan.powertrain,
+                                     plan.compare.isNull() ? nullptr : &plan.compare,
+                                     plan.machine.machine->type().id, *defaults, ptMessages);
+                const std::vector<ActuatorPort> ports = plan.machine.machine->actuators();
+                for (const pt::PowertrainConfig& v : o.powertrains)
+                    pt::checkPowertrain(v, ports, ptMessages, v.id);
+                if (ptMessages.hasErrors())
+                    o.powertrains.clear();
             }
-        }
-        return Result{generation, std::shared_ptr<const Computation>(std::move(c))};
-    }));
+            if (machineMessages.hasErrors()) {
+                c->messages = std::move(machineMessages);
+            } else {
+                *c = compute(plan, o); // moves: the schedule's internal pointers stay valid
+                if (!machineMessages.empty()) {
+                    machineMessages.append(c->messages);
+                    c->messages = std::move(machineMessages);
+                }
+            }
+            c->messages.append(ptMessages);
+            return Result{generation, std::shared_ptr<const Computation>(std::move(c))};
+        }));
     emit computationStarted();
 }
 

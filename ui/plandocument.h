@@ -10,6 +10,7 @@
 
 #include "machines/machinejson.h"
 #include "plan/plan.h"
+#include "powertrain/powertrainjson.h"
 #include "profile/compute.h"
 
 #include <QFutureWatcher>
@@ -36,6 +37,8 @@ public:
     //! The machine the plan runs on; may be null for a plan whose machine failed to resolve.
     const Machine* machine() const { return plan_.machine.machine.get(); }
     const PresetCatalog& presets() const { return *presets_; }
+    //! The machine types' powertrain defaults (resources/powertrains), loaded once.
+    const pt::PowertrainDefaults& powertrainDefaults() const { return *powertrainDefaults_; }
     std::shared_ptr<const PresetCatalog> presetCatalog() const { return presets_; }
     QUndoStack* undoStack() { return &undoStack_; }
     int taskCount() const { return static_cast<int>(plan_.tasks.size()); }
@@ -106,6 +109,7 @@ private:
     void computationFinished();
 
     std::shared_ptr<const PresetCatalog> presets_;
+    std::shared_ptr<const pt::PowertrainDefaults> powertrainDefaults_;
     Plan plan_;
     QString filePath_;
     QString displayName_;
