@@ -12,3 +12,7 @@ lpg_set_warnings(bench_mechanics)
 add_executable(bench_decimate bench_decimate.cpp)
 target_link_libraries(bench_decimate PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_decimate)
+
+add_executable(bench_powertrain bench_powertrain.cpp)
+target_link_libraries(bench_powertrain PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_powertrain)
