@@ -21,16 +21,19 @@ pt::PowertrainConfig variant(pt::Supply s, pt::Drive d, const char* id) {
     return c;
 }
 
+std::vector<pt::PowertrainConfig> variants() {
+    return {variant(pt::Supply::LoadSensing, pt::Drive::Diesel, "ls_diesel"),
+            variant(pt::Supply::OpenCentre, pt::Drive::Diesel, "oc_diesel"),
+            variant(pt::Supply::ElectroHydraulic, pt::Drive::DieselElectric, "eh_diesel_electric"),
+            variant(pt::Supply::ElectroHydraulic, pt::Drive::Battery, "eh_battery")};
+}
+
 void BM_Powertrain8hSummary(benchmark::State& state) {
     const Plan plan = bench::shiftPlan(8);
     ComputeOptions opt;
     opt.keep_profile = false;
     opt.threads = 2;
-    const std::vector<pt::PowertrainConfig> all = {
-        variant(pt::Supply::LoadSensing, pt::Drive::Diesel, "ls_diesel"),
-        variant(pt::Supply::OpenCentre, pt::Drive::Diesel, "oc_diesel"),
-        variant(pt::Supply::ElectroHydraulic, pt::Drive::DieselElectric, "eh_diesel_electric"),
-        variant(pt::Supply::ElectroHydraulic, pt::Drive::Battery, "eh_battery")};
+    const std::vector<pt::PowertrainConfig> all = variants();
     opt.powertrains.assign(all.begin(), all.begin() + state.range(0));
     for (auto _ : state) {
         Computation c = compute(plan, opt);
@@ -41,6 +44,23 @@ void BM_Powertrain8hSummary(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Powertrain8hSummary)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+
+//! One variant alone (0 LS diesel, 1 OC diesel, 2 EH diesel-electric, 3 EH battery): what each
+//! architecture costs on top of /0.
+void BM_Powertrain8hVariant(benchmark::State& state) {
+    const Plan plan = bench::shiftPlan(8);
+    ComputeOptions opt;
+    opt.keep_profile = false;
+    opt.threads = 2;
+    opt.powertrains = {variants()[static_cast<std::size_t>(state.range(0))]};
+    for (auto _ : state) {
+        Computation c = compute(plan, opt);
+        if (!c.ok())
+            state.SkipWithError("plan has errors");
+        benchmark::DoNotOptimize(c.powertrain.data());
+    }
+}
+BENCHMARK(BM_Powertrain8hVariant)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -48,6 +48,8 @@ add_library(lpg_model STATIC
     powertrain/powertrain.cpp powertrain/powertrain.h
     powertrain/powertrainconfig.cpp powertrain/powertrainconfig.h
     powertrain/powertrainjson.cpp powertrain/powertrainjson.h
+    powertrain/variantkernel.cpp powertrain/variantkernel.h
+    powertrain/variantmodel.cpp powertrain/variantmodel.h
     plan/plan.h
     plan/planjson.cpp plan/planjson.h
     plan/planvalidator.cpp plan/planvalidator.h
@@ -71,6 +73,11 @@ lpg_set_warnings(lpg_model)
 # become selects and sqrt stays inline). Neither flag reorders arithmetic or changes results.
 target_compile_options(lpg_model PRIVATE
     $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-trapping-math -fno-math-errno)
+# The powertrain's column passes sum their samples inside the loops: the vectorizer may
+# reassociate those sums (lanes), and must not turn the clearing loops into memset calls. The
+# sums are then the same for any thread count, and may differ from another CPU's in the last bit.
+set_source_files_properties(powertrain/variantkernel.cpp PROPERTIES COMPILE_OPTIONS
+    "-fassociative-math;-fno-signed-zeros;-fno-tree-loop-distribute-patterns")
 
 # lpg::io — files, data directory, CSV/JSON on disk. The only part of model/ that uses QtCore.
 add_library(lpg_io STATIC

@@ -110,12 +110,13 @@ const std::vector<ParamBinding<P>>& BoomArmCrane::bindings() {
                              {"arm_cylinder", "Arm", "Cylinders", "D_cyl,arm", "D_rod,arm"}));
         t.push_back(boxesBinding());
         parts::append(t, parts::slewingRingBindings<P, &P::slewing>());
-    t.push_back(LPG_NUMBER(
-        P, swing_motor.D_eff_m3_per_rad,
-        spec::number("swing_motor.D_eff_m3_per_rad", "Swing", "Swing motor displacement", "D_eff",
-                     "m³/rad", 0, 1, false, ScaleLaw::Inertia,
-                     "Displacement per radian of the upper carriage (motor and gear): the flow the "
-                     "swing takes from the hydraulic supply (powertrain.md §1.1).")));
+        t.push_back(LPG_NUMBER(
+            P, swing_motor.D_eff_m3_per_rad,
+            spec::number(
+                "swing_motor.D_eff_m3_per_rad", "Swing", "Swing motor displacement", "D_eff",
+                "m³/rad", 0, 1, false, ScaleLaw::Inertia,
+                "Displacement per radian of the upper carriage (motor and gear): the flow the "
+                "swing takes from the hydraulic supply (powertrain.md §1.1).")));
         parts::append(t, parts::hydraulicLimitBindings<P, &P::hydraulics>());
         t.push_back(undercarriageBinding());
         parts::append(t, parts::driveBindings<P, &P::drive>());
@@ -197,9 +198,13 @@ void BoomArmCrane::validateExtra(Messages& out) const {
 
 std::vector<ActuatorPort> BoomArmCrane::actuatorPorts() const {
     const auto d = dofs();
-    return {parts::cylinderPort("boom", "Boom", d[Boom].id, params.boom_cylinder, params.hydraulics.p_back()),
-            parts::cylinderPort("arm", "Arm", d[Arm].id, params.arm_cylinder, params.hydraulics.p_back()),
-            parts::swingPort(d[Swing], params.swing_motor.D_eff_m3_per_rad, params.hydraulics.p_back()), parts::drivePort(d[Travel])};
+    return {
+        parts::cylinderPort("boom", "Boom", d[Boom].id, params.boom_cylinder,
+                            params.hydraulics.p_back()),
+        parts::cylinderPort("arm", "Arm", d[Arm].id, params.arm_cylinder,
+                            params.hydraulics.p_back()),
+        parts::swingPort(d[Swing], params.swing_motor.D_eff_m3_per_rad, params.hydraulics.p_back()),
+        parts::drivePort(d[Travel])};
 }
 
 } // namespace lpg

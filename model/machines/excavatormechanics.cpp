@@ -257,10 +257,13 @@ std::vector<ChannelSpec> Excavator::channels() const {
 
 std::vector<ActuatorPort> Excavator::actuatorPorts() const {
     const auto d = dofs();
-    return {cylinderPort("boom", "Boom", d[Boom].id, params.boom_cylinder, params.hydraulics.p_back()),
-            cylinderPort("arm", "Arm", d[Arm].id, params.arm_cylinder, params.hydraulics.p_back()),
-            cylinderPort("bucket", "Bucket", d[Bucket].id, params.bucket_cylinder, params.hydraulics.p_back()),
-            swingPort(d[Swing], params.swing_motor.D, params.hydraulics.p_back()), drivePort(d[Travel])};
+    return {
+        cylinderPort("boom", "Boom", d[Boom].id, params.boom_cylinder, params.hydraulics.p_back()),
+        cylinderPort("arm", "Arm", d[Arm].id, params.arm_cylinder, params.hydraulics.p_back()),
+        cylinderPort("bucket", "Bucket", d[Bucket].id, params.bucket_cylinder,
+                     params.hydraulics.p_back()),
+        swingPort(d[Swing], params.swing_motor.D, params.hydraulics.p_back()),
+        drivePort(d[Travel])};
 }
 
 std::unique_ptr<MachineEvaluator> Excavator::prepare(const Plan& plan) const {

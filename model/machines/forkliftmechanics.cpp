@@ -135,8 +135,10 @@ std::vector<ChannelSpec> Forklift::channels() const {
 
 std::vector<ActuatorPort> Forklift::actuatorPorts() const {
     const auto d = dofs();
-    return {parts::cylinderPort("lift", "Lift", d[Lift].id, params.lift_cylinder, params.hydraulics.p_back()),
-            parts::cylinderPort("tilt", "Tilt", d[Tilt].id, params.tilt_cylinder, params.hydraulics.p_back()),
+    return {parts::cylinderPort("lift", "Lift", d[Lift].id, params.lift_cylinder,
+                                params.hydraulics.p_back()),
+            parts::cylinderPort("tilt", "Tilt", d[Tilt].id, params.tilt_cylinder,
+                                params.hydraulics.p_back()),
             parts::drivePort(d[Travel])};
 }
 

@@ -184,7 +184,8 @@ std::vector<ChannelSpec> Tractor::channels() const {
 
 std::vector<ActuatorPort> Tractor::actuatorPorts() const {
     const auto d = dofs();
-    return {parts::cylinderPort("hitch", "Hitch", d[Hitch].id, params.hitch, params.hydraulics.p_back()),
+    return {parts::cylinderPort("hitch", "Hitch", d[Hitch].id, params.hitch,
+                                params.hydraulics.p_back()),
             parts::ptoPort(d[Pto]), parts::drivePort(d[Travel], "drawbar_power_kW")};
 }
 

@@ -236,8 +236,11 @@ std::vector<ChannelSpec> WheelLoader::channels() const {
 std::vector<ActuatorPort> WheelLoader::actuatorPorts() const {
     const auto d = dofs();
     // The tilt cylinder follows θ_rel = ψ − θ1; it is the actuator of the bucket attitude ψ.
-    return {cylinderPort("lift", "Lift", d[Lift].id, params.lift_cylinder, params.hydraulics.p_back()),
-            cylinderPort("tilt", "Tilt", d[Bucket].id, params.tilt_cylinder, params.hydraulics.p_back()), drivePort(d[Travel])};
+    return {
+        cylinderPort("lift", "Lift", d[Lift].id, params.lift_cylinder, params.hydraulics.p_back()),
+        cylinderPort("tilt", "Tilt", d[Bucket].id, params.tilt_cylinder,
+                     params.hydraulics.p_back()),
+        drivePort(d[Travel])};
 }
 
 std::unique_ptr<MachineEvaluator> WheelLoader::prepare(const Plan& plan) const {

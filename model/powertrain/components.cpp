@@ -108,13 +108,6 @@ FuelData fuelData(Fuel f) {
     return {};
 }
 
-double eMachineEfficiency(double load, double minus) {
-    static constexpr std::array<double, 11> x{0, .02, .04, .06, .08, .10, .20, .40, .60, .80, 1.0};
-    static constexpr std::array<double, 11> y{.84, .86, .88, .90, .91, .92,
-                                              .94, .95, .95, .94, .93};
-    return interpolate(x, y, std::fabs(load)) - minus;
-}
-
 double eMachinePower(double P_m, double P_r, double P_nl, double minus) {
     const double eta = eMachineEfficiency(P_r > 0 ? P_m / P_r : 0.0, minus);
     return (P_m >= 0 ? P_m / eta : P_m * eta) + P_nl;

@@ -7,7 +7,10 @@
 
 #include "powertrain/powertrainconfig.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <span>
 
 namespace lpg::pt {
@@ -71,8 +74,37 @@ FuelData fuelData(Fuel f);
 
 // --- §2.2 e-machine and inverter -------------------------------------------------------------
 
-//! η(|P_m|/P_r), linear in FASTSim's "large" motor curve raised to a 0.95 peak (− `minus`).
-double eMachineEfficiency(double load, double minus = 0);
+namespace detail {
+
+//! FASTSim's "large" motor curve raised to a 0.95 peak: η at |P_m|/P_r (linear between).
+inline constexpr std::array<double, 11> kEmLoad{0,   .02, .04, .06, .08, .10,
+                                                .20, .40, .60, .80, 1.0};
+inline constexpr std::array<double, 11> kEmEta{.84, .86, .88, .90, .91, .92,
+                                               .94, .95, .95, .94, .93};
+//! The curve as a sum of hinges, η(x) = η_0 + s_0·x + Σ_i (s_i − s_(i−1))·max(0, x − x_i)
+//! (s_i the slope after point i): no search and no table lookup, so the per-sample loops that
+//! call it vectorize.
+inline constexpr std::array<double, 10> kEmSlope = [] {
+    std::array<double, 10> s{};
+    for (std::size_t i = 0; i < s.size(); ++i)
+        s[i] = (kEmEta[i + 1] - kEmEta[i]) / (kEmLoad[i + 1] - kEmLoad[i]);
+    return s;
+}();
+
+} // namespace detail
+
+//! η(|P_m|/P_r), linear in FASTSim's "large" motor curve raised to a 0.95 peak (− `minus`);
+//! constant beyond full load.
+inline double eMachineEfficiency(double load, double minus = 0) {
+    using namespace detail;
+    const double a = std::fabs(load);
+    const double x = a > 0 ? (a < 1 ? a : 1.0) : 0.0;
+    double eta = kEmEta[0] + kEmSlope[0] * x;
+    for (std::size_t i = 1; i < kEmSlope.size(); ++i)
+        eta += (kEmSlope[i] - kEmSlope[i - 1]) * std::max(0.0, x - kEmLoad[i]);
+    return eta - minus;
+}
+
 //! Electric power of a machine with mechanical power P_m (+ motoring) [W]: P_m/η + P_nl
 //! motoring, P_m·η + P_nl generating.
 double eMachinePower(double P_m, double P_r, double P_nl, double minus = 0);

@@ -78,7 +78,7 @@ struct ActuatorPort {
     double A_p = 0;             //!< cylinder: piston-side area of all cylinders [m²]
     double A_a = 0;             //!< cylinder: annulus area [m²]; 0 for a single-acting plunger
     bool single_acting = false; //!< cylinder: a plunger (rod 0), one chamber of area A_p
-    double D_eff = 0; //!< rotary: displacement per radian of the joint [m³/rad], 0 = none
+    double D_eff = 0;  //!< rotary: displacement per radian of the joint [m³/rad], 0 = none
     double p_back = 0; //!< hydraulic: pressure held in the filling chamber [Pa]
     // Channels of the profile with the per-sample state ("" = the machine has none).
     std::string speed;       //!< rod speed [m/s] | joint or shaft speed [rad/s] | travel [m/s]

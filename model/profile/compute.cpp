@@ -233,18 +233,19 @@ public:
     }
 
     //! The block k0 … k0 + n − 1 (its layout columns `cols`); `bus(v)` the storage variants'
-    //! bus buffer for this block (2·n values), or null.
+    //! bus buffer for this block (2·n values), or null. `write`: the first variant's channels
+    //! into `cols` (the summary alone needs none of them: they are not summarised).
     template <class Bus>
     void evaluate(std::vector<pt::VariantStage::SumsPtr>& sums, std::size_t k0, std::size_t n,
-                  const std::vector<double*>& cols, Bus bus) const {
+                  const std::vector<double*>& cols, Bus bus, bool write = true) const {
         thread_local std::vector<pt::PortSamples> samples;
         thread_local std::vector<const double*> ccols;
         ccols.assign(cols.begin(), cols.end());
         pt::portSamplesAt(ports_, ccols, samples);
         for (std::size_t v = 0; v < stages_.size(); ++v) {
             const std::span<double* const> ch =
-                v == 0 ? std::span<double* const>(cols.data() + first_, count_)
-                       : std::span<double* const>{};
+                v == 0 && write ? std::span<double* const>(cols.data() + first_, count_)
+                                : std::span<double* const>{};
             stages_[v]->evaluate(*sums[v], k0, n, samples, cols[time_], ch, bus(v));
         }
     }
@@ -287,6 +288,28 @@ private:
     std::vector<pt::PortColumns> ports_;
     std::size_t first_ = 0, count_ = 0, time_ = 0;
     bool storage_ = false;
+};
+
+//! The storage variants' bus power over the whole run (2 values per sample), left for the
+//! battery and fuel cell that follow in grid order: uninitialised (evaluate() writes every
+//! value first), on huge pages (46 MB for an 8-hour shift at 10 ms).
+class BusBuffers {
+public:
+    BusBuffers(const PowertrainStages& pts, std::size_t N)
+        : bufs_(pts.variants()) {
+        for (std::size_t v = 0; v < bufs_.size(); ++v)
+            if (pts.storageOf(v)) {
+                bufs_[v].reset(new double[2 * N]);
+                adviseHugePages(bufs_[v].get(), 2 * N * sizeof(double));
+            }
+    }
+    //! Variant v's values from sample k0 (null for a variant without storage).
+    double* at(std::size_t v, std::size_t k0) const {
+        return bufs_[v] ? bufs_[v].get() + 2 * k0 : nullptr;
+    }
+
+private:
+    std::vector<std::unique_ptr<double[]>> bufs_;
 };
 
 Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink) {
@@ -352,10 +375,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         std::vector<BlockStats> stats(blocks);
         std::vector<std::vector<EvalEvent>> blockEvents(blocks);
         std::vector<std::vector<pt::VariantStage::SumsPtr>> ptSums(pts.empty() ? 0 : blocks);
-        std::vector<std::vector<double>> ptBus(pts.variants());
-        for (std::size_t v = 0; v < pts.variants(); ++v)
-            if (pts.storageOf(v))
-                ptBus[v].resize(2 * N);
+        const BusBuffers ptBus(pts, N);
         pool.run(blocks, [&](std::size_t b) {
             const std::size_t k0 = b * B;
             const std::size_t n = std::min(B, N - k0);
@@ -366,9 +386,8 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             evaluateBlock(*evaluator, s, layout, k0, n, cols, &blockEvents[b]);
             if (!pts.empty()) {
                 ptSums[b] = pts.newSums();
-                pts.evaluate(ptSums[b], k0, n, cols, [&](std::size_t v) {
-                    return ptBus[v].empty() ? nullptr : ptBus[v].data() + 2 * k0;
-                });
+                pts.evaluate(ptSums[b], k0, n, cols,
+                             [&](std::size_t v) { return ptBus.at(v, k0); });
             }
             summary.reduce(k0, n, ccols, stats[b]);
         });
@@ -383,7 +402,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             std::vector<double*> cols(channels);
             for (std::size_t c = 0; c < channels; ++c)
                 cols[c] = p.columns[c].data();
-            pts.storage(total, 0, N, &cols, [&](std::size_t v) { return ptBus[v].data(); });
+            pts.storage(total, 0, N, &cols, [&](std::size_t v) { return ptBus.at(v, 0); });
             out.powertrain = pts.finish(total, ptMessages);
         }
         if (layout.hasTotals()) {
@@ -426,10 +445,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         std::vector<BlockStats> stats(chunks);
         std::vector<std::vector<EvalEvent>> chunkEvents(chunks);
         std::vector<std::vector<pt::VariantStage::SumsPtr>> ptSums(pts.empty() ? 0 : chunks);
-        std::vector<std::vector<double>> ptBus(pts.variants());
-        for (std::size_t v = 0; v < pts.variants(); ++v)
-            if (pts.storageOf(v))
-                ptBus[v].resize(2 * N);
+        const BusBuffers ptBus(pts, N);
         if (!pts.empty())
             for (auto& x : ptSums)
                 x = pts.newSums();
@@ -451,9 +467,9 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 ev.clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &ev, false);
                 if (!pts.empty())
-                    pts.evaluate(ptSums[ch], k0, n, cols, [&](std::size_t v) {
-                        return ptBus[v].empty() ? nullptr : ptBus[v].data() + 2 * k0;
-                    });
+                    pts.evaluate(
+                        ptSums[ch], k0, n, cols, [&](std::size_t v) { return ptBus.at(v, k0); },
+                        false);
                 summary.reduce(k0, n, ccols, one);
                 stats[ch].append(one);
                 mergeEvents(chunkEvents[ch], ev);
@@ -467,7 +483,7 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
             auto total = pts.newSums();
             for (std::size_t ch = 0; ch < chunks; ++ch)
                 pts.merge(total, ptSums[ch]);
-            pts.storage(total, 0, N, nullptr, [&](std::size_t v) { return ptBus[v].data(); });
+            pts.storage(total, 0, N, nullptr, [&](std::size_t v) { return ptBus.at(v, 0); });
             out.powertrain = pts.finish(total, ptMessages);
         }
     } else {

@@ -499,12 +499,12 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
     if (!(s.end_time_s / s.dt < kMaxSamples)) {
         s.messages.add(
             {Severity::Error,
-             substitute(translate("Schedule", "the plan lasts %1 s: at Δt = %2 s that is more "
-                                              "than %3 samples, the most LPG supports (check "
-                                              "velocity_max and duration, or raise the sample "
-                                              "interval)"),
-                        {formatNumber(s.end_time_s), formatNumber(s.dt),
-                         formatNumber(kMaxSamples)}),
+             substitute(
+                 translate("Schedule", "the plan lasts %1 s: at Δt = %2 s that is more "
+                                       "than %3 samples, the most LPG supports (check "
+                                       "velocity_max and duration, or raise the sample "
+                                       "interval)"),
+                 {formatNumber(s.end_time_s), formatNumber(s.dt), formatNumber(kMaxSamples)}),
              -1, "task_list", std::nullopt, "schedule.too_long"});
         return s;
     }

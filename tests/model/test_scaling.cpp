@@ -18,10 +18,11 @@ using namespace lpgtest;
 
 namespace {
 
-enum class Law { None, Mass, Length, Bore, Area };
+enum class Law { None, Mass, Length, Bore, Area, Inertia };
 
 //! model.md §5, written out per JSON key (§6): masses × k; lengths, pin distances, r_A, D_L
-//! × k^(1/3); bores and rods × k^(1/2); c_dA × k^(2/3); everything else unchanged. A key that is
+//! × k^(1/3); bores and rods × k^(1/2); c_dA × k^(2/3); the swing motor displacement × k^(5/3);
+//! everything else unchanged. A key that is
 //! missing here fails the test, so a new parameter must be given its law explicitly.
 const std::map<std::string, Law>& laws() {
     static const std::map<std::string, Law> m = {
@@ -45,6 +46,7 @@ const std::map<std::string, Law>& laws() {
         {"arm_cylinder.bore_mm", Law::Bore},
         {"arm_cylinder.rod_mm", Law::Bore},
         {"c_dA", Law::Area},
+        {"swing_motor.D_eff_m3_per_rad", Law::Inertia}, // the swing torque at the same pressure
         {"boom_cylinder.n", Law::None},
         {"arm_cylinder.n", Law::None},
         {"mu", Law::None},
@@ -64,7 +66,7 @@ const std::map<std::string, Law>& laws() {
     return m;
 }
 
-//! The factor for k = 8: 8, 2, √8, 4 or 1.
+//! The factor for k = 8: 8, 2, √8, 4, 32 or 1.
 double factor8(Law law) {
     switch (law) {
     case Law::Mass:
@@ -75,6 +77,8 @@ double factor8(Law law) {
         return std::sqrt(8.0);
     case Law::Area:
         return 4;
+    case Law::Inertia: // mass × length² = k^(5/3)
+        return 32;
     case Law::None:
         return 1;
     }
