@@ -38,6 +38,7 @@ set(LPG_MODEL_TESTS
     profilequery
     machineparts
     powertrain
+    powertrainjson
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)

@@ -58,14 +58,20 @@ void readMembers(const json::Value& obj, const std::string& prefix, PowertrainCo
         }
         const int i = findPowertrainParam(key);
         if (i < 0) {
-            if (v.isObject()) { // a group of keys ("engine": {...})
-                bool group = false;
-                for (const PowertrainParam& p : powertrainParams())
-                    group = group || p.spec.key.rfind(key + ".", 0) == 0;
-                if (group) {
-                    readMembers(v, key, c, out, context, ok);
-                    continue;
-                }
+            bool group = false; // a group of keys ("engine": {...})
+            for (const PowertrainParam& p : powertrainParams())
+                group = group || p.spec.key.rfind(key + ".", 0) == 0;
+            if (group && v.isObject()) {
+                readMembers(v, key, c, out, context, ok);
+                continue;
+            }
+            if (group) {
+                error(out, context, key,
+                      substitute(translate("Powertrain", "must be an object {…}, got %1"),
+                                 {json::typeName(v.type())}),
+                      "powertrain.type");
+                ok = false;
+                continue;
             }
             error(out, context, key,
                   translate("Powertrain", "unknown key") + didYouMean(key, allKeys()),
@@ -106,8 +112,11 @@ void readMembers(const json::Value& obj, const std::string& prefix, PowertrainCo
         const double x = v.toNumber();
         if (!s.accepts(x) && !(autoKey(key) && x == 0)) {
             error(out, context, key,
-                  substitute(translate("Powertrain", "must be in %1 %2, got %3"),
-                             {s.rangeText(), std::string(s.unit), formatNumber(x)}),
+                  s.unit.empty()
+                      ? substitute(translate("Powertrain", "must be in %1, got %2"),
+                                   {s.rangeText(), formatNumber(x)})
+                      : substitute(translate("Powertrain", "must be in %1 %2, got %3"),
+                                   {s.rangeText(), std::string(s.unit), formatNumber(x)}),
                   "powertrain.range");
             ok = false;
             continue;
