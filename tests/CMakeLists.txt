@@ -38,6 +38,7 @@ set(LPG_MODEL_TESTS
     profilequery
     machineparts
     powertrain
+    nrtc
     powertrainjson
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
