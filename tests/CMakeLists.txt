@@ -53,6 +53,10 @@ lpg_add_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli lpg-cli)
 target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSION}")
 
+# lpg-cli's powertrain outputs (powertrain.md §6): summary block, Sankey, NRTC, CSV channels.
+lpg_add_test(test_cli_powertrain cli/test_cli_powertrain.cpp)
+add_dependencies(test_cli_powertrain lpg-cli)
+
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS

@@ -14,6 +14,7 @@
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -407,6 +408,15 @@ int cmdRun(const Args& a, bool checkOnly) {
         if (opt.powertrains.empty() && (!sankeyPath.empty() || !nrtcPath.empty()))
             return usageError("--sankey and --nrtc need a powertrain (the plan's \"powertrain\" "
                               "or --powertrain)");
+        // Before anything is written: --nrtc exports the first engine variant.
+        if (!nrtcPath.empty() && std::none_of(opt.powertrains.begin(), opt.powertrains.end(),
+                                              [](const pt::PowertrainConfig& v) {
+                                                  return pt::isEngineDrive(v.drive) ||
+                                                         v.drive == pt::Drive::DieselElectric;
+                                              })) {
+            std::cerr << "error: --nrtc needs a variant with a combustion engine\n";
+            return kPlanError;
+        }
     }
 
     Computation c;
