@@ -64,6 +64,7 @@ if(LPG_BUILD_GUI)
         plantablemodel
         plansettings
         poseview
+        powertrainpanel
         summarypanel
         taskclipboard
         taskparameters

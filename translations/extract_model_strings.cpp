@@ -1,12 +1,13 @@
 // Writes translations/model_strings.cpp: every display text the computation core defines as
-// data — machine types and variants, categories, parameter labels, groups and help, task
-// kinds and the help of their parameters, joints and channels — as QT_TRANSLATE_NOOP entries,
-// so that lupdate extracts them with the contexts the UI translates them in. The output is
-// committed; the test test_model_strings fails when it is out of date (run the target
-// update_model_strings).
+// data — machine types and variants, categories, parameter labels, groups and help (of the
+// machines and of the powertrain), task kinds and the help of their parameters, joints and
+// channels — as QT_TRANSLATE_NOOP entries, so that lupdate extracts them with the contexts the
+// UI translates them in. The output is committed; the test test_model_strings fails when it is
+// out of date (run the target update_model_strings).
 
 #include "io/library.h"
 #include "machines/machine.h"
+#include "powertrain/powertrainconfig.h"
 #include "profile/compute.h"
 
 #include <cstdio>
@@ -96,6 +97,12 @@ int main(int argc, char** argv) {
             addFor("Channel", c.label, id);
             add("Limit", c.limit.name); // "the stroke", "the swing torque limit"
         }
+    }
+    // The powertrain's parameter table (powertrain.md §6.1; the GUI's powertrain panel).
+    for (const pt::PowertrainParam& p : pt::powertrainParams()) {
+        add("PowertrainParameter", p.spec.label);
+        add("PowertrainParameterGroup", p.spec.group);
+        add("PowertrainParameterHelp", p.spec.help);
     }
     // The channels the profile adds (joint values, rates, totals): those of every example.
     for (const std::string& path : io::examplePlanPaths()) {

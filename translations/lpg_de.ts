@@ -797,6 +797,10 @@
         <source> — this looks like a paper listing; import it with &apos;lpg-cli import&apos; or File → Import paper listing</source>
         <translation> — dies scheint ein Listing aus dem Paper zu sein; zum Importieren &apos;lpg-cli import&apos; oder Datei → Listing aus dem Paper importieren verwenden</translation>
     </message>
+    <message>
+        <source>no &quot;id&quot;</source>
+        <translation>kein „id“</translation>
+    </message>
 </context>
 <context>
     <name>Implement</name>
@@ -1078,10 +1082,6 @@
 <context>
     <name>Machine</name>
     <message>
-        <source>machine %1: &quot;%2&quot; must be smaller than the bore (%3 mm), got %4 mm</source>
-        <translation>Maschine %1: &quot;%2&quot; muss kleiner als der Kolbendurchmesser (%3 mm) sein, ist aber %4 mm</translation>
-    </message>
-    <message>
         <source>&quot;%1&quot; must be %2, got %3</source>
         <translation>&quot;%1&quot; muss %2 sein, ist aber %3</translation>
     </message>
@@ -1190,10 +1190,6 @@
         <translation>Maschine %1: der untere Anlenkpunkt C des Auslegerzylinders (x_c, y_c) darf nicht mit dem Auslegerfußpunkt A zusammenfallen</translation>
     </message>
     <message>
-        <source>machine %1: &quot;D_L&quot; must be &gt; 0 when &quot;mu&quot; &gt; 0</source>
-        <translation>Maschine %1: &quot;D_L&quot; muss &gt; 0 sein, wenn &quot;mu&quot; &gt; 0 ist</translation>
-    </message>
-    <message>
         <source>machine %1: &quot;%2&quot; must be %3 %4, got %5</source>
         <translation>Maschine %1: &quot;%2&quot; muss %3 %4 sein, ist aber %5</translation>
     </message>
@@ -1224,10 +1220,6 @@
     <message>
         <source>machine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; must be finite, got %5</source>
         <translation>Maschine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; muss endlich sein, ist aber %5</translation>
-    </message>
-    <message>
-        <source>machine %1: &quot;tilt_cylinder.rho&quot; must not be 0 (the tilt force would be infinite)</source>
-        <translation>Maschine %1: &quot;tilt_cylinder.rho&quot; darf nicht 0 sein (die Kraft des Neigezylinders wäre unendlich)</translation>
     </message>
     <message>
         <source>machine %1: %2</source>
@@ -1532,20 +1524,12 @@
         <translation>Gabelrücken vor dem Neigedrehpunkt</translation>
     </message>
     <message>
-        <source>Fork height</source>
-        <translation>Gabelhöhe</translation>
-    </message>
-    <message>
         <source>Grapple mass</source>
         <translation>Greifermasse</translation>
     </message>
     <message>
         <source>Hitch acceleration limit</source>
         <translation>Beschleunigungsgrenzwert Hubwerk</translation>
-    </message>
-    <message>
-        <source>Hitch height</source>
-        <translation>Hubwerkshöhe</translation>
     </message>
     <message>
         <source>Hitch ratio</source>
@@ -1648,10 +1632,6 @@
         <translation>Schwerpunkt Hubmast, u</translation>
     </message>
     <message>
-        <source>Mast tilt</source>
-        <translation>Mastneigung</translation>
-    </message>
-    <message>
         <source>Maximum pressure</source>
         <translation>Maximaldruck</translation>
     </message>
@@ -1682,10 +1662,6 @@
     <message>
         <source>PTO driveline inertia</source>
         <translation>Trägheitsmoment Zapfwellenstrang</translation>
-    </message>
-    <message>
-        <source>PTO speed</source>
-        <translation>Zapfwellendrehzahl</translation>
     </message>
     <message>
         <source>Penetration resistance, blasted rock</source>
@@ -1794,10 +1770,6 @@
     <message>
         <source>Tilt pivot height</source>
         <translation>Höhe Neigedrehpunkt</translation>
-    </message>
-    <message>
-        <source>Transmission efficiency</source>
-        <translation>Getriebewirkungsgrad</translation>
     </message>
     <message>
         <source>Travel</source>
@@ -2003,6 +1975,31 @@
         <comment>forklift</comment>
         <translation>Höhe Neigedrehpunkt</translation>
     </message>
+    <message>
+        <source>Hitch</source>
+        <translation>Hubwerk</translation>
+    </message>
+    <message>
+        <source>Lift</source>
+        <translation>Heben</translation>
+    </message>
+    <message>
+        <source>Lift arm acceleration limit</source>
+        <translation>Beschleunigungsgrenzwert Hubarm</translation>
+    </message>
+    <message>
+        <source>PTO</source>
+        <translation>Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Neigen</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <comment>forklift</comment>
+        <translation>Neigen</translation>
+    </message>
 </context>
 <context>
     <name>MachineParameterGroup</name>
@@ -2084,28 +2081,12 @@
         <translation>+1, wenn das Ausfahren des Zylinders θ1 vergrößert, sonst −1 (γ = γ₀ + s·θ1).</translation>
     </message>
     <message>
-        <source>Acceleration limit of the DOF for the motion profile (0 = no limit).</source>
-        <translation>Beschleunigungsgrenzwert des Freiheitsgrads für das Bewegungsprofil (0 = keine Begrenzung).</translation>
-    </message>
-    <message>
         <source>Acceleration limit of the joint for the motion profile (0 = no limit).</source>
         <translation>Beschleunigungsgrenzwert des Gelenks für das Bewegungsprofil (0 = keine Begrenzung).</translation>
     </message>
     <message>
-        <source>Accounts for the parts that spin up with travel.</source>
-        <translation>Berücksichtigt die rotierenden Teile, die beim Fahren mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Accounts for wheels, gears and tracks that spin up with the machine (1.05 wheels, 1.10 tracks).</source>
-        <translation>Berücksichtigt Räder, Zahnräder und Raupenketten, die mit der Maschine mitbeschleunigt werden (1,05 Räder, 1,10 Raupen).</translation>
-    </message>
-    <message>
         <source>Aerodynamic drag coefficient times frontal area.</source>
         <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
-        <source>Aerodynamic drag of road and headland drives.</source>
-        <translation>Luftwiderstand bei Fahrten auf der Straße und am Vorgewende.</translation>
     </message>
     <message>
         <source>Arm from the boom tip D to the bucket hinge E.</source>
@@ -2114,10 +2095,6 @@
     <message>
         <source>Arm from the boom tip D to the tool point E (paper L_arm).</source>
         <translation>Stiel von der Auslegerspitze D bis zum Werkzeugpunkt E (Veröffentlichung: L_arm).</translation>
-    </message>
-    <message>
-        <source>Axles and final drives, from the traction power to the demand.</source>
-        <translation>Achsen und Endantriebe, von der Traktionsleistung bis zum Leistungsbedarf.</translation>
     </message>
     <message>
         <source>Boom chord from the foot pin A to the boom tip D (paper L_boom).</source>
@@ -2170,10 +2147,6 @@
     <message>
         <source>Crawler or wheeled; chooses the rolling resistance of drive tasks that do not name their own.</source>
         <translation>Raupe (crawler) oder Mobil (wheeled); bestimmt den Rollwiderstand von Fahraufgaben, die keinen eigenen angeben.</translation>
-    </message>
-    <message>
-        <source>Cutting width of the bucket.</source>
-        <translation>Schneidenbreite des Löffels.</translation>
     </message>
     <message>
         <source>Cylinder force 2·Q_h/η_m raising, 2·Q_h·η_m lowering.</source>
@@ -2240,10 +2213,6 @@
         <translation>Abstand des Zylinderbolzens am Oberwagen von A.</translation>
     </message>
     <message>
-        <source>Drag coefficient times frontal area.</source>
-        <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
         <source>Drive tasks with surface &quot;field&quot; (headland; S5).</source>
         <translation>Fahraufgaben mit Untergrund &quot;field&quot; (Vorgewende; S5).</translation>
     </message>
@@ -2258,10 +2227,6 @@
     <message>
         <source>Empty bucket; with the payload a point mass at (E + T)/2.</source>
         <translation>Leere Schaufel; zusammen mit der Nutzlast eine Punktmasse bei (E + T)/2.</translation>
-    </message>
-    <message>
-        <source>Empty bucket; with the soil a point mass at (E + T)/2.</source>
-        <translation>Leerer Löffel; zusammen mit dem Boden eine Punktmasse bei (E + T)/2.</translation>
     </message>
     <message>
         <source>End of the stroke; the plan check warns above it.</source>
@@ -2284,10 +2249,6 @@
         <translation>Zum Vergleich mit dem Spitzenwert des gesamten Leistungsbedarfs (wird in der Mechanik nicht verwendet).</translation>
     </message>
     <message>
-        <source>Fork height when nothing sets it.</source>
-        <translation>Gabelhöhe, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Fraction of m_max in the bucket after penetrating s_p.</source>
         <translation>Anteil von m_max in der Schaufel nach dem Eindringen um s_p.</translation>
     </message>
@@ -2300,24 +2261,8 @@
         <translation>Rahmen, Fahrerhaus, Motor und Gegengewicht: ein starrer Block.</translation>
     </message>
     <message>
-        <source>Friction coefficient of the slewing ring (0 = no friction).</source>
-        <translation>Reibbeiwert des Drehkranzes (0 = keine Reibung).</translation>
-    </message>
-    <message>
         <source>Friction coefficient of the slewing ring (0 disables bearing friction; paper ref. 24).</source>
         <translation>Reibbeiwert des Drehkranzes (0 schaltet die Lagerreibung ab; Veröffentlichung, Quelle 24).</translation>
-    </message>
-    <message>
-        <source>From the axle power to the transmission input (the drive&apos;s demand).</source>
-        <translation>Von der Achsleistung bis zum Getriebeeingang (Leistungsbedarf des Fahrantriebs).</translation>
-    </message>
-    <message>
-        <source>From the traction power to the drive&apos;s demand.</source>
-        <translation>Von der Traktionsleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
-    </message>
-    <message>
-        <source>From the wheel power to the drive&apos;s demand.</source>
-        <translation>Von der Radleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
     </message>
     <message>
         <source>Heaped capacity (SAE).</source>
@@ -2338,10 +2283,6 @@
     <message>
         <source>Height of the load; its centre of mass is at h + h_L/2.</source>
         <translation>Höhe der Last; ihr Schwerpunkt liegt bei h + h_L/2.</translation>
-    </message>
-    <message>
-        <source>Height of the lower-link ends when nothing sets it.</source>
-        <translation>Höhe der Unterlenkerenden, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Height of the tilt pivot above the ground.</source>
@@ -2420,10 +2361,6 @@
         <translation>Masse der gesamten Maschine; Bezugsgröße für die Skalierung und die vom Fahrantrieb bewegte Masse (zuzüglich Nutzlast).</translation>
     </message>
     <message>
-        <source>Mast tilt when nothing sets it.</source>
-        <translation>Mastneigung, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Moment of inertia of the upper structure about the slew axis.</source>
         <translation>Trägheitsmoment des Oberwagens um die Drehachse.</translation>
     </message>
@@ -2440,10 +2377,6 @@
         <translation>Anzahl der parallel wirkenden Löffelzylinder.</translation>
     </message>
     <message>
-        <source>Number of hitch lift cylinders acting in parallel.</source>
-        <translation>Anzahl der parallel wirkenden Hubzylinder des Hubwerks.</translation>
-    </message>
-    <message>
         <source>Number of lift cylinders acting in parallel.</source>
         <translation>Anzahl der parallel wirkenden Hubzylinder.</translation>
     </message>
@@ -2458,10 +2391,6 @@
     <message>
         <source>Outer mast centre of mass at w = w_om.</source>
         <translation>Schwerpunkt des Außenmasts bei w = w_om.</translation>
-    </message>
-    <message>
-        <source>PTO speed when nothing sets it.</source>
-        <translation>Zapfwellendrehzahl, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Piston diameter of one arm cylinder.</source>
@@ -2484,40 +2413,8 @@
         <translation>Kolbendurchmesser eines Neigezylinders.</translation>
     </message>
     <message>
-        <source>Plunger diameter of one lift cylinder.</source>
-        <translation>Plungerdurchmesser eines Hubzylinders.</translation>
-    </message>
-    <message>
-        <source>Position when neither initial_pose nor a task sets it.</source>
-        <translation>Stellung, wenn weder initial_pose noch eine Aufgabe sie vorgibt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum (bzw. am Drehwerksmotor) gehalten wird, während eine Last den Verbraucher antreibt (ziehende Last).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while the hitch lowers (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich das Hubwerk absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure the pump holds in the filling chamber while a load lowers itself (paper: 2.5 bar).</source>
-        <translation>Druck, den die Pumpe im zulaufseitigen Zylinderraum hält, während sich eine Last selbsttätig absenkt (Veröffentlichung: 2,5 bar).</translation>
-    </message>
-    <message>
         <source>Raceway diameter of the slewing ring (needed when μ &gt; 0).</source>
         <translation>Laufbahndurchmesser des Drehkranzes (erforderlich bei μ &gt; 0).</translation>
-    </message>
-    <message>
-        <source>Raceway diameter of the slewing ring.</source>
-        <translation>Laufbahndurchmesser des Drehkranzes.</translation>
     </message>
     <message>
         <source>Rated lifting speed with load; a faster lift_raise is a plan-check warning.</source>
@@ -2540,10 +2437,6 @@
         <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung (0 = keine Prüfung).</translation>
     </message>
     <message>
-        <source>Relief pressure; the plan check warns above it.</source>
-        <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung.</translation>
-    </message>
-    <message>
         <source>Rigid blocks that slew with the boom (frame, cab, counterweight): mass, length along the boom, width, and signed centre offset d from the slew axis (negative = behind). Inertia m·((l² + w²)/12 + d²).</source>
         <translation>Starre Blöcke, die mit dem Ausleger schwenken (Rahmen, Fahrerhaus, Gegengewicht): Masse, Länge in Auslegerrichtung, Breite und vorzeichenbehafteter Schwerpunktabstand d von der Drehachse (negativ = dahinter). Trägheitsmoment m·((l² + w²)/12 + d²).</translation>
     </message>
@@ -2554,14 +2447,6 @@
     <message>
         <source>Rises with the forks at ḣ.</source>
         <translation>Steigt zusammen mit den Gabeln mit ḣ.</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser).</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore); 0 = plunger (single-acting ram).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser); 0 = Plunger (einfachwirkender Plungerzylinder).</translation>
     </message>
     <message>
         <source>Rod diameter (&lt; bore); 0 = single-acting plunger.</source>
@@ -2606,10 +2491,6 @@
     <message>
         <source>Start of the stroke; the plan check warns below it.</source>
         <translation>Hubanfang; die Planprüfung warnt bei Unterschreitung.</translation>
-    </message>
-    <message>
-        <source>The plan check warns when the traction force exceeds μ_adh·m·g.</source>
-        <translation>Die Planprüfung warnt, wenn die Traktionskraft μ_adh·m·g überschreitet.</translation>
     </message>
     <message>
         <source>The plan check warns when |swing torque| exceeds it.</source>
@@ -2668,24 +2549,12 @@
         <translation>Vertikale Lage von C relativ zu A, negativ unterhalb von A (Veröffentlichung, Gl. 11).</translation>
     </message>
     <message>
-        <source>Wheels and driveline that spin up with the tractor.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Traktor mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Wheels and driveline that spin up with the truck.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Stapler mitbeschleunigt werden.</translation>
-    </message>
-    <message>
         <source>Wheels on road.</source>
         <translation>Radfahrwerk auf der Straße.</translation>
     </message>
     <message>
         <source>Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own parameter, usually 1.05 for wheels and 1.10 for tracks).</source>
         <translation>Räder (wheels) oder Raupen (tracks) – für Zeichnung und Berichte; der Drehmassenzuschlagsfaktor δ ist ein eigener Parameter, üblicherweise 1,05 für Räder und 1,10 für Raupen.</translation>
-    </message>
-    <message>
-        <source>Width of the bucket (penetration and breakout).</source>
-        <translation>Breite der Schaufel (Eindringen und Losbrechen).</translation>
     </message>
     <message>
         <source>Working width of the mounted implement; scales with the operating mass (machines.md S7).</source>
@@ -2702,6 +2571,26 @@
     <message>
         <source>ω_n = π·n_n/30; P_ss applies at it.</source>
         <translation>ω_n = π·n_n/30; P_ss gilt bei dieser Drehzahl.</translation>
+    </message>
+    <message>
+        <source>Cutting width of the bucket (cutting, penetration and breakout).</source>
+        <translation>Schneidbreite von Löffel bzw. Schaufel (Schneiden, Eindringen und Losbrechen).</translation>
+    </message>
+    <message>
+        <source>Displacement per radian of the upper carriage (motor and gear): the flow the swing takes from the hydraulic supply (powertrain.md §1.1).</source>
+        <translation>Schluckvolumen je Radiant Oberwagendrehung (Motor und Getriebe): der Volumenstrom, den das Drehwerk aus der Hydraulikversorgung entnimmt (powertrain.md §1.1).</translation>
+    </message>
+    <message>
+        <source>From the traction power at the wheels or tracks to the drive&apos;s demand.</source>
+        <translation>Von der Zugleistung an Rädern oder Ketten bis zum Leistungsbedarf des Fahrantriebs.</translation>
+    </message>
+    <message>
+        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator (paper: 2.5 bar).</source>
+        <translation>Druck in der sich füllenden Kammer (oder am Drehwerksmotor), während die Last den Antrieb treibt (Paper: 2,5 bar).</translation>
+    </message>
+    <message>
+        <source>The wheels, tracks and driveline that spin up with the machine (about 1.05 on wheels, 1.10 on tracks).</source>
+        <translation>Räder, Ketten und Antriebsstrang, die mit der Maschine beschleunigt werden (etwa 1,05 bei Rädern, 1,10 bei Ketten).</translation>
     </message>
 </context>
 <context>
@@ -2755,10 +2644,6 @@
     <message>
         <source>the %1 cylinder&apos;s moment arm vanishes (%2 m): the cylinder line passes through its joint and the force would be infinite</source>
         <translation>der Hebelarm des Zylinders %1 verschwindet (%2 m): die Zylinderachse verläuft durch das Gelenk, die Kraft würde unendlich groß</translation>
-    </message>
-    <message>
-        <source>the traction force %1 kN exceeds the adhesion limit %2·m·g = %3 kN: the wheels would slip</source>
-        <translation>die Zugkraft %1 kN übersteigt die Kraftschlussgrenze %2·m·g = %3 kN: die Räder würden durchrutschen</translation>
     </message>
     <message>
         <source>&quot;dynamics&quot;: &quot;rigid_body&quot; is not available for the %1; its joint torques are quasi-static</source>
@@ -3066,6 +2951,632 @@
         <source>listing: entry %1 must be a task dict {&apos;task&apos;: …, &apos;params&apos;: {…}}, got %2</source>
         <translation>Listing: Eintrag %1 muss ein Aufgaben-Dict {&apos;task&apos;: …, &apos;params&apos;: {…}} sein, ist aber %2</translation>
     </message>
+    <message>
+        <source>&quot;powertrain&quot; must be an object {&quot;supply&quot;: …, &quot;drive&quot;: …}, got %1</source>
+        <translation>„powertrain“ muss ein Objekt {&quot;supply&quot;: …, &quot;drive&quot;: …} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>&quot;compare&quot; must be a list of variant objects, got %1</source>
+        <translation>„compare“ muss eine Liste von Variantenobjekten sein, ist aber %1</translation>
+    </message>
+</context>
+<context>
+    <name>Powertrain</name>
+    <message>
+        <source>variant %1: the battery runs empty after %2 h of the %3 h shift (state of charge %4 % at its end)</source>
+        <translation>Variante %1: Die Batterie ist nach %2 h der Schicht von %3 h leer (Ladezustand %4 % an ihrem Ende)</translation>
+    </message>
+    <message>
+        <source>variant %1: at t = %2 s: %3 (%4 samples)</source>
+        <translation>Variante %1: bei t = %2 s: %3 (%4 Abtastwerte)</translation>
+    </message>
+    <message>
+        <source>the flow demand exceeds the unit (%1 of its rating)</source>
+        <translation>der Volumenstrombedarf übersteigt die Einheit (%1 ihrer Nenngröße)</translation>
+    </message>
+    <message>
+        <source>flow saturated: the actuators need %1 × the pump&apos;s flow</source>
+        <translation>Volumenstrom gesättigt: Die Verbraucher brauchen das %1-Fache des Pumpenstroms</translation>
+    </message>
+    <message>
+        <source>the engine is overloaded at %1 kW (lug curve)</source>
+        <translation>der Motor ist bei %1 kW überlastet (Volllastkurve)</translation>
+    </message>
+    <message>
+        <source>an e-machine runs above its rating (%1 kW)</source>
+        <translation>eine E-Maschine läuft über ihrer Nennleistung (%1 kW)</translation>
+    </message>
+    <message>
+        <source>the battery&apos;s C-rate %1 exceeds its peak limit %2</source>
+        <translation>die C-Rate %1 der Batterie übersteigt ihre Spitzengrenze %2</translation>
+    </message>
+    <message>
+        <source>the battery runs empty (state of charge %1 %)</source>
+        <translation>die Batterie ist leer (Ladezustand %1 %)</translation>
+    </message>
+    <message>
+        <source>variant %1: the battery&apos;s 60 s mean C-rate %2 exceeds its continuous limit %3</source>
+        <translation>Variante %1: Die 60-s-Mittelwert-C-Rate %2 der Batterie übersteigt ihre Dauergrenze %3</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>must be a non-empty string</source>
+        <translation>muss eine nicht leere Zeichenkette sein</translation>
+    </message>
+    <message>
+        <source>must be true or false</source>
+        <translation>muss true oder false sein</translation>
+    </message>
+    <message>
+        <source>unknown key</source>
+        <translation>unbekannter Schlüssel</translation>
+    </message>
+    <message>
+        <source>must be one of %1, got %2</source>
+        <translation>muss eines von %1 sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>must be a number [%1], got %2</source>
+        <translation>muss eine Zahl [%1] sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source> (or &quot;auto&quot;)</source>
+        <translation> (oder &quot;auto&quot;)</translation>
+    </message>
+    <message>
+        <source>must be in %1 %2, got %3</source>
+        <translation>muss in %1 %2 liegen, ist aber %3</translation>
+    </message>
+    <message>
+        <source>must be an object, got %1</source>
+        <translation>muss ein Objekt sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be the id of a powertrain preset</source>
+        <translation>muss die ID einer Antriebsstrang-Vorlage sein</translation>
+    </message>
+    <message>
+        <source>no powertrain preset &quot;%1&quot;%2</source>
+        <translation>keine Antriebsstrang-Vorlage „%1“%2</translation>
+    </message>
+    <message>
+        <source>must be a list of variant objects {&quot;id&quot;: …}</source>
+        <translation>muss eine Liste von Variantenobjekten {&quot;id&quot;: …} sein</translation>
+    </message>
+    <message>
+        <source>every variant needs an &quot;id&quot;</source>
+        <translation>jede Variante braucht eine „id“</translation>
+    </message>
+    <message>
+        <source>the variant id &quot;%1&quot; is used twice</source>
+        <translation>die Varianten-ID „%1“ kommt zweimal vor</translation>
+    </message>
+    <message>
+        <source>--powertrain &quot;%1&quot;: give SUPPLY:DRIVE with SUPPLY one of %2 and DRIVE one of %3, a variant file, or none</source>
+        <translation>--powertrain „%1“: Geben Sie SUPPLY:DRIVE an (SUPPLY eines von %2, DRIVE eines von %3), eine Variantendatei oder none</translation>
+    </message>
+    <message>
+        <source>electro_hydraulic needs a DC bus: use the drive diesel_electric, battery, grid or fuel_cell, not %1</source>
+        <translation>electro_hydraulic braucht einen Gleichspannungs-Zwischenkreis: Wählen Sie den Antrieb diesel_electric, battery, grid oder fuel_cell, nicht %1</translation>
+    </message>
+    <message>
+        <source>the %1 motor has no displacement: set the machine&apos;s swing motor displacement (m³/rad) to supply it</source>
+        <translation>der Motor %1 hat kein Schluckvolumen: Geben Sie das Schluckvolumen des Drehwerksmotors der Maschine (m³/rad) an, um ihn zu versorgen</translation>
+    </message>
+    <message>
+        <source>low idle %1 rpm must be below the rated speed %2 rpm</source>
+        <translation>die Leerlaufdrehzahl %1 1/min muss unter der Nenndrehzahl %2 1/min liegen</translation>
+    </message>
+    <message>
+        <source>working speed %1 rpm is above the engine&apos;s high idle %2 rpm</source>
+        <translation>die Arbeitsdrehzahl %1 1/min liegt über der oberen Leerlaufdrehzahl %2 1/min des Motors</translation>
+    </message>
+</context>
+<context>
+    <name>PowertrainChoice</name>
+    <message>
+        <source>Open centre</source>
+        <translation>Open-Center</translation>
+    </message>
+    <message>
+        <source>Load sensing</source>
+        <translation>Load-Sensing</translation>
+    </message>
+    <message>
+        <source>Electro-hydraulic</source>
+        <translation>Elektrohydraulisch</translation>
+    </message>
+    <message>
+        <source>Diesel engine</source>
+        <translation>Dieselmotor</translation>
+    </message>
+    <message>
+        <source>HVO engine</source>
+        <translation>HVO-Motor</translation>
+    </message>
+    <message>
+        <source>Hydrogen engine</source>
+        <translation>Wasserstoffmotor</translation>
+    </message>
+    <message>
+        <source>Diesel-electric</source>
+        <translation>Dieselelektrisch</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Grid (cable)</source>
+        <translation>Netz (Kabel)</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Diesel</source>
+        <translation>Diesel</translation>
+    </message>
+    <message>
+        <source>Gas oil</source>
+        <translation>Gasöl</translation>
+    </message>
+    <message>
+        <source>HVO</source>
+        <translation>HVO</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>Constant speed</source>
+        <translation>Konstante Drehzahl</translation>
+    </message>
+    <message>
+        <source>Droop</source>
+        <translation>Drehzahlabfall (P-Grad)</translation>
+    </message>
+    <message>
+        <source>Variable speed</source>
+        <translation>Variable Drehzahl</translation>
+    </message>
+    <message>
+        <source>LFP</source>
+        <translation>LFP</translation>
+    </message>
+    <message>
+        <source>NMC</source>
+        <translation>NMC</translation>
+    </message>
+    <message>
+        <source>Lead-acid</source>
+        <translation>Blei-Säure</translation>
+    </message>
+</context>
+<context>
+    <name>PowertrainParameter</name>
+    <message>
+        <source>Air conditioning</source>
+        <translation>Klimaanlage</translation>
+    </message>
+    <message>
+        <source>Auxiliaries</source>
+        <translation>Nebenverbraucher</translation>
+    </message>
+    <message>
+        <source>Bleed flow</source>
+        <translation>Bleed-Volumenstrom</translation>
+    </message>
+    <message>
+        <source>Buffer battery</source>
+        <translation>Pufferbatterie</translation>
+    </message>
+    <message>
+        <source>Buffer state of charge held</source>
+        <translation>Gehaltener Ladezustand des Puffers</translation>
+    </message>
+    <message>
+        <source>Bypass share</source>
+        <translation>Umlaufanteil</translation>
+    </message>
+    <message>
+        <source>Charging breaks</source>
+        <translation>Ladepausen</translation>
+    </message>
+    <message>
+        <source>Charging power in breaks</source>
+        <translation>Ladeleistung in Pausen</translation>
+    </message>
+    <message>
+        <source>Chemistry</source>
+        <translation>Zellchemie</translation>
+    </message>
+    <message>
+        <source>Cylinder efficiency</source>
+        <translation>Wirkungsgrad Zylinder</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Antrieb</translation>
+    </message>
+    <message>
+        <source>Filter time constant</source>
+        <translation>Filterzeitkonstante</translation>
+    </message>
+    <message>
+        <source>Friction at zero speed</source>
+        <translation>Reibung bei Drehzahl null</translation>
+    </message>
+    <message>
+        <source>Friction coefficient</source>
+        <translation>Reibungskoeffizient</translation>
+    </message>
+    <message>
+        <source>Friction per speed</source>
+        <translation>Reibung je Drehzahl</translation>
+    </message>
+    <message>
+        <source>Friction share at zero displacement</source>
+        <translation>Reibungsanteil bei Verdrängung null</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Indicated efficiency</source>
+        <translation>Indizierter Wirkungsgrad</translation>
+    </message>
+    <message>
+        <source>Initial state of charge</source>
+        <translation>Anfangsladezustand</translation>
+    </message>
+    <message>
+        <source>Leakage coefficient</source>
+        <translation>Leckagekoeffizient</translation>
+    </message>
+    <message>
+        <source>Low idle</source>
+        <translation>Leerlaufdrehzahl</translation>
+    </message>
+    <message>
+        <source>Margin</source>
+        <translation>Differenzdruck</translation>
+    </message>
+    <message>
+        <source>Motor efficiency</source>
+        <translation>Wirkungsgrad Hydromotor</translation>
+    </message>
+    <message>
+        <source>Neutral pressure</source>
+        <translation>Umlaufdruck in Neutralstellung</translation>
+    </message>
+    <message>
+        <source>Nominal energy</source>
+        <translation>Nennenergie</translation>
+    </message>
+    <message>
+        <source>PTO efficiency</source>
+        <translation>Wirkungsgrad Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Pressure above the load</source>
+        <translation>Druck über der Last</translation>
+    </message>
+    <message>
+        <source>Pump drive</source>
+        <translation>Pumpenantrieb</translation>
+    </message>
+    <message>
+        <source>Rated flow</source>
+        <translation>Nennvolumenstrom</translation>
+    </message>
+    <message>
+        <source>Rated power</source>
+        <translation>Nennleistung</translation>
+    </message>
+    <message>
+        <source>Rated pressure</source>
+        <translation>Nenndruck</translation>
+    </message>
+    <message>
+        <source>Rated speed</source>
+        <translation>Nenndrehzahl</translation>
+    </message>
+    <message>
+        <source>Shift length</source>
+        <translation>Schichtdauer</translation>
+    </message>
+    <message>
+        <source>Speed control</source>
+        <translation>Drehzahlregelung</translation>
+    </message>
+    <message>
+        <source>Standby flow share</source>
+        <translation>Standby-Förderanteil</translation>
+    </message>
+    <message>
+        <source>Standby pressure</source>
+        <translation>Standby-Druck</translation>
+    </message>
+    <message>
+        <source>State-of-charge gain</source>
+        <translation>Ladezustands-Verstärkung</translation>
+    </message>
+    <message>
+        <source>Supply</source>
+        <translation>Versorgung</translation>
+    </message>
+    <message>
+        <source>Traction motor</source>
+        <translation>Fahrmotor</translation>
+    </message>
+    <message>
+        <source>Transmission efficiency</source>
+        <translation>Getriebewirkungsgrad</translation>
+    </message>
+    <message>
+        <source>Viscous drag coefficient</source>
+        <translation>Koeffizient viskose Reibung</translation>
+    </message>
+    <message>
+        <source>Work share</source>
+        <translation>Arbeitsanteil</translation>
+    </message>
+    <message>
+        <source>Working speed</source>
+        <translation>Arbeitsdrehzahl</translation>
+    </message>
+</context>
+<context>
+    <name>PowertrainParameterGroup</name>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Consumers</source>
+        <translation>Verbraucher</translation>
+    </message>
+    <message>
+        <source>E-machine</source>
+        <translation>E-Maschine</translation>
+    </message>
+    <message>
+        <source>Engine</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Hydraulic supply</source>
+        <translation>Hydraulikversorgung</translation>
+    </message>
+    <message>
+        <source>Load sensing</source>
+        <translation>Load-Sensing</translation>
+    </message>
+    <message>
+        <source>Open centre</source>
+        <translation>Open-Center</translation>
+    </message>
+    <message>
+        <source>Prime mover</source>
+        <translation>Primärantrieb</translation>
+    </message>
+    <message>
+        <source>Pump</source>
+        <translation>Pumpe</translation>
+    </message>
+    <message>
+        <source>Shift</source>
+        <translation>Schicht</translation>
+    </message>
+</context>
+<context>
+    <name>PowertrainParameterHelp</name>
+    <message>
+        <source>A constant load on top of the auxiliaries.</source>
+        <translation>Eine konstante Last zusätzlich zu den Nebenverbrauchern.</translation>
+    </message>
+    <message>
+        <source>A traction motor of its own; 0 = the pump&apos;s.</source>
+        <translation>Ein eigener Fahrmotor; 0 = der der Pumpe.</translation>
+    </message>
+    <message>
+        <source>Circulation pressure at full flow in neutral.</source>
+        <translation>Umlaufdruck bei vollem Förderstrom in Neutralstellung.</translation>
+    </message>
+    <message>
+        <source>Correction (SoC_ref − SoC)·P_1C added to the filtered power.</source>
+        <translation>Korrektur (SoC_ref − SoC)·P_1C, zur gefilterten Leistung addiert.</translation>
+    </message>
+    <message>
+        <source>Coulomb friction ∝ pressure.</source>
+        <translation>Coulombsche Reibung ∝ Druck.</translation>
+    </message>
+    <message>
+        <source>D_max·ω_r of the pump (or of each EH unit).</source>
+        <translation>D_max·ω_r der Pumpe (oder jeder EH-Einheit).</translation>
+    </message>
+    <message>
+        <source>Fan, alternator, controls: a constant load.</source>
+        <translation>Lüfter, Lichtmaschine, Steuerung: eine konstante Last.</translation>
+    </message>
+    <message>
+        <source>Flow through the LS bleed orifice, a share of Q_r.</source>
+        <translation>Volumenstrom durch die LS-Bleed-Blende, als Anteil von Q_r.</translation>
+    </message>
+    <message>
+        <source>Friction at x = 0 relative to full displacement.</source>
+        <translation>Reibung bei x = 0 bezogen auf volle Verdrängung.</translation>
+    </message>
+    <message>
+        <source>Friction of the hydraulic cylinders.</source>
+        <translation>Reibung der Hydraulikzylinder.</translation>
+    </message>
+    <message>
+        <source>Friction of the hydraulic motors (swing).</source>
+        <translation>Reibung der Hydromotoren (Drehwerk).</translation>
+    </message>
+    <message>
+        <source>From LPG&apos;s drive demand to the shaft or bus (0.80 for a torque converter, 1 where the drive demand already ends there).</source>
+        <translation>Vom Fahrantriebsbedarf in LPG bis zur Welle oder zum Zwischenkreis (0,80 für einen Drehmomentwandler, 1, wo der Fahrantriebsbedarf bereits dort endet).</translation>
+    </message>
+    <message>
+        <source>From the PTO shaft to the prime mover.</source>
+        <translation>Von der Zapfwelle bis zum Primärantrieb.</translation>
+    </message>
+    <message>
+        <source>Fuel of a combustion engine: density, heating value and CO₂ (diesel EN 590, gas oil, HVO, hydrogen).</source>
+        <translation>Kraftstoff eines Verbrennungsmotors: Dichte, Heizwert und CO₂ (Diesel EN 590, Gasöl, HVO, Wasserstoff).</translation>
+    </message>
+    <message>
+        <source>Hours per shift.</source>
+        <translation>Stunden je Schicht.</translation>
+    </message>
+    <message>
+        <source>Idle speed: the rest of the shift and the NRTC&apos;s 0 %.</source>
+        <translation>Leerlaufdrehzahl: der Rest der Schicht und die 0 % des NRTC.</translation>
+    </message>
+    <message>
+        <source>Laminar leakage Q_L = C_s·Q_r·p̂.</source>
+        <translation>Laminare Leckage Q_L = C_s·Q_r·p̂.</translation>
+    </message>
+    <message>
+        <source>Low-pass filter of the bus power the cell follows.</source>
+        <translation>Tiefpassfilter der Zwischenkreisleistung, der die Zelle folgt.</translation>
+    </message>
+    <message>
+        <source>NMC high-power buffer (3C charge and continuous, 5C peak).</source>
+        <translation>NMC-Hochleistungspuffer (3C Laden und Dauer, 5C Spitze).</translation>
+    </message>
+    <message>
+        <source>Negative flow control&apos;s standby flow; 1 = a fixed gear pump.</source>
+        <translation>Standby-Förderstrom der Negative-Flow-Control; 1 = eine Konstant-Zahnradpumpe.</translation>
+    </message>
+    <message>
+        <source>Net rated power; 0 = &quot;auto&quot; (1.25 × the mean bus power, rounded up to 5 kW).</source>
+        <translation>Netto-Nennleistung; 0 = „auto“ (1,25 × mittlere Zwischenkreisleistung, auf 5 kW aufgerundet).</translation>
+    </message>
+    <message>
+        <source>Opportunity charging of the battery during breaks.</source>
+        <translation>Zwischenladen der Batterie in den Pausen.</translation>
+    </message>
+    <message>
+        <source>P_0 = P_r·(a_0 + a_1·n̂): the fuel power at no load.</source>
+        <translation>P_0 = P_r·(a_0 + a_1·n̂): die Kraftstoffleistung ohne Last.</translation>
+    </message>
+    <message>
+        <source>Pack data (energy density, DoD, resistance, C-rate limits).</source>
+        <translation>Pack-Daten (Energiedichte, Entladetiefe, Innenwiderstand, C-Raten-Grenzen).</translation>
+    </message>
+    <message>
+        <source>Pack energy; 0 = &quot;auto&quot; (sized for the shift at DoD and end-of-life state of health).</source>
+        <translation>Energie des Packs; 0 = „auto“ (für die Schicht ausgelegt, mit Entladetiefe und Alterungszustand am Lebensende).</translation>
+    </message>
+    <message>
+        <source>Pressure the loss coefficients refer to.</source>
+        <translation>Druck, auf den sich die Verlustkoeffizienten beziehen.</translation>
+    </message>
+    <message>
+        <source>Pump pressure above the highest load while moving.</source>
+        <translation>Pumpendruck über der höchsten Last während der Bewegung.</translation>
+    </message>
+    <message>
+        <source>Pump pressure above the highest load.</source>
+        <translation>Pumpendruck über der höchsten Last.</translation>
+    </message>
+    <message>
+        <source>Pump pressure while no actuator moves.</source>
+        <translation>Pumpendruck, solange sich kein Antrieb bewegt.</translation>
+    </message>
+    <message>
+        <source>Rated power of the combustion engine.</source>
+        <translation>Nennleistung des Verbrennungsmotors.</translation>
+    </message>
+    <message>
+        <source>Share of the pump flow that bypasses while moving.</source>
+        <translation>Anteil des Pumpenstroms, der während der Bewegung umläuft.</translation>
+    </message>
+    <message>
+        <source>Share of the shift the cycle repeats; the rest idles.</source>
+        <translation>Anteil der Schicht, in dem sich der Zyklus wiederholt; im Rest läuft die Maschine im Leerlauf.</translation>
+    </message>
+    <message>
+        <source>Slope of the Willans line: P_f = P_0 + P_e/η_i.</source>
+        <translation>Steigung der Willans-Linie: P_f = P_0 + P_e/η_i.</translation>
+    </message>
+    <message>
+        <source>Speed at rated power.</source>
+        <translation>Drehzahl bei Nennleistung.</translation>
+    </message>
+    <message>
+        <source>Speed the engine holds with the constant-speed control.</source>
+        <translation>Drehzahl, die der Motor mit der Konstantdrehzahlregelung hält.</translation>
+    </message>
+    <message>
+        <source>Speed-proportional part of the friction power P_0.</source>
+        <translation>Drehzahlproportionaler Anteil der Reibleistung P_0.</translation>
+    </message>
+    <message>
+        <source>State of charge at the start.</source>
+        <translation>Ladezustand zu Beginn.</translation>
+    </message>
+    <message>
+        <source>State of charge the controller holds.</source>
+        <translation>Ladezustand, den die Regelung hält.</translation>
+    </message>
+    <message>
+        <source>The e-machine of the pump (diesel-electric: the generator).</source>
+        <translation>Die E-Maschine der Pumpe (dieselelektrisch: der Generator).</translation>
+    </message>
+    <message>
+        <source>The prime mover and its energy carrier: a diesel, HVO or H₂ engine on the shaft; diesel-electric, battery, cable (grid) or fuel cell on a DC bus (powertrain.md §2).</source>
+        <translation>Der Primärantrieb und sein Energieträger: ein Diesel-, HVO- oder H₂-Motor an der Welle; dieselelektrisch, Batterie, Kabel (Netz) oder Brennstoffzelle an einem Gleichspannungs-Zwischenkreis (powertrain.md §2).</translation>
+    </message>
+    <message>
+        <source>Time per shift the battery charges.</source>
+        <translation>Zeit je Schicht, in der die Batterie lädt.</translation>
+    </message>
+    <message>
+        <source>Viscous drag ∝ speed².</source>
+        <translation>Viskose Reibung ∝ Drehzahl².</translation>
+    </message>
+    <message>
+        <source>constant: the working speed; droop: n = n_hi − (n_hi − n_r)·P/P_r with n_hi = 1.07·n_r.</source>
+        <translation>constant: die Arbeitsdrehzahl; droop: n = n_hi − (n_hi − n_r)·P/P_r mit n_hi = 1,07·n_r.</translation>
+    </message>
+    <message>
+        <source>constant_speed: a variable pump at the engine&apos;s or e-motor&apos;s speed; variable_speed: an e-motor turns a fixed pump as fast as the flow needs.</source>
+        <translation>constant_speed: eine Verstellpumpe mit der Drehzahl des Motors oder E-Motors; variable_speed: ein E-Motor dreht eine Konstantpumpe so schnell, wie der Volumenstrom es verlangt.</translation>
+    </message>
+    <message>
+        <source>open_centre: one pump, open-centre valves; load_sensing: one pump, load-sensing control; electro_hydraulic: a pump and e-machine per actuator on a DC bus (powertrain.md §1.3).</source>
+        <translation>open_centre: eine Pumpe, Open-Center-Ventile; load_sensing: eine Pumpe mit Load-Sensing-Regelung; electro_hydraulic: je Antrieb eine Pumpe und E-Maschine an einem Gleichspannungs-Zwischenkreis (powertrain.md §1.3).</translation>
+    </message>
+</context>
+<context>
+    <name>PowertrainVariants</name>
+    <message>
+        <source>A variant needs a name.</source>
+        <translation>Eine Variante braucht einen Namen.</translation>
+    </message>
+    <message>
+        <source>A variant name cannot start or end with a space.</source>
+        <translation>Ein Variantenname kann nicht mit einem Leerzeichen beginnen oder enden.</translation>
+    </message>
+    <message>
+        <source>There is already a variant named “%1”: every variant needs a name of its own.</source>
+        <translation>Es gibt bereits eine Variante „%1“: Jede Variante braucht einen eigenen Namen.</translation>
+    </message>
 </context>
 <context>
     <name>RemoveTasksCommand</name>
@@ -3134,6 +3645,10 @@
     <message>
         <source> (from cycle %1 on: the cycle does not end where it starts)</source>
         <translation> (ab Zyklus %1: der Zyklus endet nicht dort, wo er beginnt)</translation>
+    </message>
+    <message>
+        <source>the plan lasts %1 s: at Δt = %2 s that is more than %3 samples, the most LPG supports (check velocity_max and duration, or raise the sample interval)</source>
+        <translation>der Plan dauert %1 s: bei Δt = %2 s sind das mehr als %3 Abtastwerte, das Maximum von LPG (velocity_max und duration prüfen oder das Abtastintervall vergrößern)</translation>
     </message>
 </context>
 <context>
@@ -3392,10 +3907,6 @@
         <translation>In das Haufwerk fahren: Eindringkraft K_p·b·(x − x_pile), die Schaufel füllt sich bis f_pen·m_max.</translation>
     </message>
     <message>
-        <source>Hold every DOF for the duration.</source>
-        <translation>Alle Freiheitsgrade für die Dauer der Aufgabe halten.</translation>
-    </message>
-    <message>
         <source>Hold every joint for the duration.</source>
         <translation>Alle Gelenke für die Dauer der Aufgabe halten.</translation>
     </message>
@@ -3478,10 +3989,6 @@
     <message>
         <source>Tip the bucket (ψ decreases); the payload ramps to 0 with the progress.</source>
         <translation>Schaufel auskippen (ψ nimmt ab); die Nutzlast sinkt mit dem Bewegungsfortschritt auf 0.</translation>
-    </message>
-    <message>
-        <source>Travel along x (forward or reverse); value_ini/value_fin may be omitted.</source>
-        <translation>Fahren entlang x (vorwärts oder rückwärts); value_ini/value_fin können entfallen.</translation>
     </message>
     <message>
         <source>Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r)).</source>
@@ -4529,6 +5036,22 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <source>Surface, grade, implement, soil … of the selected task</source>
         <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
     </message>
+    <message>
+        <source>Powertrain Variants</source>
+        <translation>Antriebsstrang-Varianten</translation>
+    </message>
+    <message>
+        <source>Powertrain</source>
+        <translation>Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Po&amp;wertrain</source>
+        <translation>An&amp;triebsstrang</translation>
+    </message>
+    <message>
+        <source>Hydraulic supply, prime mover and the variants to compare</source>
+        <translation>Hydraulikversorgung, Primärantrieb und die Varianten zum Vergleich</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::PlanDocument</name>
@@ -4964,6 +5487,223 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     </message>
 </context>
 <context>
+    <name>lpg::ui::PowertrainPanel</name>
+    <message>
+        <source>Add Default Powertrain</source>
+        <translation>Standard-Antriebsstrang hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Umbenennen…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Remove Powertrain</source>
+        <translation>Antriebsstrang entfernen</translation>
+    </message>
+    <message>
+        <source>Compute the plan through the machine type&apos;s default hydraulic supply and prime mover (undoable)</source>
+        <translation>Den Plan über die Standard-Hydraulikversorgung und den Standard-Primärantrieb des Maschinentyps berechnen (rückgängig machbar)</translation>
+    </message>
+    <message>
+        <source>The variants computed on the same cycle; the first is the reference of the savings. Double-click to rename.</source>
+        <translation>Die auf demselben Zyklus berechneten Varianten; die erste ist die Referenz der Einsparungen. Doppelklick zum Umbenennen.</translation>
+    </message>
+    <message>
+        <source>Add a variant with its own supply and drive to compare</source>
+        <translation>Eine Variante mit eigener Versorgung und eigenem Antrieb zum Vergleich hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add a copy of the selected variant</source>
+        <translation>Eine Kopie der ausgewählten Variante hinzufügen</translation>
+    </message>
+    <message>
+        <source>Rename the selected variant</source>
+        <translation>Die ausgewählte Variante umbenennen</translation>
+    </message>
+    <message>
+        <source>Remove the selected variant from the comparison</source>
+        <translation>Die ausgewählte Variante aus dem Vergleich entfernen</translation>
+    </message>
+    <message>
+        <source>Compute the plan at the actuators only, without supply and prime mover (undoable)</source>
+        <translation>Den Plan nur an den Antrieben berechnen, ohne Versorgung und Primärantrieb (rückgängig machbar)</translation>
+    </message>
+    <message>
+        <source>Duplicate Variant</source>
+        <translation>Variante duplizieren</translation>
+    </message>
+    <message>
+        <source>Remove Variant</source>
+        <translation>Variante entfernen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Variants&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Varianten&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No powertrain&lt;/b&gt;: the plan is computed at the actuators.&lt;br&gt;&lt;br&gt;Add the machine type&apos;s default powertrain (%1) to compute the hydraulic supply and the prime mover: fuel, battery or hydrogen per hour and per shift, and variants to compare.</source>
+        <translation>&lt;b&gt;Kein Antriebsstrang&lt;/b&gt;: Der Plan wird an den Antrieben berechnet.&lt;br&gt;&lt;br&gt;Fügen Sie den Standard-Antriebsstrang des Maschinentyps (%1) hinzu, um Hydraulikversorgung und Primärantrieb zu berechnen: Kraftstoff, Batterie oder Wasserstoff je Stunde und je Schicht, und Varianten zum Vergleich.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No powertrain&lt;/b&gt;: the plan is computed at the actuators. This machine type has no default powertrain.</source>
+        <translation>&lt;b&gt;Kein Antriebsstrang&lt;/b&gt;: Der Plan wird an den Antrieben berechnet. Dieser Maschinentyp hat keinen Standard-Antriebsstrang.</translation>
+    </message>
+    <message>
+        <source>(reference)</source>
+        <translation>(Referenz)</translation>
+    </message>
+    <message>
+        <source>Variant “%1”: %2</source>
+        <translation>Variante „%1“: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Powertrain with errors&lt;/b&gt;&lt;br&gt;The plan is computed at the actuators until they are fixed in the plan file, or the powertrain is removed.</source>
+        <translation>&lt;b&gt;Antriebsstrang mit Fehlern&lt;/b&gt;&lt;br&gt;Der Plan wird an den Antrieben berechnet, bis sie in der Plandatei behoben sind oder der Antriebsstrang entfernt ist.</translation>
+    </message>
+    <message>
+        <source>from the default of the %1 (%2)</source>
+        <translation>aus dem Standard für %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) changed (bold)</source>
+        <translation>
+            <numerusform>%n Parameter geändert (fett)</numerusform>
+            <numerusform>%n Parameter geändert (fett)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>ideal: no losses (an upper bound)</source>
+        <translation>ideal: keine Verluste (eine obere Schranke)</translation>
+    </message>
+    <message>
+        <source>Add the default powertrain</source>
+        <translation>Standard-Antriebsstrang hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove the powertrain</source>
+        <translation>Antriebsstrang entfernen</translation>
+    </message>
+    <message>
+        <source>The plan has no powertrain to add a variant to.</source>
+        <translation>Der Plan hat keinen Antriebsstrang, zu dem eine Variante hinzukommen könnte.</translation>
+    </message>
+    <message>
+        <source>Add the variant %1</source>
+        <translation>Variante %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Select the variant to duplicate.</source>
+        <translation>Wählen Sie die Variante, die dupliziert werden soll.</translation>
+    </message>
+    <message>
+        <source>Duplicate the variant %1</source>
+        <translation>Variante %1 duplizieren</translation>
+    </message>
+    <message>
+        <source>Select the variant to rename.</source>
+        <translation>Wählen Sie die Variante, die umbenannt werden soll.</translation>
+    </message>
+    <message>
+        <source>Rename the variant %1 to %2</source>
+        <translation>Variante %1 in %2 umbenennen</translation>
+    </message>
+    <message>
+        <source>Select the variant to remove.</source>
+        <translation>Wählen Sie die Variante, die entfernt werden soll.</translation>
+    </message>
+    <message>
+        <source>The only variant cannot be removed: use Remove Powertrain to compute the plan at the actuators.</source>
+        <translation>Die einzige Variante kann nicht entfernt werden: Mit „Antriebsstrang entfernen“ wird der Plan an den Antrieben berechnet.</translation>
+    </message>
+    <message>
+        <source>Remove the variant %1</source>
+        <translation>Variante %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Add Variant</source>
+        <translation>Variante hinzufügen</translation>
+    </message>
+    <message>
+        <source>Hydraulic supply:</source>
+        <translation>Hydraulikversorgung:</translation>
+    </message>
+    <message>
+        <source>Prime mover:</source>
+        <translation>Primärantrieb:</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rename Variant</source>
+        <translation>Variante umbenennen</translation>
+    </message>
+    <message>
+        <source>Name of the variant:</source>
+        <translation>Name der Variante:</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::PowertrainParameterModel</name>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>symbol %1</source>
+        <translation>Symbol %1</translation>
+    </message>
+    <message>
+        <source>no unit</source>
+        <translation>ohne Einheit</translation>
+    </message>
+    <message>
+        <source>unit %1</source>
+        <translation>Einheit %1</translation>
+    </message>
+    <message>
+        <source>valid %1</source>
+        <translation>gültig %1</translation>
+    </message>
+    <message>
+        <source>0 = auto</source>
+        <translation>0 = auto</translation>
+    </message>
+    <message>
+        <source>one of %1</source>
+        <translation>eines von %1</translation>
+    </message>
+    <message>
+        <source>key %1</source>
+        <translation>Schlüssel %1</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Change %1 of %2</source>
+        <translation>%1 von %2 ändern</translation>
+    </message>
+</context>
+<context>
     <name>lpg::ui::ReportExporter</name>
     <message>
         <source>Could not export %1:
@@ -5219,6 +5959,206 @@ Doppelklicken oder Eingabetaste drücken, um diese Maschine für den Plan zu ver
 Double-click, press Enter or drag it into the plan to add it after the selected task.</source>
         <translation>%1 (%2)
 Doppelklicken, Eingabetaste drücken oder in den Plan ziehen, um sie nach der ausgewählten Aufgabe hinzuzufügen.</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::VariantTable</name>
+    <message>
+        <source>&amp;Copy Variant Rows</source>
+        <translation>Varianten&amp;zeilen kopieren</translation>
+    </message>
+    <message>
+        <source>Copy the selected variants (all when none is selected) as spreadsheet rows with a header</source>
+        <translation>Die ausgewählten Varianten (alle, wenn keine ausgewählt ist) als Tabellenzeilen mit Kopfzeile kopieren</translation>
+    </message>
+    <message>
+        <source>No powertrain: the plan is computed at the actuators. Add one in the Powertrain panel to compare fuel, battery and hydrogen here.</source>
+        <translation>Kein Antriebsstrang: Der Plan wird an den Antrieben berechnet. Fügen Sie im Bereich „Antriebsstrang“ einen hinzu, um hier Kraftstoff, Batterie und Wasserstoff zu vergleichen.</translation>
+    </message>
+    <message>
+        <source>The powertrain was not computed: see the Plan Check.</source>
+        <translation>Der Antriebsstrang wurde nicht berechnet: siehe Planprüfung.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n variant(s) · per hour of work and per shift of %1 (work share %2) · savings against “%3”</source>
+        <translation>
+            <numerusform>%n Variante · je Arbeitsstunde und je Schicht von %1 (Arbeitsanteil %2) · Einsparungen gegenüber „%3“</numerusform>
+            <numerusform>%n Varianten · je Arbeitsstunde und je Schicht von %1 (Arbeitsanteil %2) · Einsparungen gegenüber „%3“</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing to copy: no powertrain variants were computed.</source>
+        <translation>Nichts zu kopieren: Es wurden keine Antriebsstrang-Varianten berechnet.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied %n variant row(s) as tab-separated text</source>
+        <translation>
+            <numerusform>%n Variantenzeile als tabulatorgetrennten Text kopiert</numerusform>
+            <numerusform>%n Variantenzeilen als tabulatorgetrennten Text kopiert</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::VariantTableModel</name>
+    <message>
+        <source>The first variant is the reference of the savings.</source>
+        <translation>Die erste Variante ist die Referenz der Einsparungen.</translation>
+    </message>
+    <message>
+        <source>Does not apply to this powertrain</source>
+        <translation>Gilt nicht für diesen Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Per hour of work (the plan&apos;s cycles repeated)</source>
+        <translation>Je Arbeitsstunde (die Zyklen des Plans wiederholt)</translation>
+    </message>
+    <message>
+        <source>Per shift: the cycles for the shift&apos;s work share, idling for the rest</source>
+        <translation>Je Schicht: die Zyklen für den Arbeitsanteil der Schicht, im Rest Leerlauf</translation>
+    </message>
+    <message>
+        <source>Battery a shift needs at the beginning of life (BoL): the shift&apos;s energy over the usable depth of discharge</source>
+        <translation>Batterie, die eine Schicht zu Lebensbeginn (BoL) braucht: die Energie der Schicht durch die nutzbare Entladetiefe</translation>
+    </message>
+    <message>
+        <source>Battery a shift needs at the end of life (EoL): at 80 % state of health</source>
+        <translation>Batterie, die eine Schicht am Lebensende (EoL) braucht: bei 80 % Alterungszustand</translation>
+    </message>
+    <message>
+        <source>Of the battery installed</source>
+        <translation>Der eingebauten Batterie</translation>
+    </message>
+    <message>
+        <source>Highest battery current over the run, in multiples of its capacity</source>
+        <translation>Höchster Batteriestrom im Lauf, als Vielfaches ihrer Kapazität</translation>
+    </message>
+    <message>
+        <source>Lowest state of charge over the shift</source>
+        <translation>Niedrigster Ladezustand über die Schicht</translation>
+    </message>
+    <message>
+        <source>Hydrogen tank for one shift (350 bar)</source>
+        <translation>Wasserstofftank für eine Schicht (350 bar)</translation>
+    </message>
+    <message>
+        <source>Less energy drawn from the carrier than the first variant</source>
+        <translation>Weniger Energie aus dem Energieträger als die erste Variante</translation>
+    </message>
+    <message>
+        <source>Less fuel than the first variant</source>
+        <translation>Weniger Kraftstoff als die erste Variante</translation>
+    </message>
+    <message>
+        <source>Variant</source>
+        <translation>Variante</translation>
+    </message>
+    <message>
+        <source>Supply</source>
+        <translation>Versorgung</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Antrieb</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>H₂</source>
+        <translation>H₂</translation>
+    </message>
+    <message>
+        <source>CO₂
+fossil</source>
+        <translation>CO₂
+fossil</translation>
+    </message>
+    <message>
+        <source>Mean
+power</source>
+        <translation>Mittlere
+Leistung</translation>
+    </message>
+    <message>
+        <source>Fuel per
+shift</source>
+        <translation>Kraftstoff
+je Schicht</translation>
+    </message>
+    <message>
+        <source>Battery
+BoL</source>
+        <translation>Batterie
+BoL</translation>
+    </message>
+    <message>
+        <source>Battery
+EoL</source>
+        <translation>Batterie
+EoL</translation>
+    </message>
+    <message>
+        <source>Battery
+mass</source>
+        <translation>Batterie-
+masse</translation>
+    </message>
+    <message>
+        <source>Battery
+volume</source>
+        <translation>Batterie-
+volumen</translation>
+    </message>
+    <message>
+        <source>Peak
+C-rate</source>
+        <translation>Spitzen-
+C-Rate</translation>
+    </message>
+    <message>
+        <source>Min. state
+of charge</source>
+        <translation>Min. Lade-
+zustand</translation>
+    </message>
+    <message>
+        <source>H₂ per
+shift</source>
+        <translation>H₂ je
+Schicht</translation>
+    </message>
+    <message>
+        <source>H₂ tank
+mass</source>
+        <translation>H₂-Tank
+Masse</translation>
+    </message>
+    <message>
+        <source>H₂ tank
+volume</source>
+        <translation>H₂-Tank
+Volumen</translation>
+    </message>
+    <message>
+        <source>Energy
+saving</source>
+        <translation>Energie-
+einsparung</translation>
+    </message>
+    <message>
+        <source>Fuel
+saving</source>
+        <translation>Kraftstoff-
+einsparung</translation>
     </message>
 </context>
 <context>

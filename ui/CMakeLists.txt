@@ -38,12 +38,17 @@ add_library(lpg_ui STATIC
     plantablemodel.cpp plantablemodel.h
     plansettingsdialog.cpp plansettingsdialog.h
     poseview.cpp poseview.h
+    powertrainpanel.cpp powertrainpanel.h
+    powertrainparameterdelegate.cpp powertrainparameterdelegate.h
+    powertrainparametermodel.cpp powertrainparametermodel.h
+    powertrainvariants.cpp powertrainvariants.h
     quantityspinbox.cpp quantityspinbox.h
     preferences.cpp preferences.h
     removetaskscommand.cpp removetaskscommand.h
     reportexport.cpp reportexport.h
     reportexporter.cpp reportexporter.h
     setmachinecommand.cpp setmachinecommand.h
+    setpowertraincommand.cpp setpowertraincommand.h
     setsettingscommand.cpp setsettingscommand.h
     settaskcommand.cpp settaskcommand.h
     startedit.cpp startedit.h
@@ -55,6 +60,8 @@ add_library(lpg_ui STATIC
     taskselectormodel.cpp taskselectormodel.h
     undocommands.h
     units.cpp units.h
+    varianttable.cpp varianttable.h
+    varianttablemodel.cpp varianttablemodel.h
 )
 add_library(lpg::ui ALIAS lpg_ui)
 target_include_directories(lpg_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

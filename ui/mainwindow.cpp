@@ -10,6 +10,7 @@
 #include "plansettingsdialog.h"
 #include "plantablemodel.h"
 #include "poseview.h"
+#include "powertrainpanel.h"
 #include "preferences.h"
 #include "reportexporter.h"
 #include "setsettingscommand.h"
@@ -17,6 +18,7 @@
 #include "taskparameterspanel.h"
 #include "taskselector.h"
 #include "units.h"
+#include "varianttable.h"
 
 #include "core/messages.h"
 
@@ -81,6 +83,10 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
         planEditor_->addTask(name);
         planEditor_->view()->setFocus();
     });
+    connect(powertrainPanel_, &PowertrainPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(variantTable_, &VariantTable::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
     connect(checkPanel_, &CheckPanel::taskActivated, this, [this](int task) {
         planEditor_->selectRows({task});
         planEditor_->view()->setFocus();
@@ -126,6 +132,13 @@ void MainWindow::createDocks() {
     summaryDock_->setWidget(summaryPanel_);
     addDockWidget(Qt::BottomDockWidgetArea, summaryDock_);
     tabifyDockWidget(checkDock_, summaryDock_);
+
+    variantTable_ = new VariantTable(document_, this);
+    variantDock_ = new QDockWidget(tr("Powertrain Variants"), this);
+    variantDock_->setObjectName(QStringLiteral("VariantDock"));
+    variantDock_->setWidget(variantTable_);
+    addDockWidget(Qt::BottomDockWidgetArea, variantDock_);
+    tabifyDockWidget(checkDock_, variantDock_);
     checkDock_->raise();
 
     auto* history = new QUndoView(document_->undoStack(), this);
@@ -142,6 +155,23 @@ void MainWindow::createDocks() {
     taskParametersDock_->setWidget(taskParameters_);
     addDockWidget(Qt::RightDockWidgetArea, taskParametersDock_);
     tabifyDockWidget(machineDock_, taskParametersDock_);
+
+    powertrainPanel_ = new PowertrainPanel(document_, this);
+    powertrainDock_ = new QDockWidget(tr("Powertrain"), this);
+    powertrainDock_->setObjectName(QStringLiteral("PowertrainDock"));
+    powertrainDock_->setWidget(powertrainPanel_);
+    // The full height for its parameters, beside the selector (a fourth tab on the right would
+    // be unreadable).
+    addDockWidget(Qt::LeftDockWidgetArea, powertrainDock_);
+    tabifyDockWidget(taskDock_, powertrainDock_);
+    taskDock_->raise();
+    // Its parameter labels need more room than the selector's list: raised, it widens its
+    // column (to at most 22 % of the window).
+    connect(powertrainDock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        const int wanted = std::min(300, width() * 22 / 100);
+        if (visible && !powertrainDock_->isFloating() && powertrainDock_->width() < wanted)
+            resizeDocks({powertrainDock_}, {wanted}, Qt::Horizontal);
+    });
     machineDock_->raise();
 }
 
@@ -202,13 +232,22 @@ void MainWindow::createMenus() {
     QAction* settings = edit->addAction(tr("Plan &Settings…"), this, &MainWindow::editPlanSettings);
     settings->setObjectName(QStringLiteral("PlanSettingsAction"));
     settings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
+    QAction* powertrain = edit->addAction(tr("Po&wertrain"), this, [this] {
+        powertrainDock_->show();
+        powertrainDock_->raise();
+        variantDock_->show();
+        variantDock_->raise();
+    });
+    powertrain->setObjectName(QStringLiteral("PowertrainAction"));
+    powertrain->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
+    powertrain->setToolTip(tr("Hydraulic supply, prime mover and the variants to compare"));
 
     edit->addSeparator();
     edit->addAction(chartPanel_->copyCsvAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock : {taskDock_, machineDock_, taskParametersDock_, poseDock_, checkDock_,
-                              summaryDock_, historyDock_})
+    for (QDockWidget* dock : {taskDock_, machineDock_, taskParametersDock_, powertrainDock_,
+                              poseDock_, checkDock_, summaryDock_, variantDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
     QMenu* charts = menuBar()->addMenu(tr("&Charts"));
     charts->addAction(chartPanel_->resetZoomAction());
@@ -341,7 +380,9 @@ void MainWindow::showEvent(QShowEvent* event) {
     const int h = height();
     if (w < 1200) {
         // Too narrow for three columns: the machine shares the left side with the selector,
-        // the pose view sits under them (split first: a tabbed dock cannot be split).
+        // the pose view sits under them (split first: a tabbed dock cannot be split, so the
+        // powertrain leaves the selector's tabs first).
+        addDockWidget(Qt::RightDockWidgetArea, powertrainDock_);
         addDockWidget(Qt::LeftDockWidgetArea, poseDock_);
         splitDockWidget(taskDock_, poseDock_, Qt::Vertical);
         addDockWidget(Qt::LeftDockWidgetArea, machineDock_);
@@ -349,6 +390,8 @@ void MainWindow::showEvent(QShowEvent* event) {
         tabifyDockWidget(taskDock_, historyDock_);
         addDockWidget(Qt::LeftDockWidgetArea, taskParametersDock_);
         tabifyDockWidget(poseDock_, taskParametersDock_); // four tabs above would be unreadable
+        addDockWidget(Qt::LeftDockWidgetArea, powertrainDock_);
+        tabifyDockWidget(poseDock_, powertrainDock_);
         poseDock_->raise();
         taskDock_->raise();
         resizeDocks({taskDock_}, {std::clamp(w * 28 / 100, 240, 320)}, Qt::Horizontal);

@@ -1,8 +1,8 @@
 #pragma once
 
 // LPG's main window: the plan editor and under it the charts in the centre; the working-task
-// selector, the machine editor, the pose view, the plan check, the summary and the undo history
-// in docks; the File, Edit, View and Help menus.
+// selector, the machine editor, the powertrain, the pose view, the plan check, the summary, the
+// powertrain variants and the undo history in docks; the File, Edit, View and Help menus.
 //
 // The files (open, save, import, recent files, examples, the unsaved-changes prompt, autosave)
 // are DocumentFiles', the CSV report export is ReportExporter's; the window puts their actions
@@ -30,10 +30,12 @@ class MachineEditor;
 class PlanDocument;
 class PlanEditor;
 class PoseView;
+class PowertrainPanel;
 class ReportExporter;
 class SummaryPanel;
 class TaskParametersPanel;
 class TaskSelector;
+class VariantTable;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -57,6 +59,10 @@ public:
     QDockWidget* summaryDock() const { return summaryDock_; }
     QDockWidget* taskParametersDock() const { return taskParametersDock_; }
     TaskParametersPanel* taskParametersPanel() const { return taskParameters_; }
+    PowertrainPanel* powertrainPanel() const { return powertrainPanel_; }
+    QDockWidget* powertrainDock() const { return powertrainDock_; }
+    VariantTable* variantTable() const { return variantTable_; }
+    QDockWidget* variantDock() const { return variantDock_; }
 
     DocumentFiles* files() const { return files_; }
     ReportExporter* reportExporter() const { return reportExporter_; }
@@ -133,6 +139,10 @@ private:
     QDockWidget* historyDock_ = nullptr;
     QDockWidget* taskParametersDock_ = nullptr;
     TaskParametersPanel* taskParameters_ = nullptr;
+    PowertrainPanel* powertrainPanel_ = nullptr;
+    QDockWidget* powertrainDock_ = nullptr;
+    VariantTable* variantTable_ = nullptr;
+    QDockWidget* variantDock_ = nullptr;
     QLabel* statusSummary_ = nullptr;
     DocumentationWindow* documentation_ = nullptr;
     bool layoutRestored_ = false; //!< the user's dock layout came from the settings

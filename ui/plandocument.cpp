@@ -123,6 +123,13 @@ void PlanDocument::setSettings(const PlanSettings& settings) {
     emit settingsChanged();
 }
 
+void PlanDocument::setPowertrain(json::Value powertrain, json::Value compare) {
+    plan_.powertrain = std::move(powertrain);
+    plan_.compare = std::move(compare);
+    planChanged();
+    emit powertrainChanged();
+}
+
 void PlanDocument::planChanged() {
     ++generation_;
     if (!recomputeTimer_.isActive())

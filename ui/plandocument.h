@@ -77,6 +77,9 @@ public:
     //! Name, Δt, default ramp, cycle repeats, dynamics and initial pose (the task list and the
     //! machine stay).
     void setSettings(const PlanSettings& settings);
+    //! The plan's "powertrain" and "compare" objects together, as written to the plan file (null
+    //! when absent; powertrain.md §6.1).
+    void setPowertrain(json::Value powertrain, json::Value compare);
 
 signals:
     void planAboutToBeReset();
@@ -92,6 +95,8 @@ signals:
     void machineChanged();
     //! The plan's settings (name, Δt, default ramp, cycle repeats, dynamics, initial pose).
     void settingsChanged();
+    //! The plan's powertrain or its variants to compare ("powertrain", "compare").
+    void powertrainChanged();
     void filePathChanged();
     //! A new computation started (the shown results are about to become stale).
     void computationStarted();

@@ -8,8 +8,9 @@ namespace lpg::ui {
 
 enum class UndoCommandId : int {
     NoMerge = -1,
-    ChangeTaskField = 1,    //!< SetTaskCommand: the same field of the same task
-    ChangeMachineParameter, //!< SetMachineCommand: the same parameter (or box cell)
+    ChangeTaskField = 1,       //!< SetTaskCommand: the same field of the same task
+    ChangeMachineParameter,    //!< SetMachineCommand: the same parameter (or box cell)
+    ChangePowertrainParameter, //!< SetPowertrainCommand: the same parameter of the same variant
 };
 
 inline constexpr int undoId(UndoCommandId id) {
