@@ -5045,12 +5045,12 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <translation>Antriebsstrang</translation>
     </message>
     <message>
-        <source>Po&amp;wertrain</source>
-        <translation>An&amp;triebsstrang</translation>
-    </message>
-    <message>
         <source>Hydraulic supply, prime mover and the variants to compare</source>
         <translation>Hydraulikversorgung, Primärantrieb und die Varianten zum Vergleich</translation>
+    </message>
+    <message>
+        <source>P&amp;owertrain</source>
+        <translation>An&amp;triebsstrang</translation>
     </message>
 </context>
 <context>

@@ -140,6 +140,12 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::BottomDockWidgetArea, variantDock_);
     tabifyDockWidget(checkDock_, variantDock_);
     checkDock_->raise();
+    // Raised, the table gets the height for its rows (to at most 30 % of the window).
+    connect(variantDock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        const int wanted = std::min(variantTable_->comfortableHeight(), height() * 30 / 100);
+        if (visible && !variantDock_->isFloating() && variantDock_->height() < wanted)
+            resizeDocks({variantDock_}, {wanted}, Qt::Vertical);
+    });
 
     auto* history = new QUndoView(document_->undoStack(), this);
     history->setEmptyLabel(tr("<opened plan>"));
@@ -232,7 +238,7 @@ void MainWindow::createMenus() {
     QAction* settings = edit->addAction(tr("Plan &Settings…"), this, &MainWindow::editPlanSettings);
     settings->setObjectName(QStringLiteral("PlanSettingsAction"));
     settings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
-    QAction* powertrain = edit->addAction(tr("Po&wertrain"), this, [this] {
+    QAction* powertrain = edit->addAction(tr("P&owertrain"), this, [this] {
         powertrainDock_->show();
         powertrainDock_->raise();
         variantDock_->show();

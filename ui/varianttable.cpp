@@ -12,6 +12,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -103,6 +104,13 @@ VariantTable::VariantTable(PlanDocument* document, QWidget* parent)
 
 QString VariantTable::caption() const {
     return caption_->text();
+}
+
+int VariantTable::comfortableHeight() const {
+    const int rows = std::max(3, model_->rowCount());
+    return caption_->sizeHint().height() + view_->horizontalHeader()->sizeHint().height() +
+           rows * view_->verticalHeader()->defaultSectionSize() +
+           view_->horizontalScrollBar()->sizeHint().height() + 2 * view_->frameWidth() + 8;
 }
 
 void VariantTable::refresh() {

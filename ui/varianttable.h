@@ -28,6 +28,8 @@ public:
     QAction* copyAction() const { return copy_; }
     //! The caption above the table (or the note that there are no variants).
     QString caption() const;
+    //! The height that shows the caption, the header and every row (at least three).
+    int comfortableHeight() const;
 
     //! The selected rows (all when none is selected) in the order shown, as tab-separated text:
     //! a header row with the units, then one row per variant; empty cells where a figure does

@@ -77,6 +77,7 @@ private slots:
     void editsMerge();
     void choicesAndAuto();
     void combinationErrorsAreShown();
+    void powertrainWithErrors();
     void variants();
     void duplicateNameRefused();
     void editInAComparison();
@@ -356,6 +357,28 @@ void TestPowertrainPanel::combinationErrorsAreShown() {
     doc_->undoStack()->undo();
     QVERIFY(doc_->waitForComputation());
     QVERIFY(panel_->problems().isEmpty());
+}
+
+// A plan file with a broken comparison: the panel says why, and Remove Powertrain still works.
+void TestPowertrainPanel::powertrainWithErrors() {
+    Plan plan = doc_->plan();
+    plan.compare = parse(R"([{"id": "a"}, {"id": "a", "drive": "hvo"}])");
+    doc_->reset(std::move(plan), {});
+    QVERIFY(doc_->waitForComputation());
+    QVERIFY(results().empty());
+    QVERIFY(!panel_->showsEmptyState());
+    QVERIFY2(panel_->problems().contains(QStringLiteral("used twice")),
+             qPrintable(panel_->problems()));
+    QVERIFY(panel_->title().contains(QStringLiteral("errors")));
+    QCOMPARE(panel_->model()->rowCount(), 0);
+    QVERIFY(!panel_->addButton()->isEnabled());
+    QVERIFY(!panel_->duplicateButton()->isEnabled());
+    QVERIFY(panel_->removePowertrainButton()->isEnabled());
+    panel_->removePowertrainButton()->click();
+    QVERIFY(doc_->plan().compare.isNull());
+    QVERIFY(panel_->showsEmptyState());
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->plan().compare.toArray().size(), std::size_t(2));
 }
 
 void TestPowertrainPanel::variants() {
@@ -758,8 +781,10 @@ void TestPowertrainPanel::narrowWindow() {
     QVERIFY(w.powertrainPanel()->addDefaultButton()->isVisible());
     threeVariants(*w.powertrainPanel());
     QVERIFY(w.document()->waitForComputation());
+    w.powertrainPanel()->setCurrentVariant(1);
     QTest::qWait(20);
     QCOMPARE(w.size(), QSize(1024, 640));
+    QVERIFY(w.grab().toImage().save(screenshotDir() + QStringLiteral("/powertrain-small.png")));
 }
 
 void TestPowertrainPanel::screenshots() {
@@ -776,7 +801,6 @@ void TestPowertrainPanel::screenshots() {
     QCOMPARE(w.document()->computation()->powertrain.size(), std::size_t(3));
     w.findChild<QAction*>(QStringLiteral("PowertrainAction"))->trigger();
     w.powertrainPanel()->setCurrentVariant(2);
-    w.resizeDocks({w.variantDock()}, {190}, Qt::Vertical);
     w.planEditor()->selectRows({3});
     QTest::qWait(100);
     const QImage image = w.grab().toImage();
