@@ -70,6 +70,7 @@ if(LPG_BUILD_GUI)
         plantablemodel
         plansettings
         poseview
+        powertrainpanel
         summarypanel
         taskclipboard
         taskparameters
