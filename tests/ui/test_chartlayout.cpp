@@ -110,6 +110,8 @@ private slots:
     void powerChart();
     void accelerationsAndLoad();
     void signature();
+    void powertrainCharts();
+    void powertrainChartsPerDrive();
     void constantSeries();
     void visibility();
     void niceStep_data();
@@ -236,6 +238,122 @@ void TestChartLayout::signature() {
              std::string("1a|time_s|x_m|Drive"));
     QCOMPARE(ChartLayout::signature(nullptr, nullptr, LoadQuantity::Torque, false),
              std::string("2-"));
+    // The powertrain charts name the first variant: another one means new charts.
+    QCOMPARE(ChartLayout::signature(&l, &s, LoadQuantity::Pressure, true, "eh"),
+             std::string("1a|time_s|x_m|Drive|variant eh"));
+}
+
+void TestChartLayout::powertrainCharts() {
+    // The hand layout and the §3.1 channels of a fuel-cell EH variant (no pump of its own;
+    // the pump channels here stand for a valve supply's), in their SI scales.
+    ChannelLayout l = handLayout();
+    auto other = [](const char* name, const char* unit, double scale) {
+        return spec(name, name, unit, scale, ChannelRole::Other);
+    };
+    l.specs.push_back(other("pump_pressure_bar", "bar", 1e-5));  // 14
+    l.specs.push_back(other("pump_flow_l_min", "l/min", 60000)); // 15
+    l.specs.push_back(other("pump_shaft_kW", "kW", 1e-3));       // 16, not charted
+    l.specs.push_back(other("aux_kW", "kW", 1e-3));              // 17, not charted
+    l.specs.push_back(other("prime_mover_kW", "kW", 1e-3));      // 18
+    l.specs.push_back(other("battery_kW", "kW", 1e-3));          // 19
+    l.specs.push_back(other("battery_soc_pct", "%", 100));       // 20
+    l.specs.push_back(other("fc_kW", "kW", 1e-3));               // 21
+    l.specs.push_back(other("h2_g_s", "g/s", 1e3));              // 22
+    const auto charts = ChartLayout::charts(l, Summary(), nullptr, ActuatorColours(l),
+                                            LoadQuantity::Force, false, "fc");
+    // The five charts of the hand layout, then pump, prime mover and carrier.
+    QCOMPARE(charts.size(), std::size_t(8));
+    for (std::size_t i = 0; i < 5; ++i)
+        QVERIFY(charts[i].kind != ChartKind::Powertrain);
+    for (std::size_t i = 5; i < 8; ++i)
+        QCOMPARE(charts[i].kind, ChartKind::Powertrain);
+
+    const ChartDef& pump = charts[5];
+    QCOMPARE(names(pump), (QStringList{QStringLiteral("Pump pressure"),
+                                       QStringLiteral("Pump flow (right axis, l/min)")}));
+    QCOMPARE(channels(pump), (std::vector<std::size_t>{14, 15}));
+    QCOMPARE(pump.series[0].axis, 0);
+    QCOMPARE(pump.series[1].axis, 1);
+    QCOMPARE(pump.units[0], QStringLiteral("bar"));
+    QCOMPARE(pump.units[1], QStringLiteral("l/min"));
+    QCOMPARE(pump.titles[0], QStringLiteral("Pump pressure [bar] · variant fc"));
+    QCOMPARE(pump.titles[1], QStringLiteral("Pump flow [l/min]"));
+    QCOMPARE(pump.series[0].scale, 1e-5);    // Pa → bar
+    QCOMPARE(pump.series[1].scale, 60000.0); // m³/s → l/min
+    QCOMPARE(pump.series[0].key, std::string("5/pump_pressure_bar"));
+    // Fixed colours of their own, distinct in a chart.
+    QCOMPARE(pump.series[0].colour, 0);
+    QCOMPARE(pump.series[1].colour, 1);
+
+    // The prime mover (the neutral total), the fuel cell and the battery, all in kW.
+    const ChartDef& power = charts[6];
+    QCOMPARE(names(power), (QStringList{QStringLiteral("Prime mover"), QStringLiteral("Fuel cell"),
+                                        QStringLiteral("Battery")}));
+    QCOMPARE(channels(power), (std::vector<std::size_t>{18, 21, 19}));
+    for (const SeriesDef& s : power.series) {
+        QCOMPARE(s.axis, 0);
+        QCOMPARE(s.unit, QStringLiteral("kW"));
+    }
+    QVERIFY(power.series[0].total);
+    QVERIFY(!power.series[1].total && !power.series[2].total);
+    QVERIFY(power.series[1].colour != power.series[2].colour);
+    QCOMPARE(power.titles[0], QStringLiteral("Power [kW] · variant fc"));
+    QVERIFY(power.titles[1].isEmpty());
+
+    // Hydrogen [g/s] left, state of charge [%] right.
+    const ChartDef& carrier = charts[7];
+    QCOMPARE(names(carrier), (QStringList{QStringLiteral("Hydrogen"),
+                                          QStringLiteral("State of charge (right axis, %)")}));
+    QCOMPARE(channels(carrier), (std::vector<std::size_t>{22, 20}));
+    QCOMPARE(carrier.titles[0], QStringLiteral("Hydrogen [g/s] · variant fc"));
+    QCOMPARE(carrier.titles[1], QStringLiteral("State of charge [%]"));
+    QCOMPARE(carrier.series[1].scale, 100.0);
+
+    // The same charts alone; a plan of one variant ("default") names none.
+    const auto alone = ChartLayout::powertrainCharts(l, "default");
+    QCOMPARE(alone.size(), std::size_t(3));
+    QCOMPARE(alone[0].titles[0], QStringLiteral("Pump pressure [bar]"));
+    QCOMPARE(alone[2].titles[0], QStringLiteral("Hydrogen [g/s]"));
+    // Without those channels, no powertrain charts.
+    QVERIFY(ChartLayout::powertrainCharts(handLayout(), "fc").empty());
+}
+
+void TestChartLayout::powertrainChartsPerDrive() {
+    auto other = [](const char* name, const char* unit, double scale) {
+        return spec(name, name, unit, scale, ChannelRole::Other);
+    };
+    // Load sensing with a diesel engine: pump, prime mover, fuel [l/h].
+    ChannelLayout diesel;
+    diesel.specs = {spec("time_s", "Time", "s", 1, ChannelRole::Time),
+                    other("pump_pressure_bar", "bar", 1e-5),
+                    other("pump_flow_l_min", "l/min", 60000),
+                    other("prime_mover_kW", "kW", 1e-3),
+                    other("engine_speed_rpm", "rpm", 1),
+                    other("fuel_g_s", "g/s", 1e3),
+                    other("fuel_l_h", "l/h", 1),
+                    other("co2_g_s", "g/s", 1e3)};
+    const auto ls = ChartLayout::powertrainCharts(diesel, "ls");
+    QCOMPARE(ls.size(), std::size_t(3));
+    QCOMPARE(names(ls[1]), QStringList{QStringLiteral("Prime mover")});
+    QCOMPARE(names(ls[2]), QStringList{QStringLiteral("Fuel rate")});
+    QCOMPARE(channels(ls[2]), std::vector<std::size_t>{6});
+    QCOMPARE(ls[2].titles[0], QStringLiteral("Fuel [l/h] · variant ls"));
+    // Electro-hydraulic on a battery: no pump chart; the battery with the prime mover, the
+    // state of charge alone.
+    ChannelLayout battery;
+    battery.specs = {spec("time_s", "Time", "s", 1, ChannelRole::Time),
+                     other("eh_boom_shaft_kW", "kW", 1e-3),
+                     other("prime_mover_kW", "kW", 1e-3),
+                     other("bus_kW", "kW", 1e-3),
+                     other("battery_kW", "kW", 1e-3),
+                     other("battery_soc_pct", "%", 100),
+                     other("battery_c_rate", "1/h", 1)};
+    const auto eh = ChartLayout::powertrainCharts(battery, "eh");
+    QCOMPARE(eh.size(), std::size_t(2));
+    QCOMPARE(names(eh[0]), (QStringList{QStringLiteral("Prime mover"), QStringLiteral("Battery")}));
+    QCOMPARE(channels(eh[0]), (std::vector<std::size_t>{2, 4}));
+    QCOMPARE(names(eh[1]), QStringList{QStringLiteral("State of charge")});
+    QCOMPARE(eh[1].titles[0], QStringLiteral("State of charge [%] · variant eh"));
 }
 
 void TestChartLayout::constantSeries() {

@@ -7,6 +7,7 @@
 #include "plandocument.h"
 #include "settaskcommand.h"
 #include "uitestsupport.h"
+#include "units.h"
 
 #include "io/csvwriter.h"
 #include "io/library.h"
@@ -14,6 +15,7 @@
 
 #include <QApplication>
 #include <QChartView>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
@@ -21,6 +23,7 @@
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QPainter>
 #include <QSet>
 #include <QSignalSpy>
 #include <QSvgRenderer>
@@ -72,6 +75,27 @@ struct Window {
     }
 };
 
+//! Loads the material handler with the plan keys `keys` added ("compare": [...]).
+bool loadWithPowertrain(PlanDocument& doc, const QString& keys) {
+    QFile f(test::examplePath("material_handler_cycle"));
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    QString text = QString::fromUtf8(f.readAll());
+    text.insert(text.indexOf(QLatin1Char('{')) + 1, keys + QLatin1Char(','));
+    io::LoadedPlan l = io::parsePlanText(text.toStdString(), "test", doc.presets());
+    if (!l.ok())
+        return false;
+    doc.reset(std::move(l.plan), {}, QStringLiteral("material_handler_cycle"));
+    return doc.waitForComputation() && doc.computation()->ok();
+}
+
+const QString kLsThenEh = QStringLiteral(
+    R"("compare": [{"id": "ls", "supply": "load_sensing", "drive": "diesel"},
+                   {"id": "eh", "supply": "electro_hydraulic", "drive": "battery"}])");
+const QString kEhThenLs = QStringLiteral(
+    R"("compare": [{"id": "eh", "supply": "electro_hydraulic", "drive": "battery"},
+                   {"id": "ls", "supply": "load_sensing", "drive": "diesel"}])");
+
 QStringList csvLines(const QString& text) {
     QStringList lines = text.split(QStringLiteral("\r\n"));
     if (!lines.isEmpty() && lines.back().isEmpty())
@@ -94,6 +118,7 @@ private slots:
     void cursorsAndEnergy();
     void taskWindowsAndClicks();
     void exportImages();
+    void powertrainCharts();
     void visibleRangeCsv();
     void everyExample_data();
     void everyExample();
@@ -449,6 +474,79 @@ void TestChartPanel::exportImages() {
     QCOMPARE(renderer.viewBox(), QRect(0, 0, 1200, 900));
     QVERIFY(
         !p.exportImage(dir.filePath(QStringLiteral("no/such/dir/x.png")), QSize(800, 600), error));
+}
+
+void TestChartPanel::powertrainCharts() {
+    // Without a powertrain: no powertrain charts.
+    {
+        Window w("material_handler_cycle");
+        QCOMPARE(chartOf(w.panel, ChartPanel::ChartKind::Powertrain), -1);
+    }
+    PlanDocument doc(test::presets());
+    QVERIFY(loadWithPowertrain(doc, kLsThenEh));
+    ChartPanel p(&doc);
+    p.resize(1000, 1100);
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    // After the four actuator-level charts: the first variant's pump, prime mover and fuel.
+    QCOMPARE(p.chartCount(), 7);
+    QCOMPARE(chartOf(p, ChartPanel::ChartKind::Powertrain), 4);
+    QCOMPARE(p.chartTitle(4), QStringLiteral("Pump pressure [bar] · variant ls"));
+    QCOMPARE(p.chartTitle(5), QStringLiteral("Power [kW] · variant ls"));
+    QCOMPARE(p.chartTitle(6), QStringLiteral("Fuel [l/h] · variant ls"));
+    const int pressure = seriesOf(p, 4, QStringLiteral("pump_pressure_bar"));
+    const int flow = seriesOf(p, 4, QStringLiteral("pump_flow_l_min"));
+    QVERIFY(pressure >= 0 && flow >= 0);
+    QVERIFY(p.isSeriesVisible(4, pressure));
+    QVERIFY(p.seriesPointCount(4, pressure) > 2);
+    QVERIFY(seriesOf(p, 5, QStringLiteral("prime_mover_kW")) >= 0);
+    QVERIFY(seriesOf(p, 6, QStringLiteral("fuel_l_h")) >= 0);
+    // The readout in display units: the pump pressure at 10 s, from the profile in Pa.
+    const Profile& prof = doc.computation()->profile;
+    const int column = prof.find("pump_pressure_bar");
+    QVERIFY(column >= 0);
+    const auto k = static_cast<Eigen::Index>(std::lround(10.0 / prof.dt));
+    const double bar = prof.columns[static_cast<std::size_t>(column)][k] / 1e5;
+    QVERIFY(bar > 25); // the boom is lifting: above the standby pressure
+    QVERIFY(p.readout(4, 10.0).contains(
+        QStringLiteral("Pump pressure: %1").arg(formatQuantity(bar, QStringLiteral("bar"), 4))));
+    // The same time axis as the others; legend entries toggle.
+    p.setTimeRange(5, 10);
+    QCOMPARE(p.axisTimeRange(4), std::make_pair(5.0, 10.0));
+    QCOMPARE(p.axisTimeRange(6), p.axisTimeRange(0));
+    p.toggleSeries(4, flow);
+    QVERIFY(!p.isSeriesVisible(4, flow));
+    p.toggleSeries(4, flow);
+    p.resetZoom();
+
+    // docs/screenshots/powertrain-charts.png: the charts with the LS-diesel variant first
+    // (left) and with the battery-EH one first (right).
+    QString error;
+    QTemporaryDir dir;
+    const QString left = dir.filePath(QStringLiteral("ls.png"));
+    QVERIFY2(p.exportImage(left, QSize(820, 1180), error), qPrintable(error));
+    PlanDocument other(test::presets());
+    QVERIFY(loadWithPowertrain(other, kEhThenLs));
+    ChartPanel q(&other);
+    q.resize(820, 1180);
+    q.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&q));
+    // The battery machine has no pump: prime mover with the battery, then the state of charge.
+    QCOMPARE(q.chartCount(), 6);
+    QCOMPARE(q.chartTitle(4), QStringLiteral("Power [kW] · variant eh"));
+    QVERIFY(seriesOf(q, 4, QStringLiteral("battery_kW")) >= 0);
+    QCOMPARE(q.chartTitle(5), QStringLiteral("State of charge [%] · variant eh"));
+    const QString right = dir.filePath(QStringLiteral("eh.png"));
+    QVERIFY2(q.exportImage(right, QSize(820, 1180), error), qPrintable(error));
+    QImage both(QSize(1640, 1180), QImage::Format_ARGB32);
+    both.fill(Qt::white);
+    QPainter painter(&both);
+    painter.drawImage(0, 0, QImage(left));
+    painter.drawImage(820, 0, QImage(right));
+    painter.end();
+    const QString shots = QStringLiteral(LPG_BINARY_DIR "/screenshots");
+    QDir().mkpath(shots);
+    QVERIFY(both.save(shots + QStringLiteral("/powertrain-charts.png")));
 }
 
 void TestChartPanel::visibleRangeCsv() {

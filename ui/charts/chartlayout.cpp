@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace lpg::ui {
 
@@ -53,9 +54,96 @@ QString quantityName(ChartKind kind, LoadQuantity load, const QString& unit) {
         break;
     case K::Power:
         return ChartLayout::tr("Power");
+    case K::Powertrain:
+        if (unit == QStringLiteral("bar"))
+            return ChartLayout::tr("Pump pressure");
+        if (unit == QStringLiteral("l/min"))
+            return ChartLayout::tr("Pump flow");
+        if (unit == QStringLiteral("kW"))
+            return ChartLayout::tr("Power");
+        if (unit == QStringLiteral("l/h"))
+            return ChartLayout::tr("Fuel");
+        if (unit == QStringLiteral("g/s"))
+            return ChartLayout::tr("Hydrogen");
+        if (unit == QStringLiteral("%"))
+            return ChartLayout::tr("State of charge");
+        return ChartLayout::tr("Powertrain");
     }
     return {};
 }
+
+//! One chart of these series; the axis units are those of its first series on each axis.
+//! `titleSuffix` follows the left axis title (" · ls").
+void addChart(std::vector<ChartDef>& charts, ChartKind kind, LoadQuantity load,
+              std::vector<SeriesDef> defs, const QString& titleSuffix = {}) {
+    ChartDef chart;
+    chart.kind = kind;
+    chart.series = std::move(defs);
+    for (const SeriesDef& d : chart.series)
+        if (chart.units[d.axis].isEmpty())
+            chart.units[d.axis] = d.unit;
+    for (int a = 0; a < 2; ++a)
+        if (!chart.units[a].isEmpty())
+            chart.titles[a] = ChartLayout::tr("%1 [%2]").arg(
+                quantityName(kind, load, chart.units[a]), chart.units[a]);
+    if (!chart.titles[0].isEmpty())
+        chart.titles[0] += titleSuffix;
+    charts.push_back(std::move(chart));
+}
+
+//! Split by display unit: the most common on the left axis, the next on the right.
+void addByUnit(std::vector<ChartDef>& charts, ChartKind kind, LoadQuantity load,
+               std::vector<SeriesDef> defs, const QString& titleSuffix = {}) {
+    std::vector<std::pair<QString, int>> units;
+    for (const SeriesDef& d : defs) {
+        auto it = std::find_if(units.begin(), units.end(),
+                               [&](const auto& u) { return u.first == d.unit; });
+        if (it == units.end())
+            units.emplace_back(d.unit, 1);
+        else
+            ++it->second;
+    }
+    std::stable_sort(units.begin(), units.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (std::size_t u0 = 0; u0 < units.size(); u0 += 2) {
+        std::vector<SeriesDef> chart;
+        for (SeriesDef d : defs) {
+            if (d.unit == units[u0].first) {
+                d.axis = 0;
+            } else if (u0 + 1 < units.size() && d.unit == units[u0 + 1].first) {
+                d.axis = 1;
+                d.name = ChartLayout::tr("%1 (right axis, %2)").arg(d.name, d.unit);
+            } else {
+                continue;
+            }
+            chart.push_back(std::move(d));
+        }
+        addChart(charts, kind, load, std::move(chart), titleSuffix);
+    }
+}
+
+//! A powertrain channel (powertrain.md §3.1) the charts show: its legend text and colour.
+struct PowertrainSeries {
+    const char* channel;
+    const char* name; //!< translated in the context of ChartLayout
+    int colour;       //!< ActuatorColours::seriesColours() entry; −1 = the total's
+};
+
+// The pump, the prime mover and the energy carrier, each a chart.
+constexpr PowertrainSeries kPumpSeries[] = {
+    {"pump_pressure_bar", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Pump pressure"), 0},
+    {"pump_flow_l_min", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Pump flow"), 1},
+};
+constexpr PowertrainSeries kPrimeMoverSeries[] = {
+    {"prime_mover_kW", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Prime mover"), -1},
+    {"fc_kW", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Fuel cell"), 2},
+    {"battery_kW", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Battery"), 0},
+};
+constexpr PowertrainSeries kCarrierSeries[] = {
+    {"fuel_l_h", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Fuel rate"), 6},
+    {"h2_g_s", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "Hydrogen"), 5},
+    {"battery_soc_pct", QT_TRANSLATE_NOOP("lpg::ui::ChartPanel", "State of charge"), 2},
+};
 
 } // namespace
 
@@ -89,7 +177,8 @@ LoadQuantity ChartLayout::availableLoad(const ChannelLayout& layout, LoadQuantit
 
 std::vector<ChartDef> ChartLayout::charts(const ChannelLayout& layout, const Summary& summary,
                                           const Machine* machine, const ActuatorColours& colours,
-                                          LoadQuantity load, bool accelerations) {
+                                          LoadQuantity load, bool accelerations,
+                                          const std::string& variant) {
     std::vector<ChartDef> charts;
 
     auto dofLabel = [&](const std::string& dof) {
@@ -112,46 +201,10 @@ std::vector<ChartDef> ChartLayout::charts(const ChannelLayout& layout, const Sum
         return d;
     };
     auto add = [&](ChartKind kind, std::vector<SeriesDef> defs) {
-        ChartDef chart;
-        chart.kind = kind;
-        chart.series = std::move(defs);
-        for (const SeriesDef& d : chart.series)
-            if (chart.units[d.axis].isEmpty())
-                chart.units[d.axis] = d.unit;
-        for (int a = 0; a < 2; ++a)
-            if (!chart.units[a].isEmpty())
-                chart.titles[a] =
-                    tr("%1 [%2]").arg(quantityName(kind, load, chart.units[a]), chart.units[a]);
-        charts.push_back(std::move(chart));
+        addChart(charts, kind, load, std::move(defs));
     };
-    // Split by display unit: the most common on the left axis, the next on the right.
     auto byUnit = [&](ChartKind kind, std::vector<SeriesDef> defs) {
-        std::vector<std::pair<QString, int>> units;
-        for (const SeriesDef& d : defs) {
-            auto it = std::find_if(units.begin(), units.end(),
-                                   [&](const auto& u) { return u.first == d.unit; });
-            if (it == units.end())
-                units.emplace_back(d.unit, 1);
-            else
-                ++it->second;
-        }
-        std::stable_sort(units.begin(), units.end(),
-                         [](const auto& a, const auto& b) { return a.second > b.second; });
-        for (std::size_t u0 = 0; u0 < units.size(); u0 += 2) {
-            std::vector<SeriesDef> chart;
-            for (SeriesDef d : defs) {
-                if (d.unit == units[u0].first) {
-                    d.axis = 0;
-                } else if (u0 + 1 < units.size() && d.unit == units[u0 + 1].first) {
-                    d.axis = 1;
-                    d.name = tr("%1 (right axis, %2)").arg(d.name, d.unit);
-                } else {
-                    continue;
-                }
-                chart.push_back(std::move(d));
-            }
-            add(kind, std::move(chart));
-        }
+        addByUnit(charts, kind, load, std::move(defs));
     };
 
     for (ChartKind kind : {ChartKind::Position, ChartKind::Velocity, ChartKind::Acceleration}) {
@@ -245,11 +298,46 @@ std::vector<ChartDef> ChartLayout::charts(const ChannelLayout& layout, const Sum
         }
         add(ChartKind::Power, std::move(defs));
     }
+    for (ChartDef& c : powertrainCharts(layout, variant))
+        charts.push_back(std::move(c));
+    return charts;
+}
+
+std::vector<ChartDef> ChartLayout::powertrainCharts(const ChannelLayout& layout,
+                                                    const std::string& variant) {
+    std::vector<ChartDef> charts;
+    const QString suffix = variant.empty() || variant == "default"
+                               ? QString()
+                               : tr(" · variant %1").arg(toQString(variant));
+    auto group = [&](std::span<const PowertrainSeries> wanted) {
+        std::vector<SeriesDef> defs;
+        for (const PowertrainSeries& w : wanted) {
+            const int c = layout.find(w.channel);
+            if (c < 0)
+                continue;
+            const ChannelSpec& spec = layout.specs[static_cast<std::size_t>(c)];
+            SeriesDef d;
+            d.channel = static_cast<std::size_t>(c);
+            d.key = std::to_string(static_cast<int>(ChartKind::Powertrain)) + '/' + spec.name;
+            d.name = tr(w.name);
+            d.unit = unitText(spec.unit);
+            d.scale = spec.scale;
+            d.colour = w.colour;
+            d.total = w.colour < 0;
+            defs.push_back(std::move(d));
+        }
+        if (!defs.empty())
+            addByUnit(charts, ChartKind::Powertrain, LoadQuantity::Force, std::move(defs), suffix);
+    };
+    group(kPumpSeries);
+    group(kPrimeMoverSeries);
+    group(kCarrierSeries);
     return charts;
 }
 
 std::string ChartLayout::signature(const ChannelLayout* layout, const Summary* summary,
-                                   LoadQuantity load, bool accelerations) {
+                                   LoadQuantity load, bool accelerations,
+                                   const std::string& variant) {
     std::string signature = std::to_string(static_cast<int>(load)) + (accelerations ? "a" : "-");
     if (layout)
         for (const ChannelSpec& s : layout->specs) {
@@ -261,6 +349,10 @@ std::string ChartLayout::signature(const ChannelLayout* layout, const Summary* s
             signature += '|';
             signature += a.label;
         }
+    if (!variant.empty()) {
+        signature += "|variant ";
+        signature += variant;
+    }
     return signature;
 }
 

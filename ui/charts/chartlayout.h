@@ -34,8 +34,9 @@ class ActuatorColours;
 
 //! What the load chart shows.
 enum class LoadQuantity { Force, Pressure, Torque };
-//! The kinds of chart, top to bottom.
-enum class ChartKind { Position, Velocity, Acceleration, Load, Power };
+//! The kinds of chart, top to bottom; the powertrain charts (pump, prime mover, energy
+//! carrier) come last, when the profile has a powertrain variant's channels.
+enum class ChartKind { Position, Velocity, Acceleration, Load, Power, Powertrain };
 
 //! SeriesDef::channel of a legend entry that only toggles other series.
 inline constexpr std::size_t kNoChannel = SIZE_MAX;
@@ -48,12 +49,13 @@ struct SeriesDef {
     QString unit;                     //!< display unit ("°", "kN")
     double scale = 1;                 //!< display value = SI value × scale
     std::string colourKey;            //!< actuator id; "" with `total` for the neutral colour
-    bool total = false;               //!< a plan total: neutral colour, thicker
-    bool dashed = false;              //!< recoverable power
-    int axis = 0;                     //!< 0 = left axis, 1 = right axis
-    int follows = -1;   //!< shown only while that series is (a recoverable with its demand)
-    int group = -1;     //!< shown only while that legend entry is on (the dashed series)
-    bool legend = true; //!< has a legend entry
+    int colour = -1;     //!< ≥ 0: this entry of ActuatorColours::seriesColours() (powertrain)
+    bool total = false;  //!< a plan total: neutral colour, thicker
+    bool dashed = false; //!< recoverable power
+    int axis = 0;        //!< 0 = left axis, 1 = right axis
+    int follows = -1;    //!< shown only while that series is (a recoverable with its demand)
+    int group = -1;      //!< shown only while that legend entry is on (the dashed series)
+    bool legend = true;  //!< has a legend entry
 };
 
 //! One chart: its series and the unit and title of each value axis ("" = no such axis).
@@ -79,12 +81,24 @@ public:
     //! display unit — the unit with the most series on the left axis, the next on the right
     //! (their legend entries say so), further units in a chart of their own. Labels are the
     //! machine's channel labels, translated.
+    //!
+    //! Then the powertrain group, from the §3.1 channels of powertrain.md the layout has (those
+    //! of the plan's first variant, `variant`: its id, "" or "default" for a plan of one):
+    //! the pump (pressure [bar] left, flow [l/min] right), the prime mover (prime_mover_kW, and
+    //! fc_kW and battery_kW where present) and the energy carrier (fuel [l/h], hydrogen [g/s],
+    //! state of charge [%]; split by unit as above). A chart whose channels are all missing is
+    //! left out; the axis titles name the variant.
     static std::vector<ChartDef> charts(const ChannelLayout& layout, const Summary& summary,
                                         const Machine* machine, const ActuatorColours& colours,
-                                        LoadQuantity load, bool accelerations);
+                                        LoadQuantity load, bool accelerations,
+                                        const std::string& variant = {});
+    //! The powertrain charts alone (the tail of charts()).
+    static std::vector<ChartDef> powertrainCharts(const ChannelLayout& layout,
+                                                  const std::string& variant = {});
     //! What the charts are built from: while it stays the same, only the data changes.
     static std::string signature(const ChannelLayout* layout, const Summary* summary,
-                                 LoadQuantity load, bool accelerations);
+                                 LoadQuantity load, bool accelerations,
+                                 const std::string& variant = {});
 
     //! The channel never changes over the plan (a DOF the plan does not move, a zero demand).
     static bool isConstant(const Profile& p, std::size_t channel);

@@ -208,9 +208,13 @@ void ChartPanel::rebuild() {
         loadBox_->setCurrentIndex(loadBox_->findData(static_cast<int>(load_)));
     }
 
-    const std::string signature =
-        ChartLayout::signature(computation_ ? &computation_->profile.layout : nullptr,
-                               computation_ ? &computation_->summary : nullptr, load_, showAccel_);
+    // The powertrain charts show the first variant's channels (powertrain.md §6.2).
+    const std::string variant = computation_ && !computation_->powertrain.empty()
+                                    ? computation_->powertrain.front().config.id
+                                    : std::string();
+    const std::string signature = ChartLayout::signature(
+        computation_ ? &computation_->profile.layout : nullptr,
+        computation_ ? &computation_->summary : nullptr, load_, showAccel_, variant);
     if (signature == signature_ && !charts_->empty()) {
         // Same charts; only the data changed. The "constant" defaults may have.
         charts_->updateConstants();
@@ -221,7 +225,7 @@ void ChartPanel::rebuild() {
     if (!computation_)
         return;
     charts_->build(ChartLayout::charts(computation_->profile.layout, computation_->summary,
-                                       document_->machine(), colours_, load_, showAccel_));
+                                       document_->machine(), colours_, load_, showAccel_, variant));
 }
 
 void ChartPanel::refreshData() {

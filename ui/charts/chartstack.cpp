@@ -142,13 +142,21 @@ void ChartStack::applyPalette() {
     }
 }
 
+QColor ChartStack::seriesColour(const SeriesDef& d, const QPalette& pal) const {
+    if (d.total)
+        return ActuatorColours::totalColour(pal);
+    if (d.colour >= 0) {
+        const auto& colours = ActuatorColours::seriesColours();
+        return colours[static_cast<std::size_t>(d.colour) % colours.size()];
+    }
+    return colours_.colour(d.colourKey, pal);
+}
+
 void ChartStack::applyPens(Chart& c) {
     const QPalette pal = owner_->palette();
     for (std::size_t i = 0; i < c.def.series.size(); ++i) {
         const SeriesDef& d = c.def.series[i];
-        const QColor colour =
-            d.total ? ActuatorColours::totalColour(pal) : colours_.colour(d.colourKey, pal);
-        c.backend->setSeriesPen(i, ChartLayout::pen(d, c.dense, colour));
+        c.backend->setSeriesPen(i, ChartLayout::pen(d, c.dense, seriesColour(d, pal)));
     }
     applyVisibility(c);
 }
@@ -295,9 +303,8 @@ std::vector<ChartOverlay::Line> ChartStack::readout(int chart, std::size_t k) co
         if (d.channel == kNoChannel || !visible(c, i))
             continue;
         const double v = channelValue(*profile_, d.channel, k) * d.scale;
-        lines.push_back(
-            {ChartOverlay::tr("%1: %2").arg(d.name, formatQuantity(v, d.unit, 4)),
-             d.total ? pal.color(QPalette::WindowText) : colours_.colour(d.colourKey, pal)});
+        lines.push_back({ChartOverlay::tr("%1: %2").arg(d.name, formatQuantity(v, d.unit, 4)),
+                         seriesColour(d, pal)});
     }
     return lines;
 }

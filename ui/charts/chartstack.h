@@ -115,6 +115,8 @@ private:
     bool visible(const Chart& c, std::size_t i) const;
     void applyVisibility(Chart& c);
     void applyPens(Chart& c);
+    //! The neutral colour of a total, a fixed series colour, else the actuator's.
+    QColor seriesColour(const SeriesDef& d, const QPalette& pal) const;
     void layout(Chart& c);
     void refreshCharts(const std::vector<Chart*>& charts);
     //! Axes (fitted to the data or as zoomed) and pens for the sample density.
