@@ -9,6 +9,7 @@ packages=(
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6 qt6-translations-l10n
   fonts-dejavu-core xvfb xauth
   dpkg-dev file desktop-file-utils appstream clang-format lintian
+  poppler-utils # pdfinfo and pdftotext read the PDF report back (test_ui_reportpdf)
 )
 
 missing=()
