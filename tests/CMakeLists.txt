@@ -64,6 +64,8 @@ if(LPG_BUILD_GUI)
         plantablemodel
         plansettings
         poseview
+        reportpdf
+        sankey
         summarypanel
         taskclipboard
         taskparameters

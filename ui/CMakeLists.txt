@@ -43,6 +43,9 @@ add_library(lpg_ui STATIC
     removetaskscommand.cpp removetaskscommand.h
     reportexport.cpp reportexport.h
     reportexporter.cpp reportexporter.h
+    reportpdf.cpp reportpdf.h
+    sankeylayout.cpp sankeylayout.h
+    sankeyview.cpp sankeyview.h
     setmachinecommand.cpp setmachinecommand.h
     setsettingscommand.cpp setsettingscommand.h
     settaskcommand.cpp settaskcommand.h
@@ -61,7 +64,7 @@ target_include_directories(lpg_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(lpg_ui PUBLIC cxx_std_20)
 target_link_libraries(lpg_ui PUBLIC lpg::io Qt6::Widgets Qt6::Concurrent)
 # Qt Charts only for ui/charts/qtchartsbackend.cpp (the one seam to Qt Graphs); Qt Svg for the
-# SVG chart export.
+# SVG chart and energy-flow export.
 target_link_libraries(lpg_ui PRIVATE Qt6::Charts Qt6::Svg)
 target_compile_definitions(lpg_ui PRIVATE LPG_VERSION="${PROJECT_VERSION}")
 lpg_set_warnings(lpg_ui)

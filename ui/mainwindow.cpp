@@ -12,6 +12,8 @@
 #include "poseview.h"
 #include "preferences.h"
 #include "reportexporter.h"
+#include "reportpdf.h"
+#include "sankeyview.h"
 #include "setsettingscommand.h"
 #include "summarypanel.h"
 #include "taskparameterspanel.h"
@@ -126,6 +128,13 @@ void MainWindow::createDocks() {
     summaryDock_->setWidget(summaryPanel_);
     addDockWidget(Qt::BottomDockWidgetArea, summaryDock_);
     tabifyDockWidget(checkDock_, summaryDock_);
+
+    sankeyView_ = new SankeyView(document_, this);
+    energyFlowsDock_ = new QDockWidget(tr("Energy Flows"), this);
+    energyFlowsDock_->setObjectName(QStringLiteral("EnergyFlowsDock"));
+    energyFlowsDock_->setWidget(sankeyView_);
+    addDockWidget(Qt::BottomDockWidgetArea, energyFlowsDock_);
+    tabifyDockWidget(checkDock_, energyFlowsDock_);
     checkDock_->raise();
 
     auto* history = new QUndoView(document_->undoStack(), this);
@@ -164,6 +173,13 @@ void MainWindow::createMenus() {
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addAction(chartPanel_->exportImageAction());
+    file->addAction(tr("Export &Report…"), this, [this] {
+        const QString note = ReportPdf::exportInteractively(
+            *document_, chartPanel_, this,
+            QDir(DocumentFiles::startDirectory())
+                .filePath(files_->fileStem() + QStringLiteral(".pdf")));
+        statusBar()->showMessage(note, 6000);
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -208,7 +224,7 @@ void MainWindow::createMenus() {
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : {taskDock_, machineDock_, taskParametersDock_, poseDock_, checkDock_,
-                              summaryDock_, historyDock_})
+                              summaryDock_, energyFlowsDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
     QMenu* charts = menuBar()->addMenu(tr("&Charts"));
     charts->addAction(chartPanel_->resetZoomAction());
@@ -220,6 +236,7 @@ void MainWindow::createMenus() {
     charts->addSeparator();
     charts->addAction(chartPanel_->copyCsvAction());
     charts->addAction(chartPanel_->exportImageAction());
+    charts->addAction(sankeyView_->exportAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* docs =
@@ -309,6 +326,8 @@ void MainWindow::connectViews() {
         updatePoseTime();
     });
     connect(chartPanel_, &ChartPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(sankeyView_, &SankeyView::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
 }
 

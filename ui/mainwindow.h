@@ -2,7 +2,7 @@
 
 // LPG's main window: the plan editor and under it the charts in the centre; the working-task
 // selector, the machine editor, the pose view, the plan check, the summary and the undo history
-// in docks; the File, Edit, View and Help menus.
+// and the energy flows of the powertrain variants in docks; the File, Edit, View and Help menus.
 //
 // The files (open, save, import, recent files, examples, the unsaved-changes prompt, autosave)
 // are DocumentFiles', the CSV report export is ReportExporter's; the window puts their actions
@@ -31,6 +31,7 @@ class PlanDocument;
 class PlanEditor;
 class PoseView;
 class ReportExporter;
+class SankeyView;
 class SummaryPanel;
 class TaskParametersPanel;
 class TaskSelector;
@@ -50,6 +51,8 @@ public:
     ChartPanel* chartPanel() const { return chartPanel_; }
     PoseView* poseView() const { return poseView_; }
     SummaryPanel* summaryPanel() const { return summaryPanel_; }
+    SankeyView* sankeyView() const { return sankeyView_; }
+    QDockWidget* energyFlowsDock() const { return energyFlowsDock_; }
     QDockWidget* taskSelectorDock() const { return taskDock_; }
     QDockWidget* machineDock() const { return machineDock_; }
     QDockWidget* checkDock() const { return checkDock_; }
@@ -124,6 +127,8 @@ private:
     ChartPanel* chartPanel_ = nullptr;
     PoseView* poseView_ = nullptr;
     SummaryPanel* summaryPanel_ = nullptr;
+    SankeyView* sankeyView_ = nullptr;
+    QDockWidget* energyFlowsDock_ = nullptr;
     QSplitter* centralSplitter_ = nullptr;
     QDockWidget* poseDock_ = nullptr;
     QDockWidget* summaryDock_ = nullptr;
