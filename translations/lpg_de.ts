@@ -797,6 +797,10 @@
         <source> — this looks like a paper listing; import it with &apos;lpg-cli import&apos; or File → Import paper listing</source>
         <translation> — dies scheint ein Listing aus dem Paper zu sein; zum Importieren &apos;lpg-cli import&apos; oder Datei → Listing aus dem Paper importieren verwenden</translation>
     </message>
+    <message>
+        <source>no &quot;id&quot;</source>
+        <translation>kein &quot;id&quot;</translation>
+    </message>
 </context>
 <context>
     <name>Implement</name>
@@ -1078,10 +1082,6 @@
 <context>
     <name>Machine</name>
     <message>
-        <source>machine %1: &quot;%2&quot; must be smaller than the bore (%3 mm), got %4 mm</source>
-        <translation>Maschine %1: &quot;%2&quot; muss kleiner als der Kolbendurchmesser (%3 mm) sein, ist aber %4 mm</translation>
-    </message>
-    <message>
         <source>&quot;%1&quot; must be %2, got %3</source>
         <translation>&quot;%1&quot; muss %2 sein, ist aber %3</translation>
     </message>
@@ -1190,10 +1190,6 @@
         <translation>Maschine %1: der untere Anlenkpunkt C des Auslegerzylinders (x_c, y_c) darf nicht mit dem Auslegerfußpunkt A zusammenfallen</translation>
     </message>
     <message>
-        <source>machine %1: &quot;D_L&quot; must be &gt; 0 when &quot;mu&quot; &gt; 0</source>
-        <translation>Maschine %1: &quot;D_L&quot; muss &gt; 0 sein, wenn &quot;mu&quot; &gt; 0 ist</translation>
-    </message>
-    <message>
         <source>machine %1: &quot;%2&quot; must be %3 %4, got %5</source>
         <translation>Maschine %1: &quot;%2&quot; muss %3 %4 sein, ist aber %5</translation>
     </message>
@@ -1224,10 +1220,6 @@
     <message>
         <source>machine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; must be finite, got %5</source>
         <translation>Maschine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; muss endlich sein, ist aber %5</translation>
-    </message>
-    <message>
-        <source>machine %1: &quot;tilt_cylinder.rho&quot; must not be 0 (the tilt force would be infinite)</source>
-        <translation>Maschine %1: &quot;tilt_cylinder.rho&quot; darf nicht 0 sein (die Kraft des Neigezylinders wäre unendlich)</translation>
     </message>
     <message>
         <source>machine %1: %2</source>
@@ -1532,20 +1524,12 @@
         <translation>Gabelrücken vor dem Neigedrehpunkt</translation>
     </message>
     <message>
-        <source>Fork height</source>
-        <translation>Gabelhöhe</translation>
-    </message>
-    <message>
         <source>Grapple mass</source>
         <translation>Greifermasse</translation>
     </message>
     <message>
         <source>Hitch acceleration limit</source>
         <translation>Beschleunigungsgrenzwert Hubwerk</translation>
-    </message>
-    <message>
-        <source>Hitch height</source>
-        <translation>Hubwerkshöhe</translation>
     </message>
     <message>
         <source>Hitch ratio</source>
@@ -1648,10 +1632,6 @@
         <translation>Schwerpunkt Hubmast, u</translation>
     </message>
     <message>
-        <source>Mast tilt</source>
-        <translation>Mastneigung</translation>
-    </message>
-    <message>
         <source>Maximum pressure</source>
         <translation>Maximaldruck</translation>
     </message>
@@ -1682,10 +1662,6 @@
     <message>
         <source>PTO driveline inertia</source>
         <translation>Trägheitsmoment Zapfwellenstrang</translation>
-    </message>
-    <message>
-        <source>PTO speed</source>
-        <translation>Zapfwellendrehzahl</translation>
     </message>
     <message>
         <source>Penetration resistance, blasted rock</source>
@@ -1794,10 +1770,6 @@
     <message>
         <source>Tilt pivot height</source>
         <translation>Höhe Neigedrehpunkt</translation>
-    </message>
-    <message>
-        <source>Transmission efficiency</source>
-        <translation>Getriebewirkungsgrad</translation>
     </message>
     <message>
         <source>Travel</source>
@@ -2003,6 +1975,31 @@
         <comment>forklift</comment>
         <translation>Höhe Neigedrehpunkt</translation>
     </message>
+    <message>
+        <source>Hitch</source>
+        <translation>Hubwerk</translation>
+    </message>
+    <message>
+        <source>Lift</source>
+        <translation>Heben</translation>
+    </message>
+    <message>
+        <source>Lift arm acceleration limit</source>
+        <translation>Beschleunigungsgrenzwert Hubarm</translation>
+    </message>
+    <message>
+        <source>PTO</source>
+        <translation>Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Neigen</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <comment>forklift</comment>
+        <translation>Neigen</translation>
+    </message>
 </context>
 <context>
     <name>MachineParameterGroup</name>
@@ -2084,28 +2081,12 @@
         <translation>+1, wenn das Ausfahren des Zylinders θ1 vergrößert, sonst −1 (γ = γ₀ + s·θ1).</translation>
     </message>
     <message>
-        <source>Acceleration limit of the DOF for the motion profile (0 = no limit).</source>
-        <translation>Beschleunigungsgrenzwert des Freiheitsgrads für das Bewegungsprofil (0 = keine Begrenzung).</translation>
-    </message>
-    <message>
         <source>Acceleration limit of the joint for the motion profile (0 = no limit).</source>
         <translation>Beschleunigungsgrenzwert des Gelenks für das Bewegungsprofil (0 = keine Begrenzung).</translation>
     </message>
     <message>
-        <source>Accounts for the parts that spin up with travel.</source>
-        <translation>Berücksichtigt die rotierenden Teile, die beim Fahren mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Accounts for wheels, gears and tracks that spin up with the machine (1.05 wheels, 1.10 tracks).</source>
-        <translation>Berücksichtigt Räder, Zahnräder und Raupenketten, die mit der Maschine mitbeschleunigt werden (1,05 Räder, 1,10 Raupen).</translation>
-    </message>
-    <message>
         <source>Aerodynamic drag coefficient times frontal area.</source>
         <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
-        <source>Aerodynamic drag of road and headland drives.</source>
-        <translation>Luftwiderstand bei Fahrten auf der Straße und am Vorgewende.</translation>
     </message>
     <message>
         <source>Arm from the boom tip D to the bucket hinge E.</source>
@@ -2114,10 +2095,6 @@
     <message>
         <source>Arm from the boom tip D to the tool point E (paper L_arm).</source>
         <translation>Stiel von der Auslegerspitze D bis zum Werkzeugpunkt E (Veröffentlichung: L_arm).</translation>
-    </message>
-    <message>
-        <source>Axles and final drives, from the traction power to the demand.</source>
-        <translation>Achsen und Endantriebe, von der Traktionsleistung bis zum Leistungsbedarf.</translation>
     </message>
     <message>
         <source>Boom chord from the foot pin A to the boom tip D (paper L_boom).</source>
@@ -2170,10 +2147,6 @@
     <message>
         <source>Crawler or wheeled; chooses the rolling resistance of drive tasks that do not name their own.</source>
         <translation>Raupe (crawler) oder Mobil (wheeled); bestimmt den Rollwiderstand von Fahraufgaben, die keinen eigenen angeben.</translation>
-    </message>
-    <message>
-        <source>Cutting width of the bucket.</source>
-        <translation>Schneidenbreite des Löffels.</translation>
     </message>
     <message>
         <source>Cylinder force 2·Q_h/η_m raising, 2·Q_h·η_m lowering.</source>
@@ -2240,10 +2213,6 @@
         <translation>Abstand des Zylinderbolzens am Oberwagen von A.</translation>
     </message>
     <message>
-        <source>Drag coefficient times frontal area.</source>
-        <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
         <source>Drive tasks with surface &quot;field&quot; (headland; S5).</source>
         <translation>Fahraufgaben mit Untergrund &quot;field&quot; (Vorgewende; S5).</translation>
     </message>
@@ -2258,10 +2227,6 @@
     <message>
         <source>Empty bucket; with the payload a point mass at (E + T)/2.</source>
         <translation>Leere Schaufel; zusammen mit der Nutzlast eine Punktmasse bei (E + T)/2.</translation>
-    </message>
-    <message>
-        <source>Empty bucket; with the soil a point mass at (E + T)/2.</source>
-        <translation>Leerer Löffel; zusammen mit dem Boden eine Punktmasse bei (E + T)/2.</translation>
     </message>
     <message>
         <source>End of the stroke; the plan check warns above it.</source>
@@ -2284,10 +2249,6 @@
         <translation>Zum Vergleich mit dem Spitzenwert des gesamten Leistungsbedarfs (wird in der Mechanik nicht verwendet).</translation>
     </message>
     <message>
-        <source>Fork height when nothing sets it.</source>
-        <translation>Gabelhöhe, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Fraction of m_max in the bucket after penetrating s_p.</source>
         <translation>Anteil von m_max in der Schaufel nach dem Eindringen um s_p.</translation>
     </message>
@@ -2300,24 +2261,8 @@
         <translation>Rahmen, Fahrerhaus, Motor und Gegengewicht: ein starrer Block.</translation>
     </message>
     <message>
-        <source>Friction coefficient of the slewing ring (0 = no friction).</source>
-        <translation>Reibbeiwert des Drehkranzes (0 = keine Reibung).</translation>
-    </message>
-    <message>
         <source>Friction coefficient of the slewing ring (0 disables bearing friction; paper ref. 24).</source>
         <translation>Reibbeiwert des Drehkranzes (0 schaltet die Lagerreibung ab; Veröffentlichung, Quelle 24).</translation>
-    </message>
-    <message>
-        <source>From the axle power to the transmission input (the drive&apos;s demand).</source>
-        <translation>Von der Achsleistung bis zum Getriebeeingang (Leistungsbedarf des Fahrantriebs).</translation>
-    </message>
-    <message>
-        <source>From the traction power to the drive&apos;s demand.</source>
-        <translation>Von der Traktionsleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
-    </message>
-    <message>
-        <source>From the wheel power to the drive&apos;s demand.</source>
-        <translation>Von der Radleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
     </message>
     <message>
         <source>Heaped capacity (SAE).</source>
@@ -2338,10 +2283,6 @@
     <message>
         <source>Height of the load; its centre of mass is at h + h_L/2.</source>
         <translation>Höhe der Last; ihr Schwerpunkt liegt bei h + h_L/2.</translation>
-    </message>
-    <message>
-        <source>Height of the lower-link ends when nothing sets it.</source>
-        <translation>Höhe der Unterlenkerenden, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Height of the tilt pivot above the ground.</source>
@@ -2420,10 +2361,6 @@
         <translation>Masse der gesamten Maschine; Bezugsgröße für die Skalierung und die vom Fahrantrieb bewegte Masse (zuzüglich Nutzlast).</translation>
     </message>
     <message>
-        <source>Mast tilt when nothing sets it.</source>
-        <translation>Mastneigung, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Moment of inertia of the upper structure about the slew axis.</source>
         <translation>Trägheitsmoment des Oberwagens um die Drehachse.</translation>
     </message>
@@ -2440,10 +2377,6 @@
         <translation>Anzahl der parallel wirkenden Löffelzylinder.</translation>
     </message>
     <message>
-        <source>Number of hitch lift cylinders acting in parallel.</source>
-        <translation>Anzahl der parallel wirkenden Hubzylinder des Hubwerks.</translation>
-    </message>
-    <message>
         <source>Number of lift cylinders acting in parallel.</source>
         <translation>Anzahl der parallel wirkenden Hubzylinder.</translation>
     </message>
@@ -2458,10 +2391,6 @@
     <message>
         <source>Outer mast centre of mass at w = w_om.</source>
         <translation>Schwerpunkt des Außenmasts bei w = w_om.</translation>
-    </message>
-    <message>
-        <source>PTO speed when nothing sets it.</source>
-        <translation>Zapfwellendrehzahl, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Piston diameter of one arm cylinder.</source>
@@ -2484,40 +2413,8 @@
         <translation>Kolbendurchmesser eines Neigezylinders.</translation>
     </message>
     <message>
-        <source>Plunger diameter of one lift cylinder.</source>
-        <translation>Plungerdurchmesser eines Hubzylinders.</translation>
-    </message>
-    <message>
-        <source>Position when neither initial_pose nor a task sets it.</source>
-        <translation>Stellung, wenn weder initial_pose noch eine Aufgabe sie vorgibt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum (bzw. am Drehwerksmotor) gehalten wird, während eine Last den Verbraucher antreibt (ziehende Last).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while the hitch lowers (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich das Hubwerk absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure the pump holds in the filling chamber while a load lowers itself (paper: 2.5 bar).</source>
-        <translation>Druck, den die Pumpe im zulaufseitigen Zylinderraum hält, während sich eine Last selbsttätig absenkt (Veröffentlichung: 2,5 bar).</translation>
-    </message>
-    <message>
         <source>Raceway diameter of the slewing ring (needed when μ &gt; 0).</source>
         <translation>Laufbahndurchmesser des Drehkranzes (erforderlich bei μ &gt; 0).</translation>
-    </message>
-    <message>
-        <source>Raceway diameter of the slewing ring.</source>
-        <translation>Laufbahndurchmesser des Drehkranzes.</translation>
     </message>
     <message>
         <source>Rated lifting speed with load; a faster lift_raise is a plan-check warning.</source>
@@ -2540,10 +2437,6 @@
         <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung (0 = keine Prüfung).</translation>
     </message>
     <message>
-        <source>Relief pressure; the plan check warns above it.</source>
-        <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung.</translation>
-    </message>
-    <message>
         <source>Rigid blocks that slew with the boom (frame, cab, counterweight): mass, length along the boom, width, and signed centre offset d from the slew axis (negative = behind). Inertia m·((l² + w²)/12 + d²).</source>
         <translation>Starre Blöcke, die mit dem Ausleger schwenken (Rahmen, Fahrerhaus, Gegengewicht): Masse, Länge in Auslegerrichtung, Breite und vorzeichenbehafteter Schwerpunktabstand d von der Drehachse (negativ = dahinter). Trägheitsmoment m·((l² + w²)/12 + d²).</translation>
     </message>
@@ -2554,14 +2447,6 @@
     <message>
         <source>Rises with the forks at ḣ.</source>
         <translation>Steigt zusammen mit den Gabeln mit ḣ.</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser).</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore); 0 = plunger (single-acting ram).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser); 0 = Plunger (einfachwirkender Plungerzylinder).</translation>
     </message>
     <message>
         <source>Rod diameter (&lt; bore); 0 = single-acting plunger.</source>
@@ -2606,10 +2491,6 @@
     <message>
         <source>Start of the stroke; the plan check warns below it.</source>
         <translation>Hubanfang; die Planprüfung warnt bei Unterschreitung.</translation>
-    </message>
-    <message>
-        <source>The plan check warns when the traction force exceeds μ_adh·m·g.</source>
-        <translation>Die Planprüfung warnt, wenn die Traktionskraft μ_adh·m·g überschreitet.</translation>
     </message>
     <message>
         <source>The plan check warns when |swing torque| exceeds it.</source>
@@ -2668,24 +2549,12 @@
         <translation>Vertikale Lage von C relativ zu A, negativ unterhalb von A (Veröffentlichung, Gl. 11).</translation>
     </message>
     <message>
-        <source>Wheels and driveline that spin up with the tractor.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Traktor mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Wheels and driveline that spin up with the truck.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Stapler mitbeschleunigt werden.</translation>
-    </message>
-    <message>
         <source>Wheels on road.</source>
         <translation>Radfahrwerk auf der Straße.</translation>
     </message>
     <message>
         <source>Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own parameter, usually 1.05 for wheels and 1.10 for tracks).</source>
         <translation>Räder (wheels) oder Raupen (tracks) – für Zeichnung und Berichte; der Drehmassenzuschlagsfaktor δ ist ein eigener Parameter, üblicherweise 1,05 für Räder und 1,10 für Raupen.</translation>
-    </message>
-    <message>
-        <source>Width of the bucket (penetration and breakout).</source>
-        <translation>Breite der Schaufel (Eindringen und Losbrechen).</translation>
     </message>
     <message>
         <source>Working width of the mounted implement; scales with the operating mass (machines.md S7).</source>
@@ -2702,6 +2571,26 @@
     <message>
         <source>ω_n = π·n_n/30; P_ss applies at it.</source>
         <translation>ω_n = π·n_n/30; P_ss gilt bei dieser Drehzahl.</translation>
+    </message>
+    <message>
+        <source>Cutting width of the bucket (cutting, penetration and breakout).</source>
+        <translation>Schneidbreite von Löffel bzw. Schaufel (Schneiden, Eindringen und Losbrechen).</translation>
+    </message>
+    <message>
+        <source>Displacement per radian of the upper carriage (motor and gear): the flow the swing takes from the hydraulic supply (powertrain.md §1.1).</source>
+        <translation>Schluckvolumen je Radiant des Oberwagens (Motor und Getriebe): der Förderstrom, den das Drehwerk aus der Hydraulikversorgung entnimmt (powertrain.md §1.1).</translation>
+    </message>
+    <message>
+        <source>From the traction power at the wheels or tracks to the drive&apos;s demand.</source>
+        <translation>Von der Zugleistung an Rädern oder Ketten bis zum Leistungsbedarf des Fahrantriebs.</translation>
+    </message>
+    <message>
+        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator (paper: 2.5 bar).</source>
+        <translation>Druck in der sich füllenden Kammer (oder am Drehwerksmotor), während die Last den Antrieb treibt (Paper: 2,5 bar).</translation>
+    </message>
+    <message>
+        <source>The wheels, tracks and driveline that spin up with the machine (about 1.05 on wheels, 1.10 on tracks).</source>
+        <translation>Räder, Ketten und Antriebsstrang, die mit der Maschine beschleunigt werden (etwa 1,05 bei Rädern, 1,10 bei Ketten).</translation>
     </message>
 </context>
 <context>
@@ -2755,10 +2644,6 @@
     <message>
         <source>the %1 cylinder&apos;s moment arm vanishes (%2 m): the cylinder line passes through its joint and the force would be infinite</source>
         <translation>der Hebelarm des Zylinders %1 verschwindet (%2 m): die Zylinderachse verläuft durch das Gelenk, die Kraft würde unendlich groß</translation>
-    </message>
-    <message>
-        <source>the traction force %1 kN exceeds the adhesion limit %2·m·g = %3 kN: the wheels would slip</source>
-        <translation>die Zugkraft %1 kN übersteigt die Kraftschlussgrenze %2·m·g = %3 kN: die Räder würden durchrutschen</translation>
     </message>
     <message>
         <source>&quot;dynamics&quot;: &quot;rigid_body&quot; is not available for the %1; its joint torques are quasi-static</source>
@@ -3066,6 +2951,129 @@
         <source>listing: entry %1 must be a task dict {&apos;task&apos;: …, &apos;params&apos;: {…}}, got %2</source>
         <translation>Listing: Eintrag %1 muss ein Aufgaben-Dict {&apos;task&apos;: …, &apos;params&apos;: {…}} sein, ist aber %2</translation>
     </message>
+    <message>
+        <source>&quot;powertrain&quot; must be an object {&quot;supply&quot;: …, &quot;drive&quot;: …}, got %1</source>
+        <translation>&quot;powertrain&quot; muss ein Objekt {&quot;supply&quot;: …, &quot;drive&quot;: …} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>&quot;compare&quot; must be a list of variant objects, got %1</source>
+        <translation>&quot;compare&quot; muss eine Liste von Variantenobjekten sein, ist aber %1</translation>
+    </message>
+</context>
+<context>
+    <name>Powertrain</name>
+    <message>
+        <source>variant %1: the battery runs empty after %2 h of the %3 h shift (state of charge %4 % at its end)</source>
+        <translation>Variante %1: die Batterie ist nach %2 h der Schicht von %3 h leer (Ladezustand %4 % an ihrem Ende)</translation>
+    </message>
+    <message>
+        <source>variant %1: at t = %2 s: %3 (%4 samples)</source>
+        <translation>Variante %1: bei t = %2 s: %3 (%4 Abtastwerte)</translation>
+    </message>
+    <message>
+        <source>the flow demand exceeds the unit (%1 of its rating)</source>
+        <translation>der Förderstrombedarf übersteigt die Einheit (%1 ihrer Nenngröße)</translation>
+    </message>
+    <message>
+        <source>flow saturated: the actuators need %1 × the pump&apos;s flow</source>
+        <translation>Förderstrom gesättigt: die Aktoren brauchen %1 × den Förderstrom der Pumpe</translation>
+    </message>
+    <message>
+        <source>the engine is overloaded at %1 kW (lug curve)</source>
+        <translation>der Motor ist bei %1 kW überlastet (Volllastkurve)</translation>
+    </message>
+    <message>
+        <source>an e-machine runs above its rating (%1 kW)</source>
+        <translation>eine E-Maschine läuft über ihrer Nennleistung (%1 kW)</translation>
+    </message>
+    <message>
+        <source>the battery&apos;s C-rate %1 exceeds its peak limit %2</source>
+        <translation>die C-Rate %1 der Batterie übersteigt ihre Spitzengrenze %2</translation>
+    </message>
+    <message>
+        <source>the battery runs empty (state of charge %1 %)</source>
+        <translation>die Batterie wird leer (Ladezustand %1 %)</translation>
+    </message>
+    <message>
+        <source>variant %1: the battery&apos;s 60 s mean C-rate %2 exceeds its continuous limit %3</source>
+        <translation>Variante %1: die über 60 s gemittelte C-Rate %2 der Batterie übersteigt ihre Dauergrenze %3</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>must be a non-empty string</source>
+        <translation>muss eine nicht leere Zeichenkette sein</translation>
+    </message>
+    <message>
+        <source>must be true or false</source>
+        <translation>muss true oder false sein</translation>
+    </message>
+    <message>
+        <source>unknown key</source>
+        <translation>unbekannter Schlüssel</translation>
+    </message>
+    <message>
+        <source>must be one of %1, got %2</source>
+        <translation>muss eines von %1 sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>must be a number [%1], got %2</source>
+        <translation>muss eine Zahl [%1] sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source> (or &quot;auto&quot;)</source>
+        <translation> (oder &quot;auto&quot;)</translation>
+    </message>
+    <message>
+        <source>must be in %1 %2, got %3</source>
+        <translation>muss in %1 %2 liegen, ist aber %3</translation>
+    </message>
+    <message>
+        <source>must be an object, got %1</source>
+        <translation>muss ein Objekt sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be the id of a powertrain preset</source>
+        <translation>muss die ID einer Antriebsstrang-Vorlage sein</translation>
+    </message>
+    <message>
+        <source>no powertrain preset &quot;%1&quot;%2</source>
+        <translation>keine Antriebsstrang-Vorlage &quot;%1&quot;%2</translation>
+    </message>
+    <message>
+        <source>must be a list of variant objects {&quot;id&quot;: …}</source>
+        <translation>muss eine Liste von Variantenobjekten {&quot;id&quot;: …} sein</translation>
+    </message>
+    <message>
+        <source>every variant needs an &quot;id&quot;</source>
+        <translation>jede Variante braucht eine &quot;id&quot;</translation>
+    </message>
+    <message>
+        <source>the variant id &quot;%1&quot; is used twice</source>
+        <translation>die Varianten-ID &quot;%1&quot; kommt zweimal vor</translation>
+    </message>
+    <message>
+        <source>--powertrain &quot;%1&quot;: give SUPPLY:DRIVE with SUPPLY one of %2 and DRIVE one of %3, a variant file, or none</source>
+        <translation>--powertrain &quot;%1&quot;: SUPPLY:DRIVE angeben, mit SUPPLY aus %2 und DRIVE aus %3, eine Variantendatei oder none</translation>
+    </message>
+    <message>
+        <source>electro_hydraulic needs a DC bus: use the drive diesel_electric, battery, grid or fuel_cell, not %1</source>
+        <translation>electro_hydraulic braucht einen Gleichspannungszwischenkreis: den Antrieb diesel_electric, battery, grid oder fuel_cell verwenden, nicht %1</translation>
+    </message>
+    <message>
+        <source>the %1 motor has no displacement: set the machine&apos;s swing motor displacement (m³/rad) to supply it</source>
+        <translation>der Motor %1 hat kein Schluckvolumen: das Schluckvolumen des Drehwerkmotors der Maschine (m³/rad) setzen, um ihn zu versorgen</translation>
+    </message>
+    <message>
+        <source>low idle %1 rpm must be below the rated speed %2 rpm</source>
+        <translation>die untere Leerlaufdrehzahl %1 rpm muss unter der Nenndrehzahl %2 rpm liegen</translation>
+    </message>
+    <message>
+        <source>working speed %1 rpm is above the engine&apos;s high idle %2 rpm</source>
+        <translation>die Arbeitsdrehzahl %1 rpm liegt über der oberen Leerlaufdrehzahl %2 rpm des Motors</translation>
+    </message>
 </context>
 <context>
     <name>RemoveTasksCommand</name>
@@ -3134,6 +3142,10 @@
     <message>
         <source> (from cycle %1 on: the cycle does not end where it starts)</source>
         <translation> (ab Zyklus %1: der Zyklus endet nicht dort, wo er beginnt)</translation>
+    </message>
+    <message>
+        <source>the plan lasts %1 s: at Δt = %2 s that is more than %3 samples, the most LPG supports (check velocity_max and duration, or raise the sample interval)</source>
+        <translation>der Plan dauert %1 s: bei Δt = %2 s sind das mehr als %3 Abtastwerte, das Maximum von LPG (velocity_max und duration prüfen oder das Abtastintervall vergrößern)</translation>
     </message>
 </context>
 <context>
@@ -3392,10 +3404,6 @@
         <translation>In das Haufwerk fahren: Eindringkraft K_p·b·(x − x_pile), die Schaufel füllt sich bis f_pen·m_max.</translation>
     </message>
     <message>
-        <source>Hold every DOF for the duration.</source>
-        <translation>Alle Freiheitsgrade für die Dauer der Aufgabe halten.</translation>
-    </message>
-    <message>
         <source>Hold every joint for the duration.</source>
         <translation>Alle Gelenke für die Dauer der Aufgabe halten.</translation>
     </message>
@@ -3478,10 +3486,6 @@
     <message>
         <source>Tip the bucket (ψ decreases); the payload ramps to 0 with the progress.</source>
         <translation>Schaufel auskippen (ψ nimmt ab); die Nutzlast sinkt mit dem Bewegungsfortschritt auf 0.</translation>
-    </message>
-    <message>
-        <source>Travel along x (forward or reverse); value_ini/value_fin may be omitted.</source>
-        <translation>Fahren entlang x (vorwärts oder rückwärts); value_ini/value_fin können entfallen.</translation>
     </message>
     <message>
         <source>Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r)).</source>
@@ -4006,6 +4010,50 @@
         <comment>chart toolbar button; short</comment>
         <translation>Bereich als CSV</translation>
     </message>
+    <message>
+        <source>Pump pressure</source>
+        <translation>Pumpendruck</translation>
+    </message>
+    <message>
+        <source>Pump flow</source>
+        <translation>Pumpenförderstrom</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>State of charge</source>
+        <translation>Ladezustand</translation>
+    </message>
+    <message>
+        <source>Powertrain</source>
+        <translation>Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Prime mover</source>
+        <translation>Antriebsmaschine</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Fuel rate</source>
+        <translation>Kraftstoffverbrauch</translation>
+    </message>
+    <message>
+        <source> · variant %1</source>
+        <translation> · Variante %1</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::CheckMessageModel</name>
@@ -4529,6 +4577,14 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <source>Surface, grade, implement, soil … of the selected task</source>
         <translation>Untergrund, Steigung, Gerät, Boden … der gewählten Aufgabe</translation>
     </message>
+    <message>
+        <source>Energy Flows</source>
+        <translation>Energieflüsse</translation>
+    </message>
+    <message>
+        <source>Export &amp;Report…</source>
+        <translation>PDF-Be&amp;richt exportieren…</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::PlanDocument</name>
@@ -5000,6 +5056,667 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     <message>
         <source>Wrote %1 (%2 rows)</source>
         <translation>%1 geschrieben (%2 Zeilen)</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::ReportPdf</name>
+    <message>
+        <source>Cycle time</source>
+        <translation>Spielzeit</translation>
+    </message>
+    <message>
+        <source>Cycles</source>
+        <translation>Arbeitsspiele</translation>
+    </message>
+    <message>
+        <source>Plan duration</source>
+        <translation>Plandauer</translation>
+    </message>
+    <message>
+        <source>Energy demand (plan)</source>
+        <translation>Energiebedarf (Plan)</translation>
+    </message>
+    <message>
+        <source>Energy per cycle</source>
+        <translation>Energie pro Arbeitsspiel</translation>
+    </message>
+    <message>
+        <source>Recoverable energy (plan)</source>
+        <translation>Rückgewinnbare Energie (Plan)</translation>
+    </message>
+    <message>
+        <source>Mean total demand</source>
+        <translation>Mittlerer Gesamtbedarf</translation>
+    </message>
+    <message>
+        <source>Energy per operating hour</source>
+        <translation>Energie pro Betriebsstunde</translation>
+    </message>
+    <message>
+        <source>Peak total demand</source>
+        <translation>Maximaler Gesamtbedarf</translation>
+    </message>
+    <message>
+        <source>Time of the peak total demand</source>
+        <translation>Zeitpunkt des maximalen Gesamtbedarfs</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Hydraulic supply</source>
+        <translation>Hydraulikversorgung</translation>
+    </message>
+    <message>
+        <source>Prime mover and carrier</source>
+        <translation>Antriebsmaschine und Energieträger</translation>
+    </message>
+    <message>
+        <source>Per hour of work</source>
+        <translation>Je Arbeitsstunde</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Fuel (mass)</source>
+        <translation>Kraftstoff (Masse)</translation>
+    </message>
+    <message>
+        <source>CO₂, fossil</source>
+        <translation>CO₂, fossil</translation>
+    </message>
+    <message>
+        <source>CO₂, biogenic</source>
+        <translation>CO₂, biogen</translation>
+    </message>
+    <message>
+        <source>Battery, at the terminals</source>
+        <translation>Batterie, an den Klemmen</translation>
+    </message>
+    <message>
+        <source>Battery, chemical</source>
+        <translation>Batterie, chemisch</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>Hydrogen, SoC-corrected</source>
+        <translation>Wasserstoff, ladezustandskorrigiert</translation>
+    </message>
+    <message>
+        <source>Prime-mover power, mean</source>
+        <translation>Leistung der Antriebsmaschine, Mittel</translation>
+    </message>
+    <message>
+        <source>Prime-mover power, peak</source>
+        <translation>Leistung der Antriebsmaschine, Spitze</translation>
+    </message>
+    <message>
+        <source>Engine load factor</source>
+        <translation>Lastfaktor des Motors</translation>
+    </message>
+    <message>
+        <source>Per shift (%1)</source>
+        <translation>Je Schicht (%1)</translation>
+    </message>
+    <message>
+        <source>Battery, beginning of life</source>
+        <translation>Batterie, Lebensdaueranfang</translation>
+    </message>
+    <message>
+        <source>Battery, end of life</source>
+        <translation>Batterie, Lebensdauerende</translation>
+    </message>
+    <message>
+        <source>Battery mass</source>
+        <translation>Batteriemasse</translation>
+    </message>
+    <message>
+        <source>Battery volume</source>
+        <translation>Batterievolumen</translation>
+    </message>
+    <message>
+        <source>C-rate, peak</source>
+        <translation>C-Rate, Spitze</translation>
+    </message>
+    <message>
+        <source>C-rate, 60 s mean</source>
+        <translation>C-Rate, 60-s-Mittel</translation>
+    </message>
+    <message>
+        <source>State of charge, minimum</source>
+        <translation>Ladezustand, Minimum</translation>
+    </message>
+    <message>
+        <source>Fuel-cell rating</source>
+        <translation>Nennleistung der Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Hydrogen tank mass</source>
+        <translation>Masse des Wasserstofftanks</translation>
+    </message>
+    <message>
+        <source>Hydrogen tank volume</source>
+        <translation>Volumen des Wasserstofftanks</translation>
+    </message>
+    <message>
+        <source>Per cycle</source>
+        <translation>Je Arbeitsspiel</translation>
+    </message>
+    <message>
+        <source>Energy carrier</source>
+        <translation>Energieträger</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>Arbeit</translation>
+    </message>
+    <message>
+        <source>Recoverable</source>
+        <translation>Rückgewinnbar</translation>
+    </message>
+    <message>
+        <source>Recovered</source>
+        <translation>Zurückgewonnen</translation>
+    </message>
+    <message>
+        <source>Auxiliaries</source>
+        <translation>Nebenverbraucher</translation>
+    </message>
+    <message>
+        <source>Standby</source>
+        <translation>Bereitschaft</translation>
+    </message>
+    <message>
+        <source>Savings against %1</source>
+        <translation>Einsparung gegenüber %1</translation>
+    </message>
+    <message>
+        <source>The computation did not finish.</source>
+        <translation>Die Berechnung ist nicht fertig geworden.</translation>
+    </message>
+    <message>
+        <source>The plan has errors (see the plan check): there is nothing to report.</source>
+        <translation>Der Plan hat Fehler (siehe Planprüfung): es gibt nichts zu berichten.</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>LPG report — %1</source>
+        <translation>LPG-Bericht — %1</translation>
+    </message>
+    <message>
+        <source>no machine</source>
+        <translation>keine Maschine</translation>
+    </message>
+    <message>
+        <source>Load profile study</source>
+        <translation>Lastprofilstudie</translation>
+    </message>
+    <message>
+        <source>Machine: %1 (%2%3)</source>
+        <translation>Maschine: %1 (%2%3)</translation>
+    </message>
+    <message>
+        <source>, preset %1</source>
+        <translation>, Vorlage %1</translation>
+    </message>
+    <message>
+        <source>Plan file: %1</source>
+        <translation>Plandatei: %1</translation>
+    </message>
+    <message>
+        <source>Created: %1</source>
+        <translation>Erstellt: %1</translation>
+    </message>
+    <message>
+        <source>LPG %1</source>
+        <translation>LPG %1</translation>
+    </message>
+    <message>
+        <source>The method follows: S. Kapustyan, P. Tetey, T. Grube, J. Linssen: Development of a Load Profile Generator for Non-road Mobile Machinery. Forschungszentrum Jülich GmbH, Institute of Climate and Energy Systems (ICE-2), and Technische Hochschule Mittelhessen, CCCE.</source>
+        <translation>Die Methode folgt: S. Kapustyan, P. Tetey, T. Grube, J. Linssen: Development of a Load Profile Generator for Non-road Mobile Machinery. Forschungszentrum Jülich GmbH, Institute of Climate and Energy Systems (ICE-2), und Technische Hochschule Mittelhessen, CCCE.</translation>
+    </message>
+    <message>
+        <source>1. The plan: settings and tasks</source>
+        <translation>1. Der Plan: Einstellungen und Aufgaben</translation>
+    </message>
+    <message>
+        <source>2. The machine&apos;s parameters</source>
+        <translation>2. Die Parameter der Maschine</translation>
+    </message>
+    <message>
+        <source>3. Charts</source>
+        <translation>3. Diagramme</translation>
+    </message>
+    <message>
+        <source>4. Summary</source>
+        <translation>4. Zusammenfassung</translation>
+    </message>
+    <message>
+        <source>5. Powertrain variants</source>
+        <translation>5. Antriebsstrangvarianten</translation>
+    </message>
+    <message>
+        <source>6. Energy flows</source>
+        <translation>6. Energieflüsse</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>Inhalt</translation>
+    </message>
+    <message>
+        <source>1. The plan</source>
+        <translation>1. Der Plan</translation>
+    </message>
+    <message>
+        <source>Setting</source>
+        <translation>Einstellung</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Sample interval Δt</source>
+        <translation>Abtastintervall Δt</translation>
+    </message>
+    <message>
+        <source>Default ramp</source>
+        <translation>Standardrampe</translation>
+    </message>
+    <message>
+        <source>Cycle repeats</source>
+        <translation>Wiederholungen des Arbeitsspiels</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Aufgaben</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>2. The machine</source>
+        <translation>2. Die Maschine</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Schlüssel</translation>
+    </message>
+    <message>
+        <source>blocks: %1, mass %2</source>
+        <translation>Blöcke: %1, Masse %2</translation>
+    </message>
+    <message>
+        <source>The computed profile from %1 to %2, as the chart panel shows it.</source>
+        <translation>Das berechnete Profil von %1 bis %2, wie es die Diagrammansicht zeigt.</translation>
+    </message>
+    <message>
+        <source>Peak demand</source>
+        <translation>Spitzenbedarf</translation>
+    </message>
+    <message>
+        <source>at</source>
+        <translation>bei</translation>
+    </message>
+    <message>
+        <source>Mean demand</source>
+        <translation>Mittl. Bedarf</translation>
+    </message>
+    <message>
+        <source>Energy demand</source>
+        <translation>Energiebedarf</translation>
+    </message>
+    <message>
+        <source>Net work</source>
+        <translation>Nettoarbeit</translation>
+    </message>
+    <message>
+        <source>Peak force</source>
+        <translation>Spitzenkraft</translation>
+    </message>
+    <message>
+        <source>Peak pressure</source>
+        <translation>Spitzendruck</translation>
+    </message>
+    <message>
+        <source>Peak torque</source>
+        <translation>Spitzenmoment</translation>
+    </message>
+    <message>
+        <source>Actuator</source>
+        <translation>Aktor</translation>
+    </message>
+    <message>
+        <source>%1
+[%2]</source>
+        <translation>%1
+[%2]</translation>
+    </message>
+    <message>
+        <source>Per cycle, from the energy carrier on the left to the work and every loss on the right; the recovered energy loops back over the top.</source>
+        <translation>Je Arbeitsspiel, vom Energieträger links bis zur Arbeit und zu jedem Verlust rechts; die zurückgewonnene Energie läuft oben herum zurück.</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>%1 konnte nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>LPG %1 · %2</source>
+        <translation>LPG %1 · %2</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Exported the report to %1 (%2 pages)</source>
+        <translation>Bericht nach %1 exportiert (%2 Seiten)</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::SankeyView</name>
+    <message>
+        <source>&amp;Variant:</source>
+        <translation>&amp;Variante:</translation>
+    </message>
+    <message>
+        <source>Export &amp;Energy Flows…</source>
+        <translation>&amp;Energieflüsse exportieren…</translation>
+    </message>
+    <message>
+        <source>Save the energy-flow diagram as a PNG or SVG image</source>
+        <translation>Das Energieflussdiagramm als PNG- oder SVG-Bild speichern</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <comment>energy flows toolbar button; short</comment>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>The powertrain variant whose energy flows are shown</source>
+        <translation>Die Antriebsstrangvariante, deren Energieflüsse gezeigt werden</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Wird berechnet…</translation>
+    </message>
+    <message>
+        <source>No energy flows: the plan has errors (see the plan check).</source>
+        <translation>Keine Energieflüsse: der Plan hat Fehler (siehe Planprüfung).</translation>
+    </message>
+    <message>
+        <source>No energy flows: the plan has no powertrain. Add a &quot;powertrain&quot; object (or a &quot;compare&quot; list of variants) to the plan, e.g. {&quot;supply&quot;: &quot;load_sensing&quot;, &quot;drive&quot;: &quot;diesel&quot;}.</source>
+        <translation>Keine Energieflüsse: der Plan hat keinen Antriebsstrang. Dem Plan ein Objekt &quot;powertrain&quot; (oder eine Liste &quot;compare&quot; von Varianten) hinzufügen, z. B. {&quot;supply&quot;: &quot;load_sensing&quot;, &quot;drive&quot;: &quot;diesel&quot;}.</translation>
+    </message>
+    <message>
+        <source>No energy flows: this variant moves no energy.</source>
+        <translation>Keine Energieflüsse: diese Variante überträgt keine Energie.</translation>
+    </message>
+    <message>
+        <source>Diesel</source>
+        <translation>Diesel</translation>
+    </message>
+    <message>
+        <source>HVO</source>
+        <translation>HVO</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Engine</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Inverter</source>
+        <translation>Wechselrichter</translation>
+    </message>
+    <message>
+        <source>Shaft</source>
+        <translation>Welle</translation>
+    </message>
+    <message>
+        <source>DC bus</source>
+        <translation>Zwischenkreis</translation>
+    </message>
+    <message>
+        <source>Pump</source>
+        <translation>Pumpe</translation>
+    </message>
+    <message>
+        <source>EH units</source>
+        <translation>EH-Einheiten</translation>
+    </message>
+    <message>
+        <source>Traction</source>
+        <translation>Fahrantrieb</translation>
+    </message>
+    <message>
+        <source>PTO</source>
+        <translation>Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Valves</source>
+        <translation>Ventile</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>Arbeit</translation>
+    </message>
+    <message>
+        <source>Auxiliaries</source>
+        <translation>Nebenverbraucher</translation>
+    </message>
+    <message>
+        <source>Load (recoverable)</source>
+        <translation>Last (rückgewinnbar)</translation>
+    </message>
+    <message>
+        <source>Engine loss</source>
+        <translation>Motorverlust</translation>
+    </message>
+    <message>
+        <source>Fuel-cell loss</source>
+        <translation>Brennstoffzellenverlust</translation>
+    </message>
+    <message>
+        <source>Battery loss</source>
+        <translation>Batterieverlust</translation>
+    </message>
+    <message>
+        <source>E-machine loss</source>
+        <translation>E-Maschinen-Verlust</translation>
+    </message>
+    <message>
+        <source>Inverter loss</source>
+        <translation>Wechselrichterverlust</translation>
+    </message>
+    <message>
+        <source>Pump loss</source>
+        <translation>Pumpenverlust</translation>
+    </message>
+    <message>
+        <source>Throttling loss</source>
+        <translation>Drosselverlust</translation>
+    </message>
+    <message>
+        <source>Bypass and bleed loss</source>
+        <translation>Umlauf- und Spülverlust</translation>
+    </message>
+    <message>
+        <source>Fill loss</source>
+        <translation>Füllverlust</translation>
+    </message>
+    <message>
+        <source>Meter-out loss</source>
+        <translation>Ablaufverlust</translation>
+    </message>
+    <message>
+        <source>Actuator friction</source>
+        <translation>Aktorreibung</translation>
+    </message>
+    <message>
+        <source>Transmission loss</source>
+        <translation>Getriebeverlust</translation>
+    </message>
+    <message>
+        <source>Brakes</source>
+        <translation>Bremsen</translation>
+    </message>
+    <message>
+        <source>Curtailed</source>
+        <translation>Abgeregelt</translation>
+    </message>
+    <message>
+        <source>Loss: %1</source>
+        <translation>Verlust: %1</translation>
+    </message>
+    <message>
+        <source>open centre</source>
+        <translation>Open-Center</translation>
+    </message>
+    <message>
+        <source>load sensing</source>
+        <translation>Load-Sensing</translation>
+    </message>
+    <message>
+        <source>electro-hydraulic</source>
+        <translation>elektrohydraulisch</translation>
+    </message>
+    <message>
+        <source>diesel</source>
+        <translation>Diesel</translation>
+    </message>
+    <message>
+        <source>H₂ engine</source>
+        <translation>H₂-Motor</translation>
+    </message>
+    <message>
+        <source>diesel-electric</source>
+        <translation>dieselelektrisch</translation>
+    </message>
+    <message>
+        <source>battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>%1 — %2, %3</source>
+        <translation>%1 — %2, %3</translation>
+    </message>
+    <message>
+        <source>Energy flows per cycle: %1</source>
+        <translation>Energieflüsse je Arbeitsspiel: %1</translation>
+    </message>
+    <message>
+        <source>Energy carrier %1 per cycle · bands ∝ energy · recovered energy loops back over the top</source>
+        <translation>Energieträger %1 je Arbeitsspiel · Bänder ∝ Energie · zurückgewonnene Energie läuft oben herum zurück</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>%1: %2 per cycle (%3 of the carrier)</source>
+        <translation>%1: %2 je Arbeitsspiel (%3 des Energieträgers)</translation>
+    </message>
+    <message>
+        <source>%1 → %2: %3 per cycle (%4 of the carrier)</source>
+        <translation>%1 → %2: %3 je Arbeitsspiel (%4 des Energieträgers)</translation>
+    </message>
+    <message>
+        <source>There is no energy-flow diagram to export: the plan has no powertrain.</source>
+        <translation>Es gibt kein Energieflussdiagramm zum Exportieren: der Plan hat keinen Antriebsstrang.</translation>
+    </message>
+    <message>
+        <source>LPG energy flows — %1</source>
+        <translation>LPG-Energieflüsse — %1</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>%1 konnte nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>There is no energy-flow diagram to export.</source>
+        <translation>Es gibt kein Energieflussdiagramm zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export Energy Flows</source>
+        <translation>Energieflüsse exportieren</translation>
+    </message>
+    <message>
+        <source>Exported the energy flows to %1</source>
+        <translation>Energieflüsse nach %1 exportiert</translation>
     </message>
 </context>
 <context>
