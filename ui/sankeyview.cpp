@@ -77,7 +77,7 @@ SankeyView::SankeyView(PlanDocument* document, QWidget* parent)
     , variantBox_(new QComboBox(bar_)) {
     setObjectName(QStringLiteral("SankeyView"));
     setMouseTracking(true);
-    setMinimumSize(320, 220);
+    setMinimumSize(160, 60); // it shares the short bottom dock area with the plan check
     setAutoFillBackground(false);
 
     export_ = new QAction(tr("Export &Energy Flows…"), this);

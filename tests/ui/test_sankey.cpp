@@ -408,6 +408,17 @@ void TestSankey::screenshot() {
     const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
     QDir().mkpath(dir);
     QVERIFY(image.save(dir + QStringLiteral("/sankey.png")));
+    // The view as a dock shows it: the selector above the battery-EH diagram, a band hovered.
+    view.resize(900, 420);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.setCurrentVariant(1);
+    const SankeyLayout L = view.currentLayout();
+    const SankeyBand& b = bandOf(L, "units", "boom");
+    QTest::mouseMove(&view, QPoint(static_cast<int>(nodeOf(L, "units").rect.right() + 20),
+                                   static_cast<int>(b.y0 + b.width / 2)));
+    QTest::qWait(20);
+    QVERIFY(view.grab().save(dir + QStringLiteral("/sankey-view.png")));
 }
 
 QTEST_MAIN(TestSankey)
