@@ -2,7 +2,9 @@
 
 // The chart panel: stacked charts of the latest computation on one shared time axis — joint
 // positions, joint velocities (accelerations on demand), actuator forces / pressures / torques
-// and the power demand with its total and the recoverable power (dashed).
+// and the power demand with its total and the recoverable power (dashed); with a powertrain,
+// the first variant's pump pressure and flow, prime-mover power and fuel rate or state of
+// charge after them (ChartLayout::powertrainCharts).
 //
 // The panel coordinates; the parts are in ui/charts/: ChartLayout (pure: which series in
 // which chart, pens, axis ranges and ticks, chart geometry), TimeWindow (pure: the shared time
