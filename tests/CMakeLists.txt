@@ -71,6 +71,8 @@ if(LPG_BUILD_GUI)
         plansettings
         poseview
         powertrainpanel
+        reportpdf
+        sankey
         summarypanel
         taskclipboard
         taskparameters

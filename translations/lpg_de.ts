@@ -3074,6 +3074,14 @@
         <source>working speed %1 rpm is above the engine&apos;s high idle %2 rpm</source>
         <translation>die Arbeitsdrehzahl %1 1/min liegt über der oberen Leerlaufdrehzahl %2 1/min des Motors</translation>
     </message>
+    <message>
+        <source>must be an object {…}, got %1</source>
+        <translation>muss ein Objekt {…} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be in %1, got %2</source>
+        <translation>muss in %1 liegen, ist aber %2</translation>
+    </message>
 </context>
 <context>
     <name>PowertrainChoice</name>
@@ -4513,6 +4521,50 @@
         <comment>chart toolbar button; short</comment>
         <translation>Bereich als CSV</translation>
     </message>
+    <message>
+        <source>Pump pressure</source>
+        <translation>Pumpendruck</translation>
+    </message>
+    <message>
+        <source>Pump flow</source>
+        <translation>Pumpenförderstrom</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>State of charge</source>
+        <translation>Ladezustand</translation>
+    </message>
+    <message>
+        <source>Powertrain</source>
+        <translation>Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Prime mover</source>
+        <translation>Antriebsmaschine</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Fuel rate</source>
+        <translation>Kraftstoffverbrauch</translation>
+    </message>
+    <message>
+        <source> · variant %1</source>
+        <translation> · Variante %1</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::CheckMessageModel</name>
@@ -5051,6 +5103,14 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
     <message>
         <source>P&amp;owertrain</source>
         <translation>An&amp;triebsstrang</translation>
+    </message>
+    <message>
+        <source>Energy Flows</source>
+        <translation>Energieflüsse</translation>
+    </message>
+    <message>
+        <source>Export &amp;Report…</source>
+        <translation>PDF-Be&amp;richt exportieren…</translation>
     </message>
 </context>
 <context>
@@ -5740,6 +5800,667 @@ LPG fügt Tabellenzeilen mit den Spalten %2 oder eine JSON-Liste von Aufgabenobj
     <message>
         <source>Wrote %1 (%2 rows)</source>
         <translation>%1 geschrieben (%2 Zeilen)</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::ReportPdf</name>
+    <message>
+        <source>Cycle time</source>
+        <translation>Spielzeit</translation>
+    </message>
+    <message>
+        <source>Cycles</source>
+        <translation>Arbeitsspiele</translation>
+    </message>
+    <message>
+        <source>Plan duration</source>
+        <translation>Plandauer</translation>
+    </message>
+    <message>
+        <source>Energy demand (plan)</source>
+        <translation>Energiebedarf (Plan)</translation>
+    </message>
+    <message>
+        <source>Energy per cycle</source>
+        <translation>Energie pro Arbeitsspiel</translation>
+    </message>
+    <message>
+        <source>Recoverable energy (plan)</source>
+        <translation>Rückgewinnbare Energie (Plan)</translation>
+    </message>
+    <message>
+        <source>Mean total demand</source>
+        <translation>Mittlerer Gesamtbedarf</translation>
+    </message>
+    <message>
+        <source>Energy per operating hour</source>
+        <translation>Energie pro Betriebsstunde</translation>
+    </message>
+    <message>
+        <source>Peak total demand</source>
+        <translation>Maximaler Gesamtbedarf</translation>
+    </message>
+    <message>
+        <source>Time of the peak total demand</source>
+        <translation>Zeitpunkt des maximalen Gesamtbedarfs</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Hydraulic supply</source>
+        <translation>Hydraulikversorgung</translation>
+    </message>
+    <message>
+        <source>Prime mover and carrier</source>
+        <translation>Antriebsmaschine und Energieträger</translation>
+    </message>
+    <message>
+        <source>Per hour of work</source>
+        <translation>Je Arbeitsstunde</translation>
+    </message>
+    <message>
+        <source>Fuel</source>
+        <translation>Kraftstoff</translation>
+    </message>
+    <message>
+        <source>Fuel (mass)</source>
+        <translation>Kraftstoff (Masse)</translation>
+    </message>
+    <message>
+        <source>CO₂, fossil</source>
+        <translation>CO₂, fossil</translation>
+    </message>
+    <message>
+        <source>CO₂, biogenic</source>
+        <translation>CO₂, biogen</translation>
+    </message>
+    <message>
+        <source>Battery, at the terminals</source>
+        <translation>Batterie, an den Klemmen</translation>
+    </message>
+    <message>
+        <source>Battery, chemical</source>
+        <translation>Batterie, chemisch</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>Hydrogen, SoC-corrected</source>
+        <translation>Wasserstoff, ladezustandskorrigiert</translation>
+    </message>
+    <message>
+        <source>Prime-mover power, mean</source>
+        <translation>Leistung der Antriebsmaschine, Mittel</translation>
+    </message>
+    <message>
+        <source>Prime-mover power, peak</source>
+        <translation>Leistung der Antriebsmaschine, Spitze</translation>
+    </message>
+    <message>
+        <source>Engine load factor</source>
+        <translation>Lastfaktor des Motors</translation>
+    </message>
+    <message>
+        <source>Per shift (%1)</source>
+        <translation>Je Schicht (%1)</translation>
+    </message>
+    <message>
+        <source>Battery, beginning of life</source>
+        <translation>Batterie, Lebensdaueranfang</translation>
+    </message>
+    <message>
+        <source>Battery, end of life</source>
+        <translation>Batterie, Lebensdauerende</translation>
+    </message>
+    <message>
+        <source>Battery mass</source>
+        <translation>Batteriemasse</translation>
+    </message>
+    <message>
+        <source>Battery volume</source>
+        <translation>Batterievolumen</translation>
+    </message>
+    <message>
+        <source>C-rate, peak</source>
+        <translation>C-Rate, Spitze</translation>
+    </message>
+    <message>
+        <source>C-rate, 60 s mean</source>
+        <translation>C-Rate, 60-s-Mittel</translation>
+    </message>
+    <message>
+        <source>State of charge, minimum</source>
+        <translation>Ladezustand, Minimum</translation>
+    </message>
+    <message>
+        <source>Fuel-cell rating</source>
+        <translation>Nennleistung der Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Hydrogen tank mass</source>
+        <translation>Masse des Wasserstofftanks</translation>
+    </message>
+    <message>
+        <source>Hydrogen tank volume</source>
+        <translation>Volumen des Wasserstofftanks</translation>
+    </message>
+    <message>
+        <source>Per cycle</source>
+        <translation>Je Arbeitsspiel</translation>
+    </message>
+    <message>
+        <source>Energy carrier</source>
+        <translation>Energieträger</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>Arbeit</translation>
+    </message>
+    <message>
+        <source>Recoverable</source>
+        <translation>Rückgewinnbar</translation>
+    </message>
+    <message>
+        <source>Recovered</source>
+        <translation>Zurückgewonnen</translation>
+    </message>
+    <message>
+        <source>Auxiliaries</source>
+        <translation>Nebenverbraucher</translation>
+    </message>
+    <message>
+        <source>Standby</source>
+        <translation>Bereitschaft</translation>
+    </message>
+    <message>
+        <source>Savings against %1</source>
+        <translation>Einsparung gegenüber %1</translation>
+    </message>
+    <message>
+        <source>The computation did not finish.</source>
+        <translation>Die Berechnung ist nicht fertig geworden.</translation>
+    </message>
+    <message>
+        <source>The plan has errors (see the plan check): there is nothing to report.</source>
+        <translation>Der Plan hat Fehler (siehe Planprüfung): es gibt nichts zu berichten.</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>LPG report — %1</source>
+        <translation>LPG-Bericht — %1</translation>
+    </message>
+    <message>
+        <source>no machine</source>
+        <translation>keine Maschine</translation>
+    </message>
+    <message>
+        <source>Load profile study</source>
+        <translation>Lastprofilstudie</translation>
+    </message>
+    <message>
+        <source>Machine: %1 (%2%3)</source>
+        <translation>Maschine: %1 (%2%3)</translation>
+    </message>
+    <message>
+        <source>, preset %1</source>
+        <translation>, Vorlage %1</translation>
+    </message>
+    <message>
+        <source>Plan file: %1</source>
+        <translation>Plandatei: %1</translation>
+    </message>
+    <message>
+        <source>Created: %1</source>
+        <translation>Erstellt: %1</translation>
+    </message>
+    <message>
+        <source>LPG %1</source>
+        <translation>LPG %1</translation>
+    </message>
+    <message>
+        <source>The method follows: S. Kapustyan, P. Tetey, T. Grube, J. Linssen: Development of a Load Profile Generator for Non-road Mobile Machinery. Forschungszentrum Jülich GmbH, Institute of Climate and Energy Systems (ICE-2), and Technische Hochschule Mittelhessen, CCCE.</source>
+        <translation>Die Methode folgt: S. Kapustyan, P. Tetey, T. Grube, J. Linssen: Development of a Load Profile Generator for Non-road Mobile Machinery. Forschungszentrum Jülich GmbH, Institute of Climate and Energy Systems (ICE-2), und Technische Hochschule Mittelhessen, CCCE.</translation>
+    </message>
+    <message>
+        <source>1. The plan: settings and tasks</source>
+        <translation>1. Der Plan: Einstellungen und Aufgaben</translation>
+    </message>
+    <message>
+        <source>2. The machine&apos;s parameters</source>
+        <translation>2. Die Parameter der Maschine</translation>
+    </message>
+    <message>
+        <source>3. Charts</source>
+        <translation>3. Diagramme</translation>
+    </message>
+    <message>
+        <source>4. Summary</source>
+        <translation>4. Zusammenfassung</translation>
+    </message>
+    <message>
+        <source>5. Powertrain variants</source>
+        <translation>5. Antriebsstrangvarianten</translation>
+    </message>
+    <message>
+        <source>6. Energy flows</source>
+        <translation>6. Energieflüsse</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>Inhalt</translation>
+    </message>
+    <message>
+        <source>1. The plan</source>
+        <translation>1. Der Plan</translation>
+    </message>
+    <message>
+        <source>Setting</source>
+        <translation>Einstellung</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Sample interval Δt</source>
+        <translation>Abtastintervall Δt</translation>
+    </message>
+    <message>
+        <source>Default ramp</source>
+        <translation>Standardrampe</translation>
+    </message>
+    <message>
+        <source>Cycle repeats</source>
+        <translation>Wiederholungen des Arbeitsspiels</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Aufgaben</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>2. The machine</source>
+        <translation>2. Die Maschine</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Schlüssel</translation>
+    </message>
+    <message>
+        <source>blocks: %1, mass %2</source>
+        <translation>Blöcke: %1, Masse %2</translation>
+    </message>
+    <message>
+        <source>The computed profile from %1 to %2, as the chart panel shows it.</source>
+        <translation>Das berechnete Profil von %1 bis %2, wie es die Diagrammansicht zeigt.</translation>
+    </message>
+    <message>
+        <source>Peak demand</source>
+        <translation>Spitzenbedarf</translation>
+    </message>
+    <message>
+        <source>at</source>
+        <translation>bei</translation>
+    </message>
+    <message>
+        <source>Mean demand</source>
+        <translation>Mittl. Bedarf</translation>
+    </message>
+    <message>
+        <source>Energy demand</source>
+        <translation>Energiebedarf</translation>
+    </message>
+    <message>
+        <source>Net work</source>
+        <translation>Nettoarbeit</translation>
+    </message>
+    <message>
+        <source>Peak force</source>
+        <translation>Spitzenkraft</translation>
+    </message>
+    <message>
+        <source>Peak pressure</source>
+        <translation>Spitzendruck</translation>
+    </message>
+    <message>
+        <source>Peak torque</source>
+        <translation>Spitzenmoment</translation>
+    </message>
+    <message>
+        <source>Actuator</source>
+        <translation>Aktor</translation>
+    </message>
+    <message>
+        <source>%1
+[%2]</source>
+        <translation>%1
+[%2]</translation>
+    </message>
+    <message>
+        <source>Per cycle, from the energy carrier on the left to the work and every loss on the right; the recovered energy loops back over the top.</source>
+        <translation>Je Arbeitsspiel, vom Energieträger links bis zur Arbeit und zu jedem Verlust rechts; die zurückgewonnene Energie läuft oben herum zurück.</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>%1 konnte nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>LPG %1 · %2</source>
+        <translation>LPG %1 · %2</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Exported the report to %1 (%2 pages)</source>
+        <translation>Bericht nach %1 exportiert (%2 Seiten)</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::SankeyView</name>
+    <message>
+        <source>&amp;Variant:</source>
+        <translation>&amp;Variante:</translation>
+    </message>
+    <message>
+        <source>Export &amp;Energy Flows…</source>
+        <translation>&amp;Energieflüsse exportieren…</translation>
+    </message>
+    <message>
+        <source>Save the energy-flow diagram as a PNG or SVG image</source>
+        <translation>Das Energieflussdiagramm als PNG- oder SVG-Bild speichern</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <comment>energy flows toolbar button; short</comment>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>The powertrain variant whose energy flows are shown</source>
+        <translation>Die Antriebsstrangvariante, deren Energieflüsse gezeigt werden</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Wird berechnet…</translation>
+    </message>
+    <message>
+        <source>No energy flows: the plan has errors (see the plan check).</source>
+        <translation>Keine Energieflüsse: der Plan hat Fehler (siehe Planprüfung).</translation>
+    </message>
+    <message>
+        <source>No energy flows: the plan has no powertrain. Add a &quot;powertrain&quot; object (or a &quot;compare&quot; list of variants) to the plan, e.g. {&quot;supply&quot;: &quot;load_sensing&quot;, &quot;drive&quot;: &quot;diesel&quot;}.</source>
+        <translation>Keine Energieflüsse: der Plan hat keinen Antriebsstrang. Dem Plan ein Objekt &quot;powertrain&quot; (oder eine Liste &quot;compare&quot; von Varianten) hinzufügen, z. B. {&quot;supply&quot;: &quot;load_sensing&quot;, &quot;drive&quot;: &quot;diesel&quot;}.</translation>
+    </message>
+    <message>
+        <source>No energy flows: this variant moves no energy.</source>
+        <translation>Keine Energieflüsse: diese Variante überträgt keine Energie.</translation>
+    </message>
+    <message>
+        <source>Diesel</source>
+        <translation>Diesel</translation>
+    </message>
+    <message>
+        <source>HVO</source>
+        <translation>HVO</translation>
+    </message>
+    <message>
+        <source>Hydrogen</source>
+        <translation>Wasserstoff</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Engine</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>Fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>Inverter</source>
+        <translation>Wechselrichter</translation>
+    </message>
+    <message>
+        <source>Shaft</source>
+        <translation>Welle</translation>
+    </message>
+    <message>
+        <source>DC bus</source>
+        <translation>Zwischenkreis</translation>
+    </message>
+    <message>
+        <source>Pump</source>
+        <translation>Pumpe</translation>
+    </message>
+    <message>
+        <source>EH units</source>
+        <translation>EH-Einheiten</translation>
+    </message>
+    <message>
+        <source>Traction</source>
+        <translation>Fahrantrieb</translation>
+    </message>
+    <message>
+        <source>PTO</source>
+        <translation>Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Valves</source>
+        <translation>Ventile</translation>
+    </message>
+    <message>
+        <source>Work</source>
+        <translation>Arbeit</translation>
+    </message>
+    <message>
+        <source>Auxiliaries</source>
+        <translation>Nebenverbraucher</translation>
+    </message>
+    <message>
+        <source>Load (recoverable)</source>
+        <translation>Last (rückgewinnbar)</translation>
+    </message>
+    <message>
+        <source>Engine loss</source>
+        <translation>Motorverlust</translation>
+    </message>
+    <message>
+        <source>Fuel-cell loss</source>
+        <translation>Brennstoffzellenverlust</translation>
+    </message>
+    <message>
+        <source>Battery loss</source>
+        <translation>Batterieverlust</translation>
+    </message>
+    <message>
+        <source>E-machine loss</source>
+        <translation>E-Maschinen-Verlust</translation>
+    </message>
+    <message>
+        <source>Inverter loss</source>
+        <translation>Wechselrichterverlust</translation>
+    </message>
+    <message>
+        <source>Pump loss</source>
+        <translation>Pumpenverlust</translation>
+    </message>
+    <message>
+        <source>Throttling loss</source>
+        <translation>Drosselverlust</translation>
+    </message>
+    <message>
+        <source>Bypass and bleed loss</source>
+        <translation>Umlauf- und Spülverlust</translation>
+    </message>
+    <message>
+        <source>Fill loss</source>
+        <translation>Füllverlust</translation>
+    </message>
+    <message>
+        <source>Meter-out loss</source>
+        <translation>Ablaufverlust</translation>
+    </message>
+    <message>
+        <source>Actuator friction</source>
+        <translation>Aktorreibung</translation>
+    </message>
+    <message>
+        <source>Transmission loss</source>
+        <translation>Getriebeverlust</translation>
+    </message>
+    <message>
+        <source>Brakes</source>
+        <translation>Bremsen</translation>
+    </message>
+    <message>
+        <source>Curtailed</source>
+        <translation>Abgeregelt</translation>
+    </message>
+    <message>
+        <source>Loss: %1</source>
+        <translation>Verlust: %1</translation>
+    </message>
+    <message>
+        <source>open centre</source>
+        <translation>Open-Center</translation>
+    </message>
+    <message>
+        <source>load sensing</source>
+        <translation>Load-Sensing</translation>
+    </message>
+    <message>
+        <source>electro-hydraulic</source>
+        <translation>elektrohydraulisch</translation>
+    </message>
+    <message>
+        <source>diesel</source>
+        <translation>Diesel</translation>
+    </message>
+    <message>
+        <source>H₂ engine</source>
+        <translation>H₂-Motor</translation>
+    </message>
+    <message>
+        <source>diesel-electric</source>
+        <translation>dieselelektrisch</translation>
+    </message>
+    <message>
+        <source>battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>grid</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>fuel cell</source>
+        <translation>Brennstoffzelle</translation>
+    </message>
+    <message>
+        <source>%1 — %2, %3</source>
+        <translation>%1 — %2, %3</translation>
+    </message>
+    <message>
+        <source>Energy flows per cycle: %1</source>
+        <translation>Energieflüsse je Arbeitsspiel: %1</translation>
+    </message>
+    <message>
+        <source>Energy carrier %1 per cycle · bands ∝ energy · recovered energy loops back over the top</source>
+        <translation>Energieträger %1 je Arbeitsspiel · Bänder ∝ Energie · zurückgewonnene Energie läuft oben herum zurück</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>%1: %2 per cycle (%3 of the carrier)</source>
+        <translation>%1: %2 je Arbeitsspiel (%3 des Energieträgers)</translation>
+    </message>
+    <message>
+        <source>%1 → %2: %3 per cycle (%4 of the carrier)</source>
+        <translation>%1 → %2: %3 je Arbeitsspiel (%4 des Energieträgers)</translation>
+    </message>
+    <message>
+        <source>There is no energy-flow diagram to export: the plan has no powertrain.</source>
+        <translation>Es gibt kein Energieflussdiagramm zum Exportieren: der Plan hat keinen Antriebsstrang.</translation>
+    </message>
+    <message>
+        <source>LPG energy flows — %1</source>
+        <translation>LPG-Energieflüsse — %1</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>%1 konnte nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>There is no energy-flow diagram to export.</source>
+        <translation>Es gibt kein Energieflussdiagramm zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export Energy Flows</source>
+        <translation>Energieflüsse exportieren</translation>
+    </message>
+    <message>
+        <source>Exported the energy flows to %1</source>
+        <translation>Energieflüsse nach %1 exportiert</translation>
     </message>
 </context>
 <context>

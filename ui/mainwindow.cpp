@@ -13,6 +13,8 @@
 #include "powertrainpanel.h"
 #include "preferences.h"
 #include "reportexporter.h"
+#include "reportpdf.h"
+#include "sankeyview.h"
 #include "setsettingscommand.h"
 #include "summarypanel.h"
 #include "taskparameterspanel.h"
@@ -139,6 +141,13 @@ void MainWindow::createDocks() {
     variantDock_->setWidget(variantTable_);
     addDockWidget(Qt::BottomDockWidgetArea, variantDock_);
     tabifyDockWidget(checkDock_, variantDock_);
+
+    sankeyView_ = new SankeyView(document_, this);
+    energyFlowsDock_ = new QDockWidget(tr("Energy Flows"), this);
+    energyFlowsDock_->setObjectName(QStringLiteral("EnergyFlowsDock"));
+    energyFlowsDock_->setWidget(sankeyView_);
+    addDockWidget(Qt::BottomDockWidgetArea, energyFlowsDock_);
+    tabifyDockWidget(checkDock_, energyFlowsDock_);
     checkDock_->raise();
     // Raised, the table gets the height for its rows (to at most 30 % of the window).
     connect(variantDock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
@@ -200,6 +209,13 @@ void MainWindow::createMenus() {
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addAction(chartPanel_->exportImageAction());
+    file->addAction(tr("Export &Report…"), this, [this] {
+        const QString note = ReportPdf::exportInteractively(
+            *document_, chartPanel_, this,
+            QDir(DocumentFiles::startDirectory())
+                .filePath(files_->fileStem() + QStringLiteral(".pdf")));
+        statusBar()->showMessage(note, 6000);
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -252,8 +268,9 @@ void MainWindow::createMenus() {
     edit->addAction(chartPanel_->copyCsvAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock : {taskDock_, machineDock_, taskParametersDock_, powertrainDock_,
-                              poseDock_, checkDock_, summaryDock_, variantDock_, historyDock_})
+    for (QDockWidget* dock :
+         {taskDock_, machineDock_, taskParametersDock_, powertrainDock_, poseDock_, checkDock_,
+          summaryDock_, variantDock_, energyFlowsDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
     QMenu* charts = menuBar()->addMenu(tr("&Charts"));
     charts->addAction(chartPanel_->resetZoomAction());
@@ -265,6 +282,7 @@ void MainWindow::createMenus() {
     charts->addSeparator();
     charts->addAction(chartPanel_->copyCsvAction());
     charts->addAction(chartPanel_->exportImageAction());
+    charts->addAction(sankeyView_->exportAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* docs =
@@ -354,6 +372,8 @@ void MainWindow::connectViews() {
         updatePoseTime();
     });
     connect(chartPanel_, &ChartPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(sankeyView_, &SankeyView::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
 }
 

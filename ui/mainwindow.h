@@ -2,7 +2,8 @@
 
 // LPG's main window: the plan editor and under it the charts in the centre; the working-task
 // selector, the machine editor, the powertrain, the pose view, the plan check, the summary, the
-// powertrain variants and the undo history in docks; the File, Edit, View and Help menus.
+// powertrain variants, their energy flows and the undo history in docks; the File, Edit, View
+// and Help menus.
 //
 // The files (open, save, import, recent files, examples, the unsaved-changes prompt, autosave)
 // are DocumentFiles', the CSV report export is ReportExporter's; the window puts their actions
@@ -32,6 +33,7 @@ class PlanEditor;
 class PoseView;
 class PowertrainPanel;
 class ReportExporter;
+class SankeyView;
 class SummaryPanel;
 class TaskParametersPanel;
 class TaskSelector;
@@ -52,6 +54,8 @@ public:
     ChartPanel* chartPanel() const { return chartPanel_; }
     PoseView* poseView() const { return poseView_; }
     SummaryPanel* summaryPanel() const { return summaryPanel_; }
+    SankeyView* sankeyView() const { return sankeyView_; }
+    QDockWidget* energyFlowsDock() const { return energyFlowsDock_; }
     QDockWidget* taskSelectorDock() const { return taskDock_; }
     QDockWidget* machineDock() const { return machineDock_; }
     QDockWidget* checkDock() const { return checkDock_; }
@@ -130,6 +134,8 @@ private:
     ChartPanel* chartPanel_ = nullptr;
     PoseView* poseView_ = nullptr;
     SummaryPanel* summaryPanel_ = nullptr;
+    SankeyView* sankeyView_ = nullptr;
+    QDockWidget* energyFlowsDock_ = nullptr;
     QSplitter* centralSplitter_ = nullptr;
     QDockWidget* poseDock_ = nullptr;
     QDockWidget* summaryDock_ = nullptr;
