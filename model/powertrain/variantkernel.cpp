@@ -1106,6 +1106,7 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
         st.fcPrev = std::clamp(M.meanBus, 0.05 * M.P_fc, M.P_fc);
         st.socMin = soc0;
         st.window.assign(std::max<std::size_t>(1, static_cast<std::size_t>(60 / dt + 0.5)), 0.0);
+        st.head.reserve(st.window.size());
     }
     const double invE = M.E_nom > 0 ? 1 / M.E_nom : 0.0;
     const double invW = 1 / static_cast<double>(st.window.size());
@@ -1124,10 +1125,7 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
                 s.soc[k] = soc;
                 st.socMin = std::min(st.socMin, soc);
                 st.peakC = std::max(st.peakC, cr);
-                st.windowSum += cr - st.window[st.windowAt];
-                st.window[st.windowAt] = cr;
-                st.windowAt = st.windowAt + 1 == st.window.size() ? 0 : st.windowAt + 1;
-                st.c60 = std::max(st.c60, st.windowSum * invW);
+                st.rate(cr, invW);
                 nEmpty += canEmpty && soc < 0 ? 1.0 : 0.0;
             }
             if (nEmpty > 0) {
@@ -1138,6 +1136,8 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
             }
             put(ch, v.ix.soc, off, s.soc.data(), m);
         }
+        if (k0 + n == v.N)
+            st.closeWindow(v.N, invW);
         return;
     }
     const double limit = -M.chem.c_charge * M.P_1C; // what the battery cannot take is curtailed
@@ -1182,11 +1182,7 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
             const double cr = std::fabs(Pt) * invP1C;
             st.socMin = std::min(st.socMin, soc);
             st.peakC = std::max(st.peakC, cr);
-            // The 60-s mean C-rate: a ring of the last W samples.
-            st.windowSum += cr - st.window[st.windowAt];
-            st.window[st.windowAt] = cr;
-            st.windowAt = st.windowAt + 1 == st.window.size() ? 0 : st.windowAt + 1;
-            st.c60 = std::max(st.c60, st.windowSum * invW);
+            st.rate(cr, invW); // the 60-s mean C-rate
             const double carrier = Ph2 + chem;
             const double lossB = (Ph2 - fc) + loss + curt;
             const double recovered = std::max(0.0, b[2 * k + 1] - curt);
@@ -1247,6 +1243,8 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
         put(ch, ix.recovered, off, s.recovered.data(), m);
         put(ch, ix.curtailed, off, s.curt.data(), m);
     }
+    if (k0 + n == v.N)
+        st.closeWindow(v.N, invW);
 }
 
 } // namespace lpg::pt::detail

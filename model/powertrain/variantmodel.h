@@ -8,6 +8,7 @@
 #include "powertrain/components.h"
 #include "powertrain/powertrain.h"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -131,9 +132,29 @@ struct Storage {
     double socMin = 1;
     double peakC = 0;
     std::vector<double> window; //!< C-rates of the last 60 s (a ring)
+    std::vector<double> head;   //!< the run's first C-rates (as many as the window holds)
     std::size_t windowAt = 0;
     double windowSum = 0;
     double c60 = 0;
+
+    //! One sample's C-rate into the 60-s window: c60 is the largest window mean.
+    void rate(double cr, double invW) {
+        if (head.size() < window.size())
+            head.push_back(cr);
+        windowSum += cr - window[windowAt];
+        window[windowAt] = cr;
+        windowAt = windowAt + 1 == window.size() ? 0 : windowAt + 1;
+        c60 = std::max(c60, windowSum * invW);
+    }
+    //! After the run's last of N samples: the run repeats over the shift, so the windows across
+    //! its end go on with its start (the period is N − 1 samples: the last closes the cycle).
+    void closeWindow(std::size_t N, double invW) {
+        if (N < 2)
+            return;
+        const std::size_t period = N - 1;
+        for (std::size_t j = 1; j < window.size(); ++j)
+            rate(head[j % period], invW);
+    }
 };
 
 //! Port flow Q [m³/s], port pressure p [Pa] and hydraulic power H [W] of a hydraulic actuator

@@ -569,10 +569,6 @@ void TestPowertrainJson::cRate60sOfAShortCycle() {
     QVERIFY(c60 >= mean * (1 - 1e-9));
     const double got = c.powertrain.front().figures.c_rate_60s;
     qInfo("c_rate_60s %.4g, periodic 60-s window %.4g, cycle mean %.4g", got, c60, mean);
-    QEXPECT_FAIL("",
-                 "powertrain.cpp divides the sum of a run shorter than 60 s by the whole "
-                 "60-s window (the missing seconds count as zero current)",
-                 Continue);
     QVERIFY2(std::fabs(got - c60) <= 0.02 * c60,
              qPrintable(QStringLiteral("c_rate_60s %1, periodic 60-s mean %2").arg(got).arg(c60)));
 }
