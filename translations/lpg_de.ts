@@ -1078,10 +1078,6 @@
 <context>
     <name>Machine</name>
     <message>
-        <source>machine %1: &quot;%2&quot; must be smaller than the bore (%3 mm), got %4 mm</source>
-        <translation>Maschine %1: &quot;%2&quot; muss kleiner als der Kolbendurchmesser (%3 mm) sein, ist aber %4 mm</translation>
-    </message>
-    <message>
         <source>&quot;%1&quot; must be %2, got %3</source>
         <translation>&quot;%1&quot; muss %2 sein, ist aber %3</translation>
     </message>
@@ -1190,10 +1186,6 @@
         <translation>Maschine %1: der untere Anlenkpunkt C des Auslegerzylinders (x_c, y_c) darf nicht mit dem Auslegerfußpunkt A zusammenfallen</translation>
     </message>
     <message>
-        <source>machine %1: &quot;D_L&quot; must be &gt; 0 when &quot;mu&quot; &gt; 0</source>
-        <translation>Maschine %1: &quot;D_L&quot; muss &gt; 0 sein, wenn &quot;mu&quot; &gt; 0 ist</translation>
-    </message>
-    <message>
         <source>machine %1: &quot;%2&quot; must be %3 %4, got %5</source>
         <translation>Maschine %1: &quot;%2&quot; muss %3 %4 sein, ist aber %5</translation>
     </message>
@@ -1224,10 +1216,6 @@
     <message>
         <source>machine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; must be finite, got %5</source>
         <translation>Maschine %1: %2 %3 (&quot;%4&quot;): &quot;d&quot; muss endlich sein, ist aber %5</translation>
-    </message>
-    <message>
-        <source>machine %1: &quot;tilt_cylinder.rho&quot; must not be 0 (the tilt force would be infinite)</source>
-        <translation>Maschine %1: &quot;tilt_cylinder.rho&quot; darf nicht 0 sein (die Kraft des Neigezylinders wäre unendlich)</translation>
     </message>
     <message>
         <source>machine %1: %2</source>
@@ -1532,20 +1520,12 @@
         <translation>Gabelrücken vor dem Neigedrehpunkt</translation>
     </message>
     <message>
-        <source>Fork height</source>
-        <translation>Gabelhöhe</translation>
-    </message>
-    <message>
         <source>Grapple mass</source>
         <translation>Greifermasse</translation>
     </message>
     <message>
         <source>Hitch acceleration limit</source>
         <translation>Beschleunigungsgrenzwert Hubwerk</translation>
-    </message>
-    <message>
-        <source>Hitch height</source>
-        <translation>Hubwerkshöhe</translation>
     </message>
     <message>
         <source>Hitch ratio</source>
@@ -1648,10 +1628,6 @@
         <translation>Schwerpunkt Hubmast, u</translation>
     </message>
     <message>
-        <source>Mast tilt</source>
-        <translation>Mastneigung</translation>
-    </message>
-    <message>
         <source>Maximum pressure</source>
         <translation>Maximaldruck</translation>
     </message>
@@ -1682,10 +1658,6 @@
     <message>
         <source>PTO driveline inertia</source>
         <translation>Trägheitsmoment Zapfwellenstrang</translation>
-    </message>
-    <message>
-        <source>PTO speed</source>
-        <translation>Zapfwellendrehzahl</translation>
     </message>
     <message>
         <source>Penetration resistance, blasted rock</source>
@@ -1794,10 +1766,6 @@
     <message>
         <source>Tilt pivot height</source>
         <translation>Höhe Neigedrehpunkt</translation>
-    </message>
-    <message>
-        <source>Transmission efficiency</source>
-        <translation>Getriebewirkungsgrad</translation>
     </message>
     <message>
         <source>Travel</source>
@@ -2003,6 +1971,31 @@
         <comment>forklift</comment>
         <translation>Höhe Neigedrehpunkt</translation>
     </message>
+    <message>
+        <source>Hitch</source>
+        <translation>Hubwerk</translation>
+    </message>
+    <message>
+        <source>Lift</source>
+        <translation>Heben</translation>
+    </message>
+    <message>
+        <source>Lift arm acceleration limit</source>
+        <translation>Beschleunigungsgrenzwert Hubarm</translation>
+    </message>
+    <message>
+        <source>PTO</source>
+        <translation>Zapfwelle</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Neigen</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <comment>forklift</comment>
+        <translation>Neigen</translation>
+    </message>
 </context>
 <context>
     <name>MachineParameterGroup</name>
@@ -2084,28 +2077,12 @@
         <translation>+1, wenn das Ausfahren des Zylinders θ1 vergrößert, sonst −1 (γ = γ₀ + s·θ1).</translation>
     </message>
     <message>
-        <source>Acceleration limit of the DOF for the motion profile (0 = no limit).</source>
-        <translation>Beschleunigungsgrenzwert des Freiheitsgrads für das Bewegungsprofil (0 = keine Begrenzung).</translation>
-    </message>
-    <message>
         <source>Acceleration limit of the joint for the motion profile (0 = no limit).</source>
         <translation>Beschleunigungsgrenzwert des Gelenks für das Bewegungsprofil (0 = keine Begrenzung).</translation>
     </message>
     <message>
-        <source>Accounts for the parts that spin up with travel.</source>
-        <translation>Berücksichtigt die rotierenden Teile, die beim Fahren mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Accounts for wheels, gears and tracks that spin up with the machine (1.05 wheels, 1.10 tracks).</source>
-        <translation>Berücksichtigt Räder, Zahnräder und Raupenketten, die mit der Maschine mitbeschleunigt werden (1,05 Räder, 1,10 Raupen).</translation>
-    </message>
-    <message>
         <source>Aerodynamic drag coefficient times frontal area.</source>
         <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
-        <source>Aerodynamic drag of road and headland drives.</source>
-        <translation>Luftwiderstand bei Fahrten auf der Straße und am Vorgewende.</translation>
     </message>
     <message>
         <source>Arm from the boom tip D to the bucket hinge E.</source>
@@ -2114,10 +2091,6 @@
     <message>
         <source>Arm from the boom tip D to the tool point E (paper L_arm).</source>
         <translation>Stiel von der Auslegerspitze D bis zum Werkzeugpunkt E (Veröffentlichung: L_arm).</translation>
-    </message>
-    <message>
-        <source>Axles and final drives, from the traction power to the demand.</source>
-        <translation>Achsen und Endantriebe, von der Traktionsleistung bis zum Leistungsbedarf.</translation>
     </message>
     <message>
         <source>Boom chord from the foot pin A to the boom tip D (paper L_boom).</source>
@@ -2170,10 +2143,6 @@
     <message>
         <source>Crawler or wheeled; chooses the rolling resistance of drive tasks that do not name their own.</source>
         <translation>Raupe (crawler) oder Mobil (wheeled); bestimmt den Rollwiderstand von Fahraufgaben, die keinen eigenen angeben.</translation>
-    </message>
-    <message>
-        <source>Cutting width of the bucket.</source>
-        <translation>Schneidenbreite des Löffels.</translation>
     </message>
     <message>
         <source>Cylinder force 2·Q_h/η_m raising, 2·Q_h·η_m lowering.</source>
@@ -2240,10 +2209,6 @@
         <translation>Abstand des Zylinderbolzens am Oberwagen von A.</translation>
     </message>
     <message>
-        <source>Drag coefficient times frontal area.</source>
-        <translation>Luftwiderstandsbeiwert mal Stirnfläche.</translation>
-    </message>
-    <message>
         <source>Drive tasks with surface &quot;field&quot; (headland; S5).</source>
         <translation>Fahraufgaben mit Untergrund &quot;field&quot; (Vorgewende; S5).</translation>
     </message>
@@ -2258,10 +2223,6 @@
     <message>
         <source>Empty bucket; with the payload a point mass at (E + T)/2.</source>
         <translation>Leere Schaufel; zusammen mit der Nutzlast eine Punktmasse bei (E + T)/2.</translation>
-    </message>
-    <message>
-        <source>Empty bucket; with the soil a point mass at (E + T)/2.</source>
-        <translation>Leerer Löffel; zusammen mit dem Boden eine Punktmasse bei (E + T)/2.</translation>
     </message>
     <message>
         <source>End of the stroke; the plan check warns above it.</source>
@@ -2284,10 +2245,6 @@
         <translation>Zum Vergleich mit dem Spitzenwert des gesamten Leistungsbedarfs (wird in der Mechanik nicht verwendet).</translation>
     </message>
     <message>
-        <source>Fork height when nothing sets it.</source>
-        <translation>Gabelhöhe, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Fraction of m_max in the bucket after penetrating s_p.</source>
         <translation>Anteil von m_max in der Schaufel nach dem Eindringen um s_p.</translation>
     </message>
@@ -2300,24 +2257,8 @@
         <translation>Rahmen, Fahrerhaus, Motor und Gegengewicht: ein starrer Block.</translation>
     </message>
     <message>
-        <source>Friction coefficient of the slewing ring (0 = no friction).</source>
-        <translation>Reibbeiwert des Drehkranzes (0 = keine Reibung).</translation>
-    </message>
-    <message>
         <source>Friction coefficient of the slewing ring (0 disables bearing friction; paper ref. 24).</source>
         <translation>Reibbeiwert des Drehkranzes (0 schaltet die Lagerreibung ab; Veröffentlichung, Quelle 24).</translation>
-    </message>
-    <message>
-        <source>From the axle power to the transmission input (the drive&apos;s demand).</source>
-        <translation>Von der Achsleistung bis zum Getriebeeingang (Leistungsbedarf des Fahrantriebs).</translation>
-    </message>
-    <message>
-        <source>From the traction power to the drive&apos;s demand.</source>
-        <translation>Von der Traktionsleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
-    </message>
-    <message>
-        <source>From the wheel power to the drive&apos;s demand.</source>
-        <translation>Von der Radleistung bis zum Leistungsbedarf des Fahrantriebs.</translation>
     </message>
     <message>
         <source>Heaped capacity (SAE).</source>
@@ -2338,10 +2279,6 @@
     <message>
         <source>Height of the load; its centre of mass is at h + h_L/2.</source>
         <translation>Höhe der Last; ihr Schwerpunkt liegt bei h + h_L/2.</translation>
-    </message>
-    <message>
-        <source>Height of the lower-link ends when nothing sets it.</source>
-        <translation>Höhe der Unterlenkerenden, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Height of the tilt pivot above the ground.</source>
@@ -2420,10 +2357,6 @@
         <translation>Masse der gesamten Maschine; Bezugsgröße für die Skalierung und die vom Fahrantrieb bewegte Masse (zuzüglich Nutzlast).</translation>
     </message>
     <message>
-        <source>Mast tilt when nothing sets it.</source>
-        <translation>Mastneigung, sofern nicht anderweitig vorgegeben.</translation>
-    </message>
-    <message>
         <source>Moment of inertia of the upper structure about the slew axis.</source>
         <translation>Trägheitsmoment des Oberwagens um die Drehachse.</translation>
     </message>
@@ -2440,10 +2373,6 @@
         <translation>Anzahl der parallel wirkenden Löffelzylinder.</translation>
     </message>
     <message>
-        <source>Number of hitch lift cylinders acting in parallel.</source>
-        <translation>Anzahl der parallel wirkenden Hubzylinder des Hubwerks.</translation>
-    </message>
-    <message>
         <source>Number of lift cylinders acting in parallel.</source>
         <translation>Anzahl der parallel wirkenden Hubzylinder.</translation>
     </message>
@@ -2458,10 +2387,6 @@
     <message>
         <source>Outer mast centre of mass at w = w_om.</source>
         <translation>Schwerpunkt des Außenmasts bei w = w_om.</translation>
-    </message>
-    <message>
-        <source>PTO speed when nothing sets it.</source>
-        <translation>Zapfwellendrehzahl, sofern nicht anderweitig vorgegeben.</translation>
     </message>
     <message>
         <source>Piston diameter of one arm cylinder.</source>
@@ -2484,40 +2409,8 @@
         <translation>Kolbendurchmesser eines Neigezylinders.</translation>
     </message>
     <message>
-        <source>Plunger diameter of one lift cylinder.</source>
-        <translation>Plungerdurchmesser eines Hubzylinders.</translation>
-    </message>
-    <message>
-        <source>Position when neither initial_pose nor a task sets it.</source>
-        <translation>Stellung, wenn weder initial_pose noch eine Aufgabe sie vorgibt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum (bzw. am Drehwerksmotor) gehalten wird, während eine Last den Verbraucher antreibt (ziehende Last).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while a load lowers itself.</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich eine Last selbsttätig absenkt.</translation>
-    </message>
-    <message>
-        <source>Pressure held in the filling chamber while the hitch lowers (model.md §4.3).</source>
-        <translation>Druck, der im zulaufseitigen Zylinderraum gehalten wird, während sich das Hubwerk absenkt (model.md §4.3).</translation>
-    </message>
-    <message>
-        <source>Pressure the pump holds in the filling chamber while a load lowers itself (paper: 2.5 bar).</source>
-        <translation>Druck, den die Pumpe im zulaufseitigen Zylinderraum hält, während sich eine Last selbsttätig absenkt (Veröffentlichung: 2,5 bar).</translation>
-    </message>
-    <message>
         <source>Raceway diameter of the slewing ring (needed when μ &gt; 0).</source>
         <translation>Laufbahndurchmesser des Drehkranzes (erforderlich bei μ &gt; 0).</translation>
-    </message>
-    <message>
-        <source>Raceway diameter of the slewing ring.</source>
-        <translation>Laufbahndurchmesser des Drehkranzes.</translation>
     </message>
     <message>
         <source>Rated lifting speed with load; a faster lift_raise is a plan-check warning.</source>
@@ -2540,10 +2433,6 @@
         <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung (0 = keine Prüfung).</translation>
     </message>
     <message>
-        <source>Relief pressure; the plan check warns above it.</source>
-        <translation>Einstelldruck des Druckbegrenzungsventils; die Planprüfung warnt bei Überschreitung.</translation>
-    </message>
-    <message>
         <source>Rigid blocks that slew with the boom (frame, cab, counterweight): mass, length along the boom, width, and signed centre offset d from the slew axis (negative = behind). Inertia m·((l² + w²)/12 + d²).</source>
         <translation>Starre Blöcke, die mit dem Ausleger schwenken (Rahmen, Fahrerhaus, Gegengewicht): Masse, Länge in Auslegerrichtung, Breite und vorzeichenbehafteter Schwerpunktabstand d von der Drehachse (negativ = dahinter). Trägheitsmoment m·((l² + w²)/12 + d²).</translation>
     </message>
@@ -2554,14 +2443,6 @@
     <message>
         <source>Rises with the forks at ḣ.</source>
         <translation>Steigt zusammen mit den Gabeln mit ḣ.</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser).</translation>
-    </message>
-    <message>
-        <source>Rod diameter (&lt; bore); 0 = plunger (single-acting ram).</source>
-        <translation>Stangendurchmesser (&lt; Kolbendurchmesser); 0 = Plunger (einfachwirkender Plungerzylinder).</translation>
     </message>
     <message>
         <source>Rod diameter (&lt; bore); 0 = single-acting plunger.</source>
@@ -2606,10 +2487,6 @@
     <message>
         <source>Start of the stroke; the plan check warns below it.</source>
         <translation>Hubanfang; die Planprüfung warnt bei Unterschreitung.</translation>
-    </message>
-    <message>
-        <source>The plan check warns when the traction force exceeds μ_adh·m·g.</source>
-        <translation>Die Planprüfung warnt, wenn die Traktionskraft μ_adh·m·g überschreitet.</translation>
     </message>
     <message>
         <source>The plan check warns when |swing torque| exceeds it.</source>
@@ -2668,24 +2545,12 @@
         <translation>Vertikale Lage von C relativ zu A, negativ unterhalb von A (Veröffentlichung, Gl. 11).</translation>
     </message>
     <message>
-        <source>Wheels and driveline that spin up with the tractor.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Traktor mitbeschleunigt werden.</translation>
-    </message>
-    <message>
-        <source>Wheels and driveline that spin up with the truck.</source>
-        <translation>Räder und Antriebsstrang, die mit dem Stapler mitbeschleunigt werden.</translation>
-    </message>
-    <message>
         <source>Wheels on road.</source>
         <translation>Radfahrwerk auf der Straße.</translation>
     </message>
     <message>
         <source>Wheels or tracks (drawing and reports; the rotating-mass factor δ is its own parameter, usually 1.05 for wheels and 1.10 for tracks).</source>
         <translation>Räder (wheels) oder Raupen (tracks) – für Zeichnung und Berichte; der Drehmassenzuschlagsfaktor δ ist ein eigener Parameter, üblicherweise 1,05 für Räder und 1,10 für Raupen.</translation>
-    </message>
-    <message>
-        <source>Width of the bucket (penetration and breakout).</source>
-        <translation>Breite der Schaufel (Eindringen und Losbrechen).</translation>
     </message>
     <message>
         <source>Working width of the mounted implement; scales with the operating mass (machines.md S7).</source>
@@ -2702,6 +2567,22 @@
     <message>
         <source>ω_n = π·n_n/30; P_ss applies at it.</source>
         <translation>ω_n = π·n_n/30; P_ss gilt bei dieser Drehzahl.</translation>
+    </message>
+    <message>
+        <source>Cutting width of the bucket (cutting, penetration and breakout).</source>
+        <translation>Schneidbreite von Löffel bzw. Schaufel (Schneiden, Eindringen und Losbrechen).</translation>
+    </message>
+    <message>
+        <source>From the traction power at the wheels or tracks to the drive&apos;s demand.</source>
+        <translation>Von der Zugleistung an Rädern oder Ketten bis zum Leistungsbedarf des Fahrantriebs.</translation>
+    </message>
+    <message>
+        <source>Pressure held in the filling chamber (or at the swing motor) while a load drives the actuator (paper: 2.5 bar).</source>
+        <translation>Druck in der sich füllenden Kammer (oder am Drehwerksmotor), während die Last den Antrieb treibt (Paper: 2,5 bar).</translation>
+    </message>
+    <message>
+        <source>The wheels, tracks and driveline that spin up with the machine (about 1.05 on wheels, 1.10 on tracks).</source>
+        <translation>Räder, Ketten und Antriebsstrang, die mit der Maschine beschleunigt werden (etwa 1,05 bei Rädern, 1,10 bei Ketten).</translation>
     </message>
 </context>
 <context>
@@ -2755,10 +2636,6 @@
     <message>
         <source>the %1 cylinder&apos;s moment arm vanishes (%2 m): the cylinder line passes through its joint and the force would be infinite</source>
         <translation>der Hebelarm des Zylinders %1 verschwindet (%2 m): die Zylinderachse verläuft durch das Gelenk, die Kraft würde unendlich groß</translation>
-    </message>
-    <message>
-        <source>the traction force %1 kN exceeds the adhesion limit %2·m·g = %3 kN: the wheels would slip</source>
-        <translation>die Zugkraft %1 kN übersteigt die Kraftschlussgrenze %2·m·g = %3 kN: die Räder würden durchrutschen</translation>
     </message>
     <message>
         <source>&quot;dynamics&quot;: &quot;rigid_body&quot; is not available for the %1; its joint torques are quasi-static</source>
@@ -3135,6 +3012,10 @@
         <source> (from cycle %1 on: the cycle does not end where it starts)</source>
         <translation> (ab Zyklus %1: der Zyklus endet nicht dort, wo er beginnt)</translation>
     </message>
+    <message>
+        <source>the plan lasts %1 s: at Δt = %2 s that is more than %3 samples, the most LPG supports (check velocity_max and duration, or raise the sample interval)</source>
+        <translation>der Plan dauert %1 s: bei Δt = %2 s sind das mehr als %3 Abtastwerte, das Maximum von LPG (velocity_max und duration prüfen oder das Abtastintervall vergrößern)</translation>
+    </message>
 </context>
 <context>
     <name>SetSettingsCommand</name>
@@ -3392,10 +3273,6 @@
         <translation>In das Haufwerk fahren: Eindringkraft K_p·b·(x − x_pile), die Schaufel füllt sich bis f_pen·m_max.</translation>
     </message>
     <message>
-        <source>Hold every DOF for the duration.</source>
-        <translation>Alle Freiheitsgrade für die Dauer der Aufgabe halten.</translation>
-    </message>
-    <message>
         <source>Hold every joint for the duration.</source>
         <translation>Alle Gelenke für die Dauer der Aufgabe halten.</translation>
     </message>
@@ -3478,10 +3355,6 @@
     <message>
         <source>Tip the bucket (ψ decreases); the payload ramps to 0 with the progress.</source>
         <translation>Schaufel auskippen (ψ nimmt ab); die Nutzlast sinkt mit dem Bewegungsfortschritt auf 0.</translation>
-    </message>
-    <message>
-        <source>Travel along x (forward or reverse); value_ini/value_fin may be omitted.</source>
-        <translation>Fahren entlang x (vorwärts oder rückwärts); value_ini/value_fin können entfallen.</translation>
     </message>
     <message>
         <source>Travel along x; value_ini/value_fin may be omitted (distance v·D·(1 − r)).</source>

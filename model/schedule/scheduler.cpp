@@ -503,8 +503,8 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
                                               "than %3 samples, the most LPG supports (check "
                                               "velocity_max and duration, or raise the sample "
                                               "interval)"),
-                        {formatNumber(s.end_time_s), formatNumber(s.dt),
-                         formatNumber(kMaxSamples)}),
+                        {formatRounded(s.end_time_s, 4), formatNumber(s.dt),
+                         formatRounded(kMaxSamples, 4)}),
              -1, "task_list", std::nullopt, "schedule.too_long"});
         return s;
     }
