@@ -22,35 +22,50 @@ LPG_HOT_CLONES double sum(const double* x, std::size_t n) {
     return s;
 }
 
-LPG_HOT_CLONES double maxWithIndex(const double* x, std::size_t n, std::size_t& index) {
-    // Per lane: the running maximum and the (first) index where it occurred, as doubles so the
-    // selects vectorize.
+namespace {
+
+//! The running maximum of x (of |x| when Abs) and the first index where it occurred, per lane
+//! (as doubles so the selects vectorize), then over the lanes and the tail. `init` is below
+//! every value: −∞, or −1 for |x|.
+template <bool Abs>
+[[gnu::always_inline]] inline double maxAndIndex(const double* x, std::size_t n, double init,
+                                                 double& bestAt) {
     double m[kLanes];
     double at[kLanes];
     for (std::size_t l = 0; l < kLanes; ++l) {
-        m[l] = -INFINITY;
+        m[l] = init;
         at[l] = 0;
     }
     std::size_t i = 0;
     for (; i + kLanes <= n; i += kLanes)
         for (std::size_t l = 0; l < kLanes; ++l) {
-            const double v = x[i + l];
+            const double v = Abs ? std::fabs(x[i + l]) : x[i + l];
             const bool gt = v > m[l];
             m[l] = gt ? v : m[l];
             at[l] = gt ? static_cast<double>(i + l) : at[l];
         }
-    double best = -INFINITY;
-    double bestAt = 0;
+    double best = init;
+    bestAt = 0;
     for (std::size_t l = 0; l < kLanes; ++l)
         if (m[l] > best || (m[l] == best && at[l] < bestAt)) {
             best = m[l];
             bestAt = at[l];
         }
-    for (; i < n; ++i)
-        if (x[i] > best) {
-            best = x[i];
+    for (; i < n; ++i) {
+        const double v = Abs ? std::fabs(x[i]) : x[i];
+        if (v > best) {
+            best = v;
             bestAt = static_cast<double>(i);
         }
+    }
+    return best;
+}
+
+} // namespace
+
+LPG_HOT_CLONES double maxWithIndex(const double* x, std::size_t n, std::size_t& index) {
+    double bestAt = 0;
+    const double best = maxAndIndex<false>(x, n, -INFINITY, bestAt);
     if (!(best > -INFINITY)) { // all −inf or NaN
         index = 0;
         return x[0];
@@ -60,32 +75,8 @@ LPG_HOT_CLONES double maxWithIndex(const double* x, std::size_t n, std::size_t& 
 }
 
 LPG_HOT_CLONES double maxAbsWithIndex(const double* x, std::size_t n, std::size_t& index) {
-    double m[kLanes];
-    double at[kLanes];
-    for (std::size_t l = 0; l < kLanes; ++l) {
-        m[l] = -1;
-        at[l] = 0;
-    }
-    std::size_t i = 0;
-    for (; i + kLanes <= n; i += kLanes)
-        for (std::size_t l = 0; l < kLanes; ++l) {
-            const double v = std::fabs(x[i + l]);
-            const bool gt = v > m[l];
-            m[l] = gt ? v : m[l];
-            at[l] = gt ? static_cast<double>(i + l) : at[l];
-        }
-    double best = -1;
     double bestAt = 0;
-    for (std::size_t l = 0; l < kLanes; ++l)
-        if (m[l] > best || (m[l] == best && at[l] < bestAt)) {
-            best = m[l];
-            bestAt = at[l];
-        }
-    for (; i < n; ++i)
-        if (std::fabs(x[i]) > best) {
-            best = std::fabs(x[i]);
-            bestAt = static_cast<double>(i);
-        }
+    const double best = maxAndIndex<true>(x, n, -1, bestAt);
     index = static_cast<std::size_t>(bestAt);
     return best < 0 ? 0.0 : best;
 }

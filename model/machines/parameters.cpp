@@ -97,22 +97,30 @@ ParamSpec diameter(std::string_view key, std::string_view group, std::string_vie
     return number(key, group, label, symbol, "mm", 0, 2000, true, ScaleLaw::Bore, help);
 }
 
+namespace {
+
+//! A Choice or Boxes parameter: no range, no unit.
+ParamSpec typed(ParamType type, std::string_view key, std::string_view group,
+                std::string_view label, ScaleLaw law, std::string_view help) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    ParamSpec s = number(key, group, label, "", "", -inf, inf, false, law, help);
+    s.type = type;
+    return s;
+}
+
+} // namespace
+
 ParamSpec choice(std::string_view key, std::string_view group, std::string_view label,
                  std::vector<std::string_view> choices, std::string_view help) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    ParamSpec s = number(key, group, label, "", "", -inf, inf, false, ScaleLaw::None, help);
-    s.type = ParamType::Choice;
+    ParamSpec s = typed(ParamType::Choice, key, group, label, ScaleLaw::None, help);
     s.choices = std::move(choices);
     return s;
 }
 
 ParamSpec boxes(std::string_view key, std::string_view group, std::string_view label,
                 std::string_view help) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
     // masses × k, sizes and offsets × k^(1/3)
-    ParamSpec s = number(key, group, label, "", "", -inf, inf, false, ScaleLaw::Mass, help);
-    s.type = ParamType::Boxes;
-    return s;
+    return typed(ParamType::Boxes, key, group, label, ScaleLaw::Mass, help);
 }
 
 } // namespace lpg::spec
