@@ -1,11 +1,16 @@
 # Desktop integration, documentation and packages (CPack DEB and TGZ).
 set(LPG_APP_ID org.lpgnrmm.lpg)
 
-install(FILES ${LPG_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${LPG_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
-install(FILES ${LPG_APP_ID}.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES ${LPG_APP_ID}.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
-        RENAME ${LPG_APP_ID}.xml)
+# The desktop integration belongs to the GUI: a package without `lpg` has none (lintian:
+# desktop-command-not-in-package).
+if(LPG_BUILD_GUI)
+    install(FILES ${LPG_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+    install(FILES ${LPG_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+    install(FILES ${LPG_APP_ID}.svg
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+    install(FILES ${LPG_APP_ID}.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+            RENAME ${LPG_APP_ID}.xml)
+endif()
 
 set(LPG_CONTACT "LPG developers <lpg@example.org>")
 # The date of the PROJECT_VERSION release (RFC 2822, the changelog's date): update it, and the

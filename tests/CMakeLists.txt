@@ -76,6 +76,8 @@ if(LPG_BUILD_GUI)
     endforeach()
     # The chart test clicks legend markers and parses the SVG export.
     target_link_libraries(test_ui_chartpanel PRIVATE Qt6::Charts Qt6::Svg)
+    # The main window's round trip and CSV export compare with lpg-cli's output.
+    add_dependencies(test_ui_mainwindow lpg-cli)
 endif()
 
 # The bad-input corpus: exit code, message, no output file, CPU time and memory of lpg-cli.

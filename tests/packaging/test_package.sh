@@ -37,8 +37,7 @@ fi
 dpkg -x "$deb" "$scratch/root"
 root="$scratch/root/usr"
 for f in bin/lpg-cli share/lpg/machines/material_handler_35t.json share/lpg/examples/material_handler_cycle.lpg.json \
-         share/applications/org.lpgnrmm.lpg.desktop share/metainfo/org.lpgnrmm.lpg.metainfo.xml \
-         share/icons/hicolor/scalable/apps/org.lpgnrmm.lpg.svg share/man/man1/lpg-cli.1.gz share/doc/lpg/model.md \
+         share/man/man1/lpg-cli.1.gz share/doc/lpg/model.md \
          share/doc/lpg/copyright share/doc/lpg/changelog.gz; do
   [ -e "$root/$f" ] || { echo "missing in the package: $f"; exit 1; }
 done
@@ -48,6 +47,11 @@ zcat "$root/share/doc/lpg/changelog.gz" | head -n 1 | grep -qF "lpg ($version) "
   { echo "the changelog's first entry is not version $version"; exit 1; }
 if [ -e "$build/bin/lpg" ]; then
   [ -x "$root/bin/lpg" ] || { echo "missing in the package: bin/lpg"; exit 1; }
+  # The desktop integration comes with the GUI (a CLI-only build has none).
+  for f in share/applications/org.lpgnrmm.lpg.desktop share/metainfo/org.lpgnrmm.lpg.metainfo.xml \
+           share/icons/hicolor/scalable/apps/org.lpgnrmm.lpg.svg share/mime/packages/org.lpgnrmm.lpg.xml; do
+    [ -e "$root/$f" ] || { echo "missing in the package: $f"; exit 1; }
+  done
   [ -e "$root/share/man/man1/lpg.1.gz" ] || { echo "missing in the package: share/man/man1/lpg.1.gz"; exit 1; }
   # The German translation, LPG's and Qt's own.
   for f in share/lpg/translations/lpg_de.qm share/lpg/translations/qtbase_de.qm; do
