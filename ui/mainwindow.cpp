@@ -209,13 +209,15 @@ void MainWindow::createMenus() {
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addAction(chartPanel_->exportImageAction());
-    file->addAction(tr("Export &Report…"), this, [this] {
-        const QString note = ReportPdf::exportInteractively(
-            *document_, chartPanel_, this,
-            QDir(DocumentFiles::startDirectory())
-                .filePath(files_->fileStem() + QStringLiteral(".pdf")));
-        statusBar()->showMessage(note, 6000);
-    });
+    file->addAction(tr("Export &Report…"), this,
+                    [this] {
+                        const QString note = ReportPdf::exportInteractively(
+                            *document_, chartPanel_, this,
+                            QDir(DocumentFiles::startDirectory())
+                                .filePath(files_->fileStem() + QStringLiteral(".pdf")));
+                        statusBar()->showMessage(note, 6000);
+                    })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 

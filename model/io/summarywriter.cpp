@@ -6,9 +6,11 @@
 #include "profile/summaryfields.h"
 #include "json/jsonwriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace lpg::io {
 
@@ -191,9 +193,25 @@ json::Value sankeyJson(std::span<const pt::VariantResult> variants) {
     return o;
 }
 
+namespace {
+
+//! Characters (UTF-8 code points) of `s`: what a terminal column holds.
+std::size_t columns(const std::string& s) {
+    std::size_t n = 0;
+    for (const char c : s)
+        n += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+    return n;
+}
+
+//! `s` padded with blanks to `width` columns, left- or right-aligned.
+std::string padded(const std::string& s, std::size_t width, bool left) {
+    const std::string fill(width > columns(s) ? width - columns(s) : 0, ' ');
+    return left ? s + fill : fill + s;
+}
+
+} // namespace
+
 std::string powertrainText(std::span<const pt::VariantResult> variants) {
-    std::string out;
-    char line[256];
     auto cell = [](double v, int decimals) {
         if (!std::isfinite(v))
             return std::string("–");
@@ -201,13 +219,13 @@ std::string powertrainText(std::span<const pt::VariantResult> variants) {
         std::snprintf(b, sizeof b, "%.*f", decimals, v);
         return std::string(b);
     };
-    std::snprintf(line, sizeof line, "%-24s %-32s %8s %8s %9s %8s %8s %10s %9s\n", "variant",
-                  "supply:drive", "fuel l/h", "CO₂ kg/h", "batt kWh/h", "grid kWh", "H₂ kg/h",
-                  "per shift", "saving");
-    out += line;
+    // One row per variant; the columns as wide as their longest entry.
+    std::vector<std::vector<std::string>> rows = {{"variant", "supply:drive", "fuel l/h",
+                                                   "CO₂ kg/h", "batt kWh/h", "grid kWh/h",
+                                                   "H₂ kg/h", "per shift", "saving"}};
     for (const pt::VariantResult& r : variants) {
         const pt::ShiftFigures& f = r.figures;
-        std::string shift;
+        std::string shift = "–";
         if (std::isfinite(f.shift_fuel_l))
             shift = cell(f.shift_fuel_l, 1) + " l";
         else if (std::isfinite(f.shift_h2_kg))
@@ -216,14 +234,22 @@ std::string powertrainText(std::span<const pt::VariantResult> variants) {
             shift = cell(f.battery_kWh_bol, 0) + " kWh";
         const double saving =
             r.saving_fuel ? *r.saving_fuel : (r.saving_carrier ? *r.saving_carrier : 0.0);
-        const std::string words = std::string(pt::supplyName(r.config.supply)) + ":" +
-                                  std::string(pt::driveName(r.config.drive));
-        std::snprintf(line, sizeof line, "%-24s %-32s %8s %8s %9s %8s %8s %10s %8s%%\n",
-                      r.config.id.c_str(), words.c_str(), cell(f.fuel_l, 2).c_str(),
-                      cell(f.co2_fossil_kg, 1).c_str(), cell(f.battery_chemical_kWh, 1).c_str(),
-                      cell(f.grid_kWh, 1).c_str(), cell(f.h2_kg, 3).c_str(), shift.c_str(),
-                      cell(100 * saving, 1).c_str());
-        out += line;
+        rows.push_back({r.config.id,
+                        std::string(pt::supplyName(r.config.supply)) + ":" +
+                            std::string(pt::driveName(r.config.drive)),
+                        cell(f.fuel_l, 2), cell(f.co2_fossil_kg, 1),
+                        cell(f.battery_chemical_kWh, 1), cell(f.grid_kWh, 1), cell(f.h2_kg, 3),
+                        shift, cell(100 * saving, 1) + " %"});
+    }
+    std::vector<std::size_t> width(rows.front().size(), 0);
+    for (const auto& row : rows)
+        for (std::size_t c = 0; c < row.size(); ++c)
+            width[c] = std::max(width[c], columns(row[c]));
+    std::string out;
+    for (const auto& row : rows) {
+        for (std::size_t c = 0; c < row.size(); ++c)
+            out += (c > 0 ? "  " : "") + padded(row[c], width[c], c < 2);
+        out += '\n';
     }
     return out;
 }
