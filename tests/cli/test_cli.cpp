@@ -3,6 +3,7 @@
 // exit codes are 0 ok, 1 plan errors, 2 usage, 3 I/O.
 
 #include "bundledexamples.h"
+#include "clitest.h"
 
 #include <QtTest>
 
@@ -17,45 +18,16 @@
 
 namespace {
 
-const QString kBinary = QStringLiteral(LPG_BINARY_DIR "/bin/lpg-cli");
 const QString kBad = QStringLiteral(LPG_TEST_DATA_DIR "/bad/");
 const QString kListings = QStringLiteral(LPG_SOURCE_DIR "/resources/listings/");
 const QString kExamples = lpgtest::exampleDirectory() + QLatin1Char('/');
 
-struct Result {
-    int code = -1; //!< exit code, -1 if the program crashed or did not finish
-    QString out;
-    QString err;
-    QStringList errLines() const { return err.split(QLatin1Char('\n'), Qt::SkipEmptyParts); }
-};
+using Result = lpgtest::CliResult;
+using lpgtest::readAll;
+using lpgtest::writeFile;
 
 Result lpg(const QStringList& args) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    if (!env.contains(QStringLiteral("LPG_DATA_DIR")))
-        env.insert(QStringLiteral("LPG_DATA_DIR"), QStringLiteral(LPG_BINARY_DIR "/share/lpg"));
-    p.setProcessEnvironment(env);
-    p.start(kBinary, args);
-    Result r;
-    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit)
-        return r;
-    r.code = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-QByteArray readAll(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-void writeFile(const QString& path, const QByteArray& content) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(content);
+    return lpgtest::runCli(args, {}, 60000);
 }
 
 //! A CSV file as header + rows of fields (RFC 4180 records end in CRLF; no field is quoted).
@@ -208,7 +180,7 @@ private:
 };
 
 void TestCli::initTestCase() {
-    QVERIFY2(QFileInfo::exists(kBinary), qPrintable(kBinary));
+    QVERIFY2(QFileInfo::exists(lpgtest::kCliBinary), qPrintable(lpgtest::kCliBinary));
     QVERIFY(tmp_.isValid());
 }
 

@@ -7,6 +7,7 @@
 // Expected values come from the spec's formulas and tables, never from the program's output.
 
 #include "bundledexamples.h"
+#include "clitest.h"
 
 #include <QtTest>
 
@@ -26,44 +27,15 @@
 
 namespace {
 
-const QString kBinary = QStringLiteral(LPG_BINARY_DIR "/bin/lpg-cli");
 const QString kExamples = lpgtest::exampleDirectory() + QLatin1Char('/');
 const QString kMhCycle = kExamples + QStringLiteral("material_handler_cycle.lpg.json");
 
-struct Result {
-    int code = -1; //!< exit code, -1 if the program crashed or did not finish
-    QString out;
-    QString err;
-};
+using Result = lpgtest::CliResult;
+using lpgtest::readAll;
+using lpgtest::writeFile;
 
 Result lpg(const QStringList& args, const QString& workDir) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    if (!env.contains(QStringLiteral("LPG_DATA_DIR")))
-        env.insert(QStringLiteral("LPG_DATA_DIR"), QStringLiteral(LPG_BINARY_DIR "/share/lpg"));
-    p.setProcessEnvironment(env);
-    p.setWorkingDirectory(workDir);
-    p.start(kBinary, args);
-    Result r;
-    if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit)
-        return r;
-    r.code = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-QByteArray readAll(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-void writeFile(const QString& path, const QByteArray& content) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(content);
+    return lpgtest::runCli(args, workDir);
 }
 
 QJsonObject readJson(const QString& path) {

@@ -2,7 +2,7 @@
 
 // What the model tests share: the bundled machine presets (loaded once per test program; the
 // UI tests build their shared catalog on the same loader), the bundled example plans
-// (bundledexamples.h) and the messages as text for failure output.
+// (bundledexamples.h), the default powertrains and the messages as text for failure output.
 
 #include "bundledexamples.h"
 
@@ -33,6 +33,18 @@ inline const std::shared_ptr<const lpg::PresetCatalog>& sharedPresets() {
 
 inline const lpg::PresetCatalog& presets() {
     return *sharedPresets();
+}
+
+//! The machine types' default powertrains of the build tree's data directory (powertrain.md §2.5).
+inline const lpg::pt::PowertrainDefaults& powertrainDefaults() {
+    static const lpg::pt::PowertrainDefaults d = [] {
+        lpg::Messages m;
+        lpg::pt::PowertrainDefaults x = lpg::io::loadPowertrainDefaults(m);
+        if (m.hasErrors())
+            qFatal("cannot load the powertrain defaults: %s", m.items().front().text.c_str());
+        return x;
+    }();
+    return d;
 }
 
 //! "severity: text" of every message, one a line (for failure output).

@@ -3,6 +3,8 @@
 // each actuator moves), the generated a_max.* / default_pose.* parameters, the variants' choice
 // parameters, and the parts' equations checked against hand calculations.
 
+#include "modeltest.h"
+
 #include "io/library.h"
 #include "machines/machine.h"
 #include "machines/parts/drive.h"
@@ -23,11 +25,7 @@ using namespace lpg;
 namespace {
 
 const PresetCatalog& catalog() {
-    static const PresetCatalog c = [] {
-        Messages m;
-        return io::loadPresets(m);
-    }();
-    return c;
+    return lpgtest::presets();
 }
 
 std::shared_ptr<const Machine> presetOf(const MachineType& type) {

@@ -123,14 +123,7 @@ double mtsByHand(double n_r, bool byMaxPower) {
 }
 
 const PowertrainDefaults& defaults() {
-    static const PowertrainDefaults d = [] {
-        Messages m;
-        PowertrainDefaults x = io::loadPowertrainDefaults(m);
-        if (m.hasErrors())
-            qFatal("cannot load the powertrain defaults: %s", m.items().front().text.c_str());
-        return x;
-    }();
-    return d;
+    return lpgtest::powertrainDefaults();
 }
 
 } // namespace

@@ -3,6 +3,8 @@
 // figures, T6 the saving band, T7 the components. Every expected number is the spec's or derived
 // by hand in the comments, never the code's own output.
 
+#include "modeltest.h"
+
 #include "io/library.h"
 #include "powertrain/components.h"
 #include "powertrain/powertrain.h"
@@ -22,11 +24,7 @@ using namespace lpg::pt;
 namespace {
 
 const PresetCatalog& catalog() {
-    static const PresetCatalog c = [] {
-        Messages m;
-        return io::loadPresets(m);
-    }();
-    return c;
+    return lpgtest::presets();
 }
 
 //! A computed example and a powertrain run on it.

@@ -26,14 +26,7 @@ using namespace lpg::pt;
 namespace {
 
 const PowertrainDefaults& defaults() {
-    static const PowertrainDefaults d = [] {
-        Messages m;
-        PowertrainDefaults x = io::loadPowertrainDefaults(m);
-        if (m.hasErrors())
-            qFatal("cannot load the powertrain defaults: %s", m.items().front().text.c_str());
-        return x;
-    }();
-    return d;
+    return lpgtest::powertrainDefaults();
 }
 
 json::Value parse(const QString& text) {
