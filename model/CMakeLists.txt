@@ -62,6 +62,8 @@ add_library(lpg_model STATIC
     profile/summary.cpp profile/summary.h
     profile/summaryfields.cpp profile/summaryfields.h
     schedule/scheduler.cpp schedule/scheduler.h
+    variability/ensemble.cpp variability/ensemble.h
+    variability/variability.cpp variability/variability.h
 )
 add_library(lpg::model ALIAS lpg_model)
 target_include_directories(lpg_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -82,6 +84,7 @@ set_source_files_properties(powertrain/variantkernel.cpp PROPERTIES COMPILE_OPTI
 # lpg::io — files, data directory, CSV/JSON on disk. The only part of model/ that uses QtCore.
 add_library(lpg_io STATIC
     io/csvwriter.cpp io/csvwriter.h
+    io/ensemblewriter.cpp io/ensemblewriter.h
     io/files.cpp io/files.h
     io/library.cpp io/library.h
     io/summarywriter.cpp io/summarywriter.h

@@ -40,6 +40,7 @@ set(LPG_MODEL_TESTS
     powertrain
     nrtc
     powertrainjson
+    variability
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
@@ -56,6 +57,10 @@ target_compile_definitions(test_cli PRIVATE LPG_VERSION_STRING="${PROJECT_VERSIO
 # lpg-cli's powertrain outputs (powertrain.md §6): summary block, Sankey, NRTC, CSV channels.
 lpg_add_test(test_cli_powertrain cli/test_cli_powertrain.cpp)
 add_dependencies(test_cli_powertrain lpg-cli)
+
+# lpg-cli ensemble and merge (variability.md §4).
+lpg_add_test(test_cli_ensemble cli/test_cli_ensemble.cpp)
+add_dependencies(test_cli_ensemble lpg-cli)
 
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)

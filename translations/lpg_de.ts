@@ -748,6 +748,61 @@
     </message>
 </context>
 <context>
+    <name>Ensemble</name>
+    <message>
+        <source>%1: not a partial ensemble summary (%2)</source>
+        <translation>%1: keine Teilzusammenfassung eines Ensembles (%2)</translation>
+    </message>
+    <message>
+        <source>it has no &quot;shard&quot;: merge the parts written with --shard K/M</source>
+        <translation>sie hat kein &quot;shard&quot;: zusammenführen lassen sich die mit --shard K/M geschriebenen Teile</translation>
+    </message>
+    <message>
+        <source>merge needs at least one partial summary</source>
+        <translation>merge braucht mindestens eine Teilzusammenfassung</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>seed</source>
+        <translation>Startwert (seed)</translation>
+    </message>
+    <message>
+        <source>variability settings</source>
+        <translation>Variabilitätseinstellungen</translation>
+    </message>
+    <message>
+        <source>band window</source>
+        <translation>Bandfenster</translation>
+    </message>
+    <message>
+        <source>record keys (powertrain variants)</source>
+        <translation>Datensatzschlüssel (Antriebsvarianten)</translation>
+    </message>
+    <message>
+        <source>%1 and %2 are parts of different ensembles (%3 differ)</source>
+        <translation>%1 und %2 gehören zu verschiedenen Ensembles (%3 unterscheiden sich)</translation>
+    </message>
+    <message>
+        <source>%1: variant %2 is beyond N = %3</source>
+        <translation>%1: Variante %2 liegt jenseits von N = %3</translation>
+    </message>
+    <message>
+        <source>%1 (in %2 and %3)</source>
+        <translation>%1 (in %2 und %3)</translation>
+    </message>
+    <message>
+        <source>doubled variants: %1</source>
+        <translation>doppelte Varianten: %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 variants are missing: %3</source>
+        <translation>%1 von %2 Varianten fehlen: %3</translation>
+    </message>
+</context>
+<context>
     <name>Files</name>
     <message>
         <source>%1: no such file</source>
@@ -4140,6 +4195,41 @@
     <message>
         <source>road (f_road, default) or field (f_field): road and headland travel (S5).</source>
         <translation>road (f_road, Standard) oder field (f_field): Straßen- und Vorgewendefahrt (S5).</translation>
+    </message>
+</context>
+<context>
+    <name>Variability</name>
+    <message>
+        <source>%1 must be a number, got %2</source>
+        <translation>%1 muss eine Zahl sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>%1 must be in %2%3, %4], got %5</source>
+        <translation>%1 muss in %2%3, %4] liegen, ist aber %5</translation>
+    </message>
+    <message>
+        <source>&quot;variability&quot; must be an object {&quot;operator&quot;: &quot;average&quot;, …}, got %1</source>
+        <translation>&quot;variability&quot; muss ein Objekt {&quot;operator&quot;: &quot;average&quot;, …} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>variability.operator must be &quot;novice&quot;, &quot;average&quot; or &quot;expert&quot;, got %1</source>
+        <translation>variability.operator muss &quot;novice&quot;, &quot;average&quot; oder &quot;expert&quot; sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>variability.seed must be a whole number in [0, 2^53], got %1</source>
+        <translation>variability.seed muss eine ganze Zahl in [0, 2^53] sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>unknown key %1%2</source>
+        <translation>unbekannter Schlüssel %1%2</translation>
+    </message>
+    <message>
+        <source>variability.%1 must be an object, got %2</source>
+        <translation>variability.%1 muss ein Objekt sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>unknown operator preset &quot;%1&quot;; available: novice, average, expert</source>
+        <translation>unbekannte Bedienervorgabe &quot;%1&quot;; verfügbar: novice, average, expert</translation>
     </message>
 </context>
 <context>

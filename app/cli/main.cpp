@@ -14,6 +14,8 @@
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
+#include "common.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,17 +32,7 @@
 #define LPG_VERSION "0.0.0"
 #endif
 
-namespace {
-
-using namespace lpg;
-
-// Exit codes (documented in --help and the README).
-enum Exit : int {
-    kOk = 0,        // success (warnings may have been printed)
-    kPlanError = 1, // the plan or machine has errors; nothing was written
-    kUsage = 2,     // bad command line
-    kIoError = 3    // a file could not be read or written
-};
+namespace lpg::cli {
 
 // --help, in two parts around the id of the default example (io::defaultExampleId()).
 const char* kUsageText = R"(Usage: lpg-cli COMMAND [ARGUMENTS] [OPTIONS]
@@ -66,6 +58,17 @@ Commands:
         List the machine presets.
   examples
         List the bundled example plans.
+  ensemble PLAN --variants N [--seed S] [--operator novice|average|expert]
+          [--shard K/M] [--table FILE.csv] [--summary FILE.json] [--ldc FILE.csv]
+          [--bands FILE.csv] [--window S] [--threads T] [--powertrain ...]
+        N operator variants of the plan (variability.md; variant 0 is the nominal
+        plan): per-variant records, P5/P50/P95 statistics, the load-duration curve
+        and time bands. --shard K/M computes the variants v with v mod M = K-1 and
+        writes a partial summary for merge.
+  ensemble PLAN --emit-variant V -o FILE.lpg.json [--seed S] [--operator X]
+        Write variant V as an ordinary plan (cycles and copies expanded).
+  merge PART.json... -o FILE.json [--table FILE.csv] [--ldc FILE.csv] [--bands FILE.csv]
+        Combine the partial summaries of one sharded ensemble.
 
 PLAN is a *.lpg.json file or the id of a bundled example (e.g. )";
 const char* kUsageTextAfterExample = R"().
@@ -92,14 +95,6 @@ Exit status: 0 ok (warnings allowed), 1 the plan has errors (nothing written),
              2 bad command line, 3 a file could not be read or written.
 )";
 
-struct Args {
-    std::string command;
-    std::vector<std::string> positional;
-    std::map<std::string, std::string> options;
-    std::vector<std::string> powertrains; //!< every --powertrain, in order
-    bool quiet = false;
-};
-
 int usageError(const std::string& why) {
     std::cerr << "lpg-cli: " << why << "\n(try 'lpg-cli --help')\n";
     return kUsage;
@@ -108,8 +103,10 @@ int usageError(const std::string& why) {
 std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
     Args a;
     static const std::vector<std::string> withValue = {
-        "--csv",    "--summary", "--dt",   "--repeat",     "--locale", "-o",
-        "--output", "--machine", "--mass", "--powertrain", "--sankey", "--nrtc"};
+        "--csv",      "--summary", "--dt",           "--repeat",     "--locale", "-o",
+        "--output",   "--machine", "--mass",         "--powertrain", "--sankey", "--nrtc",
+        "--variants", "--seed",    "--operator",     "--shard",      "--table",  "--ldc",
+        "--bands",    "--window",  "--emit-variant", "--threads"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -215,12 +212,6 @@ Messages withPlanCheck(const io::LoadedPlan& loaded) {
     }
     return all;
 }
-
-struct Loaded {
-    io::LoadedPlan plan;
-    PresetCatalog presets;
-    int exitCode = kOk;
-};
 
 //! Loads presets and the plan; prints errors. exitCode != 0 on failure.
 Loaded loadPlan(const std::string& arg) {
@@ -634,9 +625,10 @@ int cmdExamples() {
     return kOk;
 }
 
-} // namespace
+} // namespace lpg::cli
 
 int main(int argc, char** argv) {
+    using namespace lpg::cli;
     int exitCode = kOk;
     auto args = parseArgs(argc, argv, exitCode);
     if (!args)
@@ -656,5 +648,9 @@ int main(int argc, char** argv) {
         return cmdPresets();
     if (cmd == "examples")
         return cmdExamples();
+    if (cmd == "ensemble")
+        return cmdEnsemble(*args);
+    if (cmd == "merge")
+        return cmdMerge(*args);
     return usageError("unknown command '" + cmd + "'");
 }

@@ -107,6 +107,8 @@ struct Plan : PlanSettings {
     //! over the machine type's defaults when the plan is computed (pt::planVariants).
     json::Value powertrain;
     json::Value compare;
+    //! "variability" as written (variability.md §1): null when absent; used by ensembles only.
+    json::Value variability;
 
     PlanSettings& settings() { return *this; }
     const PlanSettings& settings() const { return *this; }

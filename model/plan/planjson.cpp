@@ -4,6 +4,7 @@
 #include "core/numberformat.h"
 #include "core/suggest.h"
 #include "core/text.h"
+#include "variability/variability.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +14,9 @@ namespace lpg {
 namespace {
 
 constexpr std::string_view kTopKeys[] = {
-    "format",        "version",  "name",         "machine",   "sample_interval_s", "default_ramp",
-    "cycle_repeats", "dynamics", "initial_pose", "task_list", "powertrain",        "compare"};
+    "format",       "version",       "name",       "machine",      "sample_interval_s",
+    "default_ramp", "cycle_repeats", "dynamics",   "initial_pose", "task_list",
+    "powertrain",   "compare",       "variability"};
 constexpr std::string_view kTaskKeys[] = {"task", "task_repeats", "params"};
 
 std::string taskPrefix(int index, const std::string& name) {
@@ -316,6 +318,12 @@ Plan planFromJson(const json::Value& doc, const PresetCatalog& presets, Messages
         else
             plan.compare = *c;
     }
+    if (const json::Value* v = doc.find("variability")) {
+        const std::size_t before = messages.count(Severity::Error);
+        var::checkVariability(*v, messages);
+        if (messages.count(Severity::Error) == before)
+            plan.variability = *v;
+    }
     if (const json::Value* m = doc.find("machine"))
         plan.machine = resolveMachine(*m, presets, messages);
     else
@@ -397,6 +405,8 @@ json::Value planToJson(const Plan& plan) {
         o.set("powertrain", plan.powertrain);
     if (!plan.compare.isNull())
         o.set("compare", plan.compare);
+    if (!plan.variability.isNull())
+        o.set("variability", plan.variability);
     json::Array tasks;
     tasks.reserve(plan.tasks.size());
     for (const Task& t : plan.tasks)

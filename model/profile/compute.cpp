@@ -449,6 +449,12 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         if (!pts.empty())
             for (auto& x : ptSums)
                 x = pts.newSums();
+        double* totalOut = nullptr;
+        if (options.total_demand) {
+            options.total_demand->assign(N, 0.0);
+            if (layout.hasTotals())
+                totalOut = options.total_demand->data();
+        }
         pool.run(chunks, [&](std::size_t ch) {
             thread_local std::vector<double> scratch;
             thread_local std::vector<double*> cols;
@@ -466,6 +472,8 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 const std::size_t n = std::min(B, N - k0);
                 ev.clear();
                 evaluateBlock(*evaluator, s, layout, k0, n, cols, &ev, false);
+                if (totalOut)
+                    std::copy_n(ccols[layout.total_demand], n, totalOut + k0);
                 if (!pts.empty())
                     pts.evaluate(
                         ptSums[ch], k0, n, cols, [&](std::size_t v) { return ptBus.at(v, k0); },

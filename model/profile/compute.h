@@ -58,6 +58,9 @@ struct ComputeOptions {
     //! Powertrain variants evaluated on the same mechanics (powertrain.md); the first one's
     //! §3.1 channels are appended to the profile. Empty: actuator level only.
     std::vector<pt::PowertrainConfig> powertrains;
+    //! Summary only (no profile, no sink): if set, receives the total demand of every sample
+    //! [W] (the ensembles' load-duration curves and bands); resized to the sample count.
+    std::vector<double>* total_demand = nullptr;
 };
 
 struct Computation {

@@ -418,28 +418,17 @@ std::vector<double> initialDofValues(const Plan& plan, std::span<const int> task
     return initial;
 }
 
-// --- schedulePlan ---------------------------------------------------------------------------
-
-Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
-    Schedule s;
-    MessageBuilder msg{s, plan};
+std::vector<ScheduledTask> scheduleTaskMotions(const Plan& plan) {
     const Machine& machine = *plan.machine.machine;
     const auto dofs = machine.dofs();
-    s.dt = options.sample_interval_s.value_or(plan.sample_interval_s);
-    s.cycles = options.cycle_repeats.value_or(plan.cycle_repeats);
-
     // Acceleration limits per DOF, looked up once (a plan may have 100 000 tasks).
     std::vector<double> aMax(dofs.size());
     for (std::size_t d = 0; d < dofs.size(); ++d)
         aMax[d] = machine.accelLimit(static_cast<int>(d));
-
-    // 1. Motion profile and start of every task in cycle 0.
-    s.tasks.resize(plan.tasks.size());
-    std::vector<double> copyDuration(plan.tasks.size());
-    std::vector<int> taskDof(plan.tasks.size());
+    std::vector<ScheduledTask> tasks(plan.tasks.size());
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
         const Task& t = plan.tasks[i];
-        ScheduledTask& st = s.tasks[i];
+        ScheduledTask& st = tasks[i];
         const TaskKind* kind = machine.findTaskKind(t.name);
         st.dof = kind ? kind->dof : -1;
         const double D = t.duration_s.value_or(0);
@@ -461,8 +450,27 @@ Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
             st.motion = planMotion(req);
         }
         st.duration_s = st.motion.profile.duration_s;
-        copyDuration[i] = st.duration_s;
-        taskDof[i] = st.dof;
+    }
+    return tasks;
+}
+
+// --- schedulePlan ---------------------------------------------------------------------------
+
+Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options) {
+    Schedule s;
+    MessageBuilder msg{s, plan};
+    const Machine& machine = *plan.machine.machine;
+    const auto dofs = machine.dofs();
+    s.dt = options.sample_interval_s.value_or(plan.sample_interval_s);
+    s.cycles = options.cycle_repeats.value_or(plan.cycle_repeats);
+
+    // 1. Motion profile and start of every task in cycle 0.
+    s.tasks = scheduleTaskMotions(plan);
+    std::vector<double> copyDuration(plan.tasks.size());
+    std::vector<int> taskDof(plan.tasks.size());
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+        copyDuration[i] = s.tasks[i].duration_s;
+        taskDof[i] = s.tasks[i].dof;
     }
     const std::vector<double> starts = taskStartTimes(plan, copyDuration);
     double latestEnd = 0;

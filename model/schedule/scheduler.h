@@ -119,6 +119,10 @@ struct ScheduleOptions {
     std::optional<int> cycle_repeats;        //!< overrides the plan's cycle_repeats (--repeat)
 };
 
+//! Step 1 of schedulePlan(): the effective motion of every task of a validated plan (its DOF,
+//! profile and copy duration; start times left at 0).
+std::vector<ScheduledTask> scheduleTaskMotions(const Plan& plan);
+
 //! Schedules a validated plan (validatePlan() without errors). Never throws.
 Schedule schedulePlan(const Plan& plan, const ScheduleOptions& options = {});
 
