@@ -68,6 +68,7 @@ if(LPG_BUILD_GUI)
         autosave
         chartlayout
         chartpanel
+        ensemblepanel
         german
         machineeditor
         mainwindow

@@ -4231,6 +4231,10 @@
         <source>unknown operator preset &quot;%1&quot;; available: novice, average, expert</source>
         <translation>unbekannte Bedienervorgabe &quot;%1&quot;; verfügbar: novice, average, expert</translation>
     </message>
+    <message>
+        <source>variability.variants must be a whole number in [1, %1], got %2</source>
+        <translation>variability.variants muss eine ganze Zahl in [1, %1] sein, ist aber %2</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::ActuatorSummaryModel</name>
@@ -4857,6 +4861,366 @@ Möchten Sie sie wiederherstellen?</translation>
     </message>
 </context>
 <context>
+    <name>lpg::ui::EnsemblePanel</name>
+    <message>
+        <source>Novice</source>
+        <translation>Anfänger</translation>
+    </message>
+    <message>
+        <source>Average</source>
+        <translation>Durchschnitt</translation>
+    </message>
+    <message>
+        <source>Expert</source>
+        <translation>Experte</translation>
+    </message>
+    <message>
+        <source>The operator preset the settings start from (variability.md §1)</source>
+        <translation>Die Bedienervorgabe, von der die Einstellungen ausgehen (variability.md §1)</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>Bediener:</translation>
+    </message>
+    <message>
+        <source>Speed, median:</source>
+        <translation>Geschwindigkeit, Median:</translation>
+    </message>
+    <message>
+        <source>Median speed factor of a task: velocity × f, duration ÷ f; (0, 3]</source>
+        <translation>Median des Geschwindigkeitsfaktors einer Aufgabe: Geschwindigkeit × f, Dauer ÷ f; (0, 3]</translation>
+    </message>
+    <message>
+        <source>Speed, sigma:</source>
+        <translation>Geschwindigkeit, Sigma:</translation>
+    </message>
+    <message>
+        <source>Log-normal spread of the speed factor from task to task; [0, 1]</source>
+        <translation>Log-normale Streuung des Geschwindigkeitsfaktors von Aufgabe zu Aufgabe; [0, 1]</translation>
+    </message>
+    <message>
+        <source>Between operators, sigma:</source>
+        <translation>Zwischen Bedienern, Sigma:</translation>
+    </message>
+    <message>
+        <source>One speed factor per variant (an operator); [0, 1]</source>
+        <translation>Ein Geschwindigkeitsfaktor je Variante (ein Bediener); [0, 1]</translation>
+    </message>
+    <message>
+        <source>Pause, mean:</source>
+        <translation>Pause, Mittel:</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Mean of the exponential pause before every appended task; [0, 60] s</source>
+        <translation>Mittelwert der exponentiellen Pause vor jeder angehängten Aufgabe; [0, 60] s</translation>
+    </message>
+    <message>
+        <source>Payload, CV:</source>
+        <translation>Nutzlast, VK:</translation>
+    </message>
+    <message>
+        <source>Coefficient of variation of the payload (clamped to 0.5 … 1.5 × load); [0, 1]</source>
+        <translation>Variationskoeffizient der Nutzlast (begrenzt auf 0,5 … 1,5 × Last); [0, 1]</translation>
+    </message>
+    <message>
+        <source>Position, sigma (angles):</source>
+        <translation>Position, Sigma (Winkel):</translation>
+    </message>
+    <message>
+        <source>Scatter of the end angle of a joint motion; [0, 10]°</source>
+        <translation>Streuung des Endwinkels einer Gelenkbewegung; [0, 10]°</translation>
+    </message>
+    <message>
+        <source>Position, sigma (lengths):</source>
+        <translation>Position, Sigma (Längen):</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Scatter of the end position of a travel or stroke; [0, 1] m</source>
+        <translation>Streuung der Endposition einer Fahrt oder eines Hubs; [0, 1] m</translation>
+    </message>
+    <message>
+        <source>Variants N, the nominal plan (variant 0) included</source>
+        <translation>Varianten N, einschließlich des Nominalplans (Variante 0)</translation>
+    </message>
+    <message>
+        <source>Variants N:</source>
+        <translation>Varianten N:</translation>
+    </message>
+    <message>
+        <source>The generator&apos;s seed: the same seed gives the same variants anywhere</source>
+        <translation>Startwert des Generators: derselbe Startwert ergibt überall dieselben Varianten</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Startwert:</translation>
+    </message>
+    <message>
+        <source>&amp;Run Ensemble</source>
+        <translation>Ensemble &amp;berechnen</translation>
+    </message>
+    <message>
+        <source>Compute N variants of the plan on every core (Ctrl+Shift+E)</source>
+        <translation>N Varianten des Plans auf allen Kernen berechnen (Strg+Umschalt+E)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>%v of %m variants</source>
+        <translation>%v von %m Varianten</translation>
+    </message>
+    <message>
+        <source>Double-click a variant to open it as a plan of its own</source>
+        <translation>Doppelklick auf eine Variante öffnet sie als eigenen Plan</translation>
+    </message>
+    <message>
+        <source>Variants</source>
+        <translation>Varianten</translation>
+    </message>
+    <message>
+        <source>Share of the time [%]</source>
+        <translation>Zeitanteil [%]</translation>
+    </message>
+    <message>
+        <source>Total demand [kW]</source>
+        <translation>Gesamtbedarf [kW]</translation>
+    </message>
+    <message>
+        <source>The load-duration curve appears when the plan has been computed.</source>
+        <translation>Die Dauerlinie erscheint, sobald der Plan berechnet ist.</translation>
+    </message>
+    <message>
+        <source>Load Duration</source>
+        <translation>Dauerlinie</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <source>Total demand, window mean [kW]</source>
+        <translation>Gesamtbedarf, Fenstermittel [kW]</translation>
+    </message>
+    <message>
+        <source>Run an ensemble to see the P5–P95 band of the total demand over time.</source>
+        <translation>Berechnen Sie ein Ensemble, um das P5–P95-Band des Gesamtbedarfs über der Zeit zu sehen.</translation>
+    </message>
+    <message>
+        <source>Time Bands</source>
+        <translation>Zeitbänder</translation>
+    </message>
+    <message>
+        <source>Energy per hour [kWh/h]</source>
+        <translation>Energie je Stunde [kWh/h]</translation>
+    </message>
+    <message>
+        <source>Run an ensemble to see the spread of the energy per hour.</source>
+        <translation>Berechnen Sie ein Ensemble, um die Streuung der Energie je Stunde zu sehen.</translation>
+    </message>
+    <message>
+        <source>Peak demand [kW]</source>
+        <translation>Spitzenbedarf [kW]</translation>
+    </message>
+    <message>
+        <source>Run an ensemble to see the spread of the peak power.</source>
+        <translation>Berechnen Sie ein Ensemble, um die Streuung der Spitzenleistung zu sehen.</translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation>Histogramme</translation>
+    </message>
+    <message>
+        <source>Operator preset %1</source>
+        <translation>Bedienervorgabe %1</translation>
+    </message>
+    <message>
+        <source>Speed median</source>
+        <translation>Geschwindigkeitsmedian</translation>
+    </message>
+    <message>
+        <source>Speed sigma</source>
+        <translation>Geschwindigkeits-Sigma</translation>
+    </message>
+    <message>
+        <source>Operator sigma</source>
+        <translation>Bediener-Sigma</translation>
+    </message>
+    <message>
+        <source>Mean pause</source>
+        <translation>Mittlere Pause</translation>
+    </message>
+    <message>
+        <source>Payload CV</source>
+        <translation>Nutzlast-VK</translation>
+    </message>
+    <message>
+        <source>Position sigma (angles)</source>
+        <translation>Positions-Sigma (Winkel)</translation>
+    </message>
+    <message>
+        <source>Position sigma (lengths)</source>
+        <translation>Positions-Sigma (Längen)</translation>
+    </message>
+    <message>
+        <source>Variants N</source>
+        <translation>Varianten N</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Ensemble: %1</source>
+        <translation>Ensemble: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Computing %n variant(s)…</source>
+        <translation>
+            <numerusform>Berechne %n Variante …</numerusform>
+            <numerusform>Berechne %n Varianten …</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The plan has errors; no ensemble was computed: %1</source>
+        <translation>Der Plan hat Fehler; es wurde kein Ensemble berechnet: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 of %2 variants; the results shown are the previous ones.</source>
+        <translation>Nach %1 von %2 Varianten abgebrochen; angezeigt werden die vorigen Ergebnisse.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Ensemble of %n variant(s) computed in %1 s</source>
+        <translation>
+            <numerusform>Ensemble aus %n Variante in %1 s berechnet</numerusform>
+            <numerusform>Ensemble aus %n Varianten in %1 s berechnet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Set the operator&apos;s variability and press Run: variant 0 is the nominal plan, every other variant a seeded variation of it.</source>
+        <translation>Stellen Sie die Variabilität des Bedieners ein und drücken Sie Berechnen: Variante 0 ist der Nominalplan, jede andere Variante eine reproduzierbare Abwandlung davon.</translation>
+    </message>
+    <message>
+        <source>%1 variants, %2 failed, seed %3, operator %4.</source>
+        <translation>%1 Varianten, %2 fehlgeschlagen, Startwert %3, Bediener %4.</translation>
+    </message>
+    <message>
+        <source>The plan has changed since: run again to update.</source>
+        <translation>Der Plan wurde seitdem geändert: zum Aktualisieren erneut berechnen.</translation>
+    </message>
+    <message>
+        <source>P5–P95</source>
+        <translation>P5–P95</translation>
+    </message>
+    <message>
+        <source>P50</source>
+        <translation>P50</translation>
+    </message>
+    <message>
+        <source>Nominal plan</source>
+        <translation>Nominalplan</translation>
+    </message>
+    <message>
+        <source>Total demand, %1-s mean [kW]</source>
+        <translation>Gesamtbedarf, %1-s-Mittel [kW]</translation>
+    </message>
+    <message>
+        <source>P5–P95 of the variants</source>
+        <translation>P5–P95 der Varianten</translation>
+    </message>
+    <message>
+        <source>This plan</source>
+        <translation>Dieser Plan</translation>
+    </message>
+    <message>
+        <source>Load-duration curve</source>
+        <translation>Dauerlinie</translation>
+    </message>
+    <message>
+        <source>Variant %1 cannot be derived: %2</source>
+        <translation>Variante %1 lässt sich nicht ableiten: %2</translation>
+    </message>
+    <message>
+        <source>%1 – variant %2</source>
+        <translation>%1 – Variante %2</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::EnsembleTableModel</name>
+    <message>
+        <source>Duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>Mean cycle time [s]</source>
+        <translation>Mittlere Zykluszeit [s]</translation>
+    </message>
+    <message>
+        <source>Energy demand [kWh]</source>
+        <translation>Energiebedarf [kWh]</translation>
+    </message>
+    <message>
+        <source>Energy per hour [kWh/h]</source>
+        <translation>Energie je Stunde [kWh/h]</translation>
+    </message>
+    <message>
+        <source>Recoverable [kWh]</source>
+        <translation>Rückgewinnbar [kWh]</translation>
+    </message>
+    <message>
+        <source>Peak demand [kW]</source>
+        <translation>Spitzenbedarf [kW]</translation>
+    </message>
+    <message>
+        <source>Mean demand [kW]</source>
+        <translation>Mittlerer Bedarf [kW]</translation>
+    </message>
+    <message>
+        <source>Adjustments</source>
+        <translation>Anpassungen</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnungen</translation>
+    </message>
+    <message>
+        <source>%1 energy [kWh]</source>
+        <translation>%1 Energie [kWh]</translation>
+    </message>
+    <message>
+        <source>%1: fuel [l/h]</source>
+        <translation>%1: Kraftstoff [l/h]</translation>
+    </message>
+    <message>
+        <source>%1: battery [kWh/h]</source>
+        <translation>%1: Batterie [kWh/h]</translation>
+    </message>
+    <message>
+        <source>%1: H₂ [kg/h]</source>
+        <translation>%1: H₂ [kg/h]</translation>
+    </message>
+    <message>
+        <source>Variant 0 is the nominal plan</source>
+        <translation>Variante 0 ist der Nominalplan</translation>
+    </message>
+    <message>
+        <source>Variant</source>
+        <translation>Variante</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Fehler</translation>
+    </message>
+</context>
+<context>
     <name>lpg::ui::LedgerModel</name>
     <message>
         <source>Energy demand during every copy and cycle of the task [kJ]</source>
@@ -5201,6 +5565,10 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
     <message>
         <source>Export &amp;Report…</source>
         <translation>PDF-Be&amp;richt exportieren…</translation>
+    </message>
+    <message>
+        <source>Ensemble</source>
+        <translation>Ensemble</translation>
     </message>
 </context>
 <context>

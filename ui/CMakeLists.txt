@@ -22,6 +22,9 @@ add_library(lpg_ui STATIC
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
     documentfiles.cpp documentfiles.h
+    ensemblepanel.cpp ensemblepanel.h
+    ensembleplot.cpp ensembleplot.h
+    ensembletablemodel.cpp ensembletablemodel.h
     inserttaskscommand.cpp inserttaskscommand.h
     helpwindows.cpp helpwindows.h
     language.cpp language.h
@@ -53,6 +56,7 @@ add_library(lpg_ui STATIC
     setmachinecommand.cpp setmachinecommand.h
     setpowertraincommand.cpp setpowertraincommand.h
     setsettingscommand.cpp setsettingscommand.h
+    setvariabilitycommand.cpp setvariabilitycommand.h
     settaskcommand.cpp settaskcommand.h
     startedit.cpp startedit.h
     summarypanel.cpp summarypanel.h

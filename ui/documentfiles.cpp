@@ -162,6 +162,13 @@ void DocumentFiles::newPlan() {
     document_->reset(std::move(plan), {});
 }
 
+bool DocumentFiles::openUntitled(const Plan& plan, const QString& displayName) {
+    if (!maybeSave())
+        return false;
+    document_->reset(plan, {}, displayName);
+    return true;
+}
+
 void DocumentFiles::open() {
     const QString path =
         QFileDialog::getOpenFileName(window_, tr("Open Plan"), startDirectory(), planFilter());

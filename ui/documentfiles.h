@@ -8,6 +8,8 @@
 // problems as text (tests call them); open/save/saveAs/importListing ask the user and show the
 // problems in dialogs.
 
+#include "plan/plan.h"
+
 #include <QObject>
 #include <QString>
 
@@ -68,6 +70,9 @@ public:
 public slots:
     // --- menu actions (ask, and show errors in dialogs) ------------------------------------
     void newPlan();
+    //! Opens `plan` as an untitled document named `displayName` (after asking to save the
+    //! current one): an ensemble variant, a copy.
+    bool openUntitled(const Plan& plan, const QString& displayName);
     void open();
     //! Opens a file after asking about unsaved changes; shows errors in a dialog.
     bool openFile(const QString& path);

@@ -3,6 +3,7 @@
 #include "charts/chartpanel.h"
 #include "checkpanel.h"
 #include "documentfiles.h"
+#include "ensemblepanel.h"
 #include "helpwindows.h"
 #include "machineeditor.h"
 #include "plandocument.h"
@@ -87,6 +88,10 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
     });
     connect(powertrainPanel_, &PowertrainPanel::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(ensemblePanel_, &EnsemblePanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(ensemblePanel_, &EnsemblePanel::openPlanRequested, this,
+            [this](const Plan& plan, const QString& name) { files_->openUntitled(plan, name); });
     connect(variantTable_, &VariantTable::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
     connect(checkPanel_, &CheckPanel::taskActivated, this, [this](int task) {
@@ -187,6 +192,13 @@ void MainWindow::createDocks() {
         if (visible && !powertrainDock_->isFloating() && powertrainDock_->width() < wanted)
             resizeDocks({powertrainDock_}, {wanted}, Qt::Horizontal);
     });
+    ensemblePanel_ = new EnsemblePanel(document_, this);
+    ensembleDock_ = new QDockWidget(tr("Ensemble"), this);
+    ensembleDock_->setObjectName(QStringLiteral("EnsembleDock"));
+    ensembleDock_->setWidget(ensemblePanel_);
+    addDockWidget(Qt::BottomDockWidgetArea, ensembleDock_);
+    tabifyDockWidget(checkDock_, ensembleDock_);
+    checkDock_->raise();
     machineDock_->raise();
 }
 
@@ -272,7 +284,7 @@ void MainWindow::createMenus() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock :
          {taskDock_, machineDock_, taskParametersDock_, powertrainDock_, poseDock_, checkDock_,
-          summaryDock_, variantDock_, energyFlowsDock_, historyDock_})
+          summaryDock_, variantDock_, energyFlowsDock_, ensembleDock_, historyDock_})
         view->addAction(dock->toggleViewAction());
     QMenu* charts = menuBar()->addMenu(tr("&Charts"));
     charts->addAction(chartPanel_->resetZoomAction());

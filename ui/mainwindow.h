@@ -38,6 +38,7 @@ class SummaryPanel;
 class TaskParametersPanel;
 class TaskSelector;
 class VariantTable;
+class EnsemblePanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -67,6 +68,8 @@ public:
     QDockWidget* powertrainDock() const { return powertrainDock_; }
     VariantTable* variantTable() const { return variantTable_; }
     QDockWidget* variantDock() const { return variantDock_; }
+    EnsemblePanel* ensemblePanel() const { return ensemblePanel_; }
+    QDockWidget* ensembleDock() const { return ensembleDock_; }
 
     DocumentFiles* files() const { return files_; }
     ReportExporter* reportExporter() const { return reportExporter_; }
@@ -149,6 +152,8 @@ private:
     QDockWidget* powertrainDock_ = nullptr;
     VariantTable* variantTable_ = nullptr;
     QDockWidget* variantDock_ = nullptr;
+    EnsemblePanel* ensemblePanel_ = nullptr;
+    QDockWidget* ensembleDock_ = nullptr;
     QLabel* statusSummary_ = nullptr;
     DocumentationWindow* documentation_ = nullptr;
     bool layoutRestored_ = false; //!< the user's dock layout came from the settings

@@ -130,6 +130,11 @@ void PlanDocument::setPowertrain(json::Value powertrain, json::Value compare) {
     emit powertrainChanged();
 }
 
+void PlanDocument::setVariability(json::Value variability) {
+    plan_.variability = std::move(variability);
+    emit variabilityChanged();
+}
+
 void PlanDocument::planChanged() {
     ++generation_;
     if (!recomputeTimer_.isActive())

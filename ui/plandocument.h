@@ -80,6 +80,9 @@ public:
     //! The plan's "powertrain" and "compare" objects together, as written to the plan file (null
     //! when absent; powertrain.md §6.1).
     void setPowertrain(json::Value powertrain, json::Value compare);
+    //! The plan's "variability" object (variability.md §1; null when absent). The nominal
+    //! computation does not depend on it: nothing is recomputed.
+    void setVariability(json::Value variability);
 
 signals:
     void planAboutToBeReset();
@@ -97,6 +100,8 @@ signals:
     void settingsChanged();
     //! The plan's powertrain or its variants to compare ("powertrain", "compare").
     void powertrainChanged();
+    //! The plan's "variability" settings (the ensemble panel's).
+    void variabilityChanged();
     void filePathChanged();
     //! A new computation started (the shown results are about to become stale).
     void computationStarted();

@@ -11,6 +11,7 @@ enum class UndoCommandId : int {
     ChangeTaskField = 1,       //!< SetTaskCommand: the same field of the same task
     ChangeMachineParameter,    //!< SetMachineCommand: the same parameter (or box cell)
     ChangePowertrainParameter, //!< SetPowertrainCommand: the same parameter of the same variant
+    ChangeVariability,         //!< SetVariabilityCommand: the same ensemble setting
 };
 
 inline constexpr int undoId(UndoCommandId id) {

@@ -130,13 +130,12 @@ int cmdEnsemble(const Args& a) {
                 return usageError(std::string("--emit-variant writes one plan; ") + n +
                                   " does not apply");
     } else {
-        const std::string* n = option(a, "--variants");
-        if (!n)
-            return usageError("ensemble needs --variants N (N ≥ 1, variant 0 is the nominal plan)");
-        const auto v = wholeNumber(*n, 1, 1e9);
-        if (!v)
-            return usageError("--variants needs a whole number in [1, 1e9], got '" + *n + "'");
-        opt.variants = static_cast<std::uint64_t>(*v);
+        if (const std::string* n = option(a, "--variants")) {
+            const auto v = wholeNumber(*n, 1, 1e9);
+            if (!v)
+                return usageError("--variants needs a whole number in [1, 1e9], got '" + *n + "'");
+            overrides.variants = static_cast<std::uint64_t>(*v);
+        }
         if (const std::string* s = option(a, "--shard")) {
             const auto slash = s->find('/');
             std::optional<double> k, m;
@@ -179,8 +178,14 @@ int cmdEnsemble(const Args& a) {
     Messages msgs;
     const var::Settings settings =
         var::resolve(plan.variability.isNull() ? nullptr : &plan.variability, overrides, msgs);
-    if (!emit)
+    if (!emit) {
         opt.powertrains = runVariants(a, plan, msgs);
+        if (!overrides.variants &&
+            !(plan.variability.isObject() && plan.variability.find("variants")))
+            return usageError("ensemble needs --variants N (N ≥ 1, variant 0 is the nominal "
+                              "plan), or \"variants\" in the plan's \"variability\"");
+        opt.variants = settings.variants;
+    }
     if (msgs.hasErrors()) {
         printMessages(msgs, a.quiet);
         std::cerr << countsLine(msgs) << "; no file was written\n";

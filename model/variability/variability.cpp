@@ -110,7 +110,7 @@ void walk(const json::Value& value, Messages& m, Settings* out) {
             "variability.type");
         return;
     }
-    std::vector<std::string_view> topKeys = {"operator", "seed", "operator_sigma"};
+    std::vector<std::string_view> topKeys = {"operator", "seed", "variants", "operator_sigma"};
     topKeys.insert(topKeys.end(), std::begin(kGroups), std::end(kGroups));
     for (const auto& [key, v] : value.toObject()) {
         if (key == "operator") {
@@ -135,6 +135,20 @@ void walk(const json::Value& value, Messages& m, Settings* out) {
                       "variability.range");
             else if (out)
                 out->seed = static_cast<std::uint64_t>(v.toNumber());
+            continue;
+        }
+        if (key == "variants") {
+            const bool ok = v.isNumber() && v.toNumber() >= 1 && v.toNumber() <= kMaxPlanVariants &&
+                            v.toNumber() == std::floor(v.toNumber());
+            if (!ok)
+                error(m, "variability.variants",
+                      substitute(translate("Variability",
+                                           "variability.variants must be a whole number in [1, "
+                                           "%1], got %2"),
+                                 {formatNumber(kMaxPlanVariants), gotText(v)}),
+                      "variability.range");
+            else if (out)
+                out->variants = static_cast<std::uint64_t>(v.toNumber());
             continue;
         }
         if (key == "operator_sigma") {
@@ -216,13 +230,40 @@ Settings resolve(const json::Value* planValue, const Overrides& overrides, Messa
     }
     if (overrides.seed)
         s->seed = *overrides.seed;
+    if (overrides.variants)
+        s->variants = *overrides.variants;
     return *s;
+}
+
+json::Value toPlanJson(const Settings& s) {
+    const Settings base = presetValues(s.op);
+    json::Value o{json::Object{}};
+    o.set("operator", s.op);
+    o.set("seed", static_cast<double>(s.seed));
+    o.set("variants", static_cast<double>(s.variants));
+    for (const NumberKey& k : kNumbers) {
+        const double v = s.*(k.member);
+        if (v == base.*(k.member))
+            continue;
+        if (k.group.empty()) {
+            o.set(k.key, v);
+            continue;
+        }
+        json::Value* group = o.find(k.group);
+        if (!group) {
+            o.set(k.group, json::Value{json::Object{}});
+            group = o.find(k.group);
+        }
+        group->set(k.key, v);
+    }
+    return o;
 }
 
 json::Value toJson(const Settings& s) {
     json::Value o{json::Object{}};
     o.set("operator", s.op);
     o.set("seed", static_cast<double>(s.seed));
+    o.set("variants", static_cast<double>(s.variants));
     o.set("speed", json::Value{json::Object{{"median", s.speed_median}, {"sigma", s.speed_sigma}}});
     o.set("operator_sigma", s.operator_sigma);
     o.set("pause", json::Value{json::Object{{"mean_s", s.pause_mean_s}}});

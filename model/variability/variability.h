@@ -32,6 +32,7 @@ struct Settings {
     double payload_cv = 0.10;        //!< coefficient of variation of the payload [-]
     double position_sigma_deg = 1.0; //!< target scatter of angle joints [deg]
     double position_sigma_m = 0.02;  //!< target scatter of length joints [m]
+    std::uint64_t variants = 100;    //!< N of an ensemble, variant 0 included (LPG's key)
 
     bool operator==(const Settings&) const = default;
 };
@@ -50,8 +51,9 @@ void checkVariability(const json::Value& value, Messages& messages);
 
 //! Command-line overrides (§1 "Resolution").
 struct Overrides {
-    std::optional<std::string> op;     //!< --operator
-    std::optional<std::uint64_t> seed; //!< --seed
+    std::optional<std::string> op;         //!< --operator
+    std::optional<std::uint64_t> seed;     //!< --seed
+    std::optional<std::uint64_t> variants; //!< --variants
 };
 
 //! Resolves the settings (§1): the preset is `overrides.op`, else the plan's "operator", else
@@ -61,6 +63,13 @@ Settings resolve(const json::Value* planValue, const Overrides& overrides, Messa
 
 //! The resolved settings as a "variability" object (every key written).
 json::Value toJson(const Settings& s);
+
+//! The settings as a plan writes them: "operator", "seed", "variants" and only the values that
+//! differ from the preset's (what the GUI saves).
+json::Value toPlanJson(const Settings& s);
+
+//! The most variants a plan's "variants" may ask for.
+inline constexpr double kMaxPlanVariants = 1e6;
 
 //! SplitMix64 (§2): the stream of variant `variant` for `seed`.
 class Generator {

@@ -166,7 +166,7 @@ void TestVariability::presetsAndResolution() {
     QCOMPARE(s.operator_sigma, 0.3);
     QCOMPARE(s.seed, std::uint64_t{42});
     // --operator replaces the plan's preset, the plan's overrides still apply; --seed wins.
-    s = var::resolve(&r.value, {std::string("expert"), 9}, m);
+    s = var::resolve(&r.value, {std::string("expert"), 9, std::nullopt}, m);
     QCOMPARE(s.op, std::string("expert"));
     QCOMPARE(s.speed_median, 1.00);
     QCOMPARE(s.speed_sigma, 0.2);
