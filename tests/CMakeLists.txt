@@ -108,6 +108,16 @@ add_test(NAME test_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/te
          ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(test_package PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# docs/cluster.md on a real one-node Slurm (installs slurm-wlm and munge if missing; skipped, exit 77,
+# where the daemons cannot run, after the same shard/merge equality without Slurm). Once, not in the
+# sanitizer build: the shards under ASan/UBSan are test_cli_ensemble's.
+if(NOT LPG_SANITIZE)
+    add_test(NAME test_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh
+             $<TARGET_FILE:lpg-cli> ${LPG_BUILD_DATA_DIR})
+    set_tests_properties(test_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                         ENVIRONMENT "LPG_DATA_DIR=${LPG_BUILD_DATA_DIR}")
+endif()
+
 # Formatting: the sources are clang-format clean (skipped where clang-format is missing).
 find_program(LPG_CLANG_FORMAT NAMES clang-format clang-format-14)
 if(LPG_CLANG_FORMAT)
