@@ -61,6 +61,7 @@ private slots:
     void cancelKeepsThePreviousResults();
     void singlePlanLoadDuration();
     void mainWindowDock();
+    void screenshots();
 
 private:
     std::unique_ptr<PlanDocument> doc_;
@@ -175,19 +176,6 @@ void TestEnsemblePanel::runEqualsTheCore() {
     doc_->setTask(0, t);
     QVERIFY(doc_->waitForComputation());
     QVERIFY(panel_->statusText().contains(QStringLiteral("changed")));
-
-    // Screenshots of the table and the curves.
-    panel_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
-    const QStringList names = {QStringLiteral("ensemble-table"), QStringLiteral("ensemble-ldc"),
-                               QStringLiteral("ensemble-bands"),
-                               QStringLiteral("ensemble-histograms")};
-    for (int i = 0; i < names.size(); ++i) {
-        panel_->tabs()->setCurrentIndex(i);
-        QCoreApplication::processEvents();
-        QVERIFY(panel_->grab().save(screenshotDir() + QLatin1Char('/') + names[i] +
-                                    QStringLiteral(".png")));
-    }
 }
 
 void TestEnsemblePanel::tableSortsAndOpensAVariant() {
@@ -273,6 +261,28 @@ void TestEnsemblePanel::mainWindowDock() {
     QVERIFY(w.ensembleDock());
     QCOMPARE(w.ensembleDock()->windowTitle(), QStringLiteral("Ensemble"));
     QVERIFY(w.ensemblePanel());
+}
+
+// docs/screenshots/ensemble-*.png: 300 novice variants of the material-handler cycle.
+void TestEnsemblePanel::screenshots() {
+    var::Settings s = *var::preset("novice");
+    s.variants = 300;
+    s.seed = 7;
+    panel_->setSettings(s, QStringLiteral("test"), {});
+    panel_->run();
+    QVERIFY(panel_->waitForFinished());
+    QCOMPARE(panel_->model()->rowCount(), 300);
+    panel_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
+    const QStringList names = {QStringLiteral("ensemble-table"), QStringLiteral("ensemble-ldc"),
+                               QStringLiteral("ensemble-bands"),
+                               QStringLiteral("ensemble-histograms")};
+    for (int i = 0; i < names.size(); ++i) {
+        panel_->tabs()->setCurrentIndex(i);
+        QCoreApplication::processEvents();
+        QVERIFY(panel_->grab().save(screenshotDir() + QLatin1Char('/') + names[i] +
+                                    QStringLiteral(".png")));
+    }
 }
 
 QTEST_MAIN(TestEnsemblePanel)
