@@ -5152,6 +5152,30 @@ Möchten Sie sie wiederherstellen?</translation>
         <source>%1 – variant %2</source>
         <translation>%1 – Variante %2</translation>
     </message>
+    <message>
+        <source>Cycle</source>
+        <translation>Zyklus</translation>
+    </message>
+    <message>
+        <source>Energy demand [kWh]</source>
+        <translation>Energiebedarf [kWh]</translation>
+    </message>
+    <message>
+        <source>The per-cycle trend appears for a plan of several cycles.</source>
+        <translation>Der Verlauf je Zyklus erscheint bei einem Plan aus mehreren Zyklen.</translation>
+    </message>
+    <message>
+        <source>Per Cycle</source>
+        <translation>Je Zyklus</translation>
+    </message>
+    <message>
+        <source>Energy demand per cycle</source>
+        <translation>Energiebedarf je Zyklus</translation>
+    </message>
+    <message>
+        <source>Peak demand per cycle</source>
+        <translation>Spitzenbedarf je Zyklus</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::EnsembleTableModel</name>

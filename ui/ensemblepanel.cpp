@@ -7,6 +7,7 @@
 #include "setvariabilitycommand.h"
 #include "units.h"
 
+#include "profile/profilequery.h"
 #include "profile/summaryfields.h"
 
 #include <QComboBox>
@@ -191,6 +192,15 @@ EnsemblePanel::EnsemblePanel(PlanDocument* document, QWidget* parent)
     h->addWidget(energyHistogram_);
     h->addWidget(peakHistogram_);
     tabs_->addTab(histograms, tr("Histograms"));
+    auto* cycles = new QWidget(this);
+    auto* v = new QVBoxLayout(cycles);
+    v->setContentsMargins(0, 0, 0, 0);
+    cycleEnergy_ = plot(tr("Cycle"), tr("Energy demand [kWh]"),
+                        tr("The per-cycle trend appears for a plan of several cycles."));
+    cyclePeak_ = plot(tr("Cycle"), tr("Peak demand [kW]"), QString());
+    v->addWidget(cycleEnergy_);
+    v->addWidget(cyclePeak_);
+    tabs_->addTab(cycles, tr("Per Cycle"));
 
     // The form scrolls: a bottom dock must not make the window taller than the screen.
     auto* scroll = new QScrollArea(this);
@@ -457,10 +467,20 @@ void EnsemblePanel::showPlanCurves() {
         ldc_->addBand(band);
         ldc_->addLine({tr("P50"), percent(c.p50), kBand.darker(140)});
     }
-    // The plan's own curve (a single plan too): from the computed total demand.
+    // The plan's own curves (a single plan too): from the computed total demand.
+    cycleEnergy_->clear();
+    cyclePeak_->clear();
     const auto c = document_->computation();
     if (!c || !c->ok() || !c->profile.layout.hasTotals() || c->profile.columns.empty())
         return;
+    QList<QPointF> energy, peak;
+    for (const CycleFigures& f :
+         cycleFigures(c->profile, c->schedule.cycle_time_s, c->schedule.cycles)) {
+        energy << QPointF(f.cycle, kUnitKilowattHour.fromSI(f.energy_demand_J));
+        peak << QPointF(f.cycle, kUnitKilowatt.fromSI(f.peak_demand_W));
+    }
+    cycleEnergy_->addLine({tr("Energy demand per cycle"), energy, kBand});
+    cyclePeak_->addLine({tr("Peak demand per cycle"), peak, kNominal});
     const Eigen::ArrayXd& total = c->profile.columns[c->profile.layout.total_demand];
     std::vector<double> kW(static_cast<std::size_t>(total.size()));
     for (Eigen::Index k = 0; k < total.size(); ++k)

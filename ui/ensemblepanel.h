@@ -6,7 +6,9 @@
 // the sortable variant table (a double-click opens that variant as an untitled plan), the
 // load-duration curve (the plan's own, and the ensemble's P5–P95 band and P50), the time bands
 // of the total demand over the nominal plan's, and histograms of the energy per hour and the
-// peak power across the variants. Nothing here computes physics: runEnsemble() does.
+// peak power across the variants; and, for a plan of several cycles, the per-cycle trend of its
+// energy and peak power (where the raw trace of a shift is an unreadable band). Nothing here
+// computes physics: runEnsemble() and cycleFigures() do.
 
 #include "plan/plan.h"
 #include "variability/ensemble.h"
@@ -68,6 +70,8 @@ public:
     EnsemblePlot* bandPlot() const { return bands_; }
     EnsemblePlot* energyHistogram() const { return energyHistogram_; }
     EnsemblePlot* peakHistogram() const { return peakHistogram_; }
+    EnsemblePlot* cycleEnergyPlot() const { return cycleEnergy_; }
+    EnsemblePlot* cyclePeakPlot() const { return cyclePeak_; }
     QTabWidget* tabs() const { return tabs_; }
     QString statusText() const;
 
@@ -96,7 +100,7 @@ private:
     QTableView* table_;
     EnsembleTableModel* model_;
     QSortFilterProxyModel* proxy_;
-    EnsemblePlot *ldc_, *bands_, *energyHistogram_, *peakHistogram_;
+    EnsemblePlot *ldc_, *bands_, *energyHistogram_, *peakHistogram_, *cycleEnergy_, *cyclePeak_;
     bool loading_ = false;
 
     std::shared_ptr<Job> job_;

@@ -81,7 +81,9 @@ void EnsemblePlot::setBars(Bars bars) {
 }
 
 bool EnsemblePlot::isEmpty() const {
-    return lines_.isEmpty() && bands_.isEmpty() && bars_.counts.isEmpty();
+    const bool noLine =
+        std::all_of(lines_.begin(), lines_.end(), [](const Line& l) { return l.points.isEmpty(); });
+    return noLine && bands_.isEmpty() && bars_.counts.isEmpty();
 }
 
 void EnsemblePlot::paintEvent(QPaintEvent*) {

@@ -136,4 +136,27 @@ PoseState poseStateAt(const Profile& p, const Machine& machine, double t) {
     return poseState(p, machine, nearestSample(p, t));
 }
 
+std::vector<CycleFigures> cycleFigures(const Profile& p, double cycleTime_s, int cycles) {
+    std::vector<CycleFigures> out;
+    if (cycles < 2 || !(cycleTime_s > 0) || !p.layout.hasTotals() || p.columns.empty() ||
+        p.size == 0)
+        return out;
+    out.resize(static_cast<std::size_t>(cycles));
+    for (int c = 0; c < cycles; ++c)
+        out[static_cast<std::size_t>(c)].cycle = c + 1;
+    const double* d = p.columns[p.layout.total_demand].data();
+    auto cycleOf = [&](double t) {
+        return static_cast<std::size_t>(
+            std::clamp(static_cast<int>(std::floor(t / cycleTime_s)), 0, cycles - 1));
+    };
+    for (std::size_t k = 0; k < p.size; ++k) {
+        const double t = static_cast<double>(k) * p.dt;
+        CycleFigures& c = out[cycleOf(t)];
+        c.peak_demand_W = std::max(c.peak_demand_W, d[k]);
+        if (k + 1 < p.size)
+            out[cycleOf(t + 0.5 * p.dt)].energy_demand_J += 0.5 * p.dt * (d[k] + d[k + 1]);
+    }
+    return out;
+}
+
 } // namespace lpg

@@ -95,4 +95,17 @@ PoseState poseState(const Profile& p, const Machine& machine, std::size_t k);
 //! The same at the sample nearest to t.
 PoseState poseStateAt(const Profile& p, const Machine& machine, double t);
 
+//! The figures of one cycle of a multi-cycle plan (the per-cycle trend of a shift).
+struct CycleFigures {
+    int cycle = 0;              //!< 1-based
+    double energy_demand_J = 0; //!< ∫ total demand dt over the cycle (trapezoid) [J]
+    double peak_demand_W = 0;   //!< max total demand in the cycle [W]
+};
+
+//! Per cycle c (1-based, of length `cycleTime_s`): the energy demand and the peak of the total
+//! demand. Each trapezoid interval [t_k, t_k+1] counts for the cycle its midpoint lies in, so
+//! the cycles' energies add up to the plan's; a sample belongs to the cycle its time lies in
+//! (the plan's end to the last). Empty without the totals or for one cycle.
+std::vector<CycleFigures> cycleFigures(const Profile& p, double cycleTime_s, int cycles);
+
 } // namespace lpg

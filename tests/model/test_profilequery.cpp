@@ -4,6 +4,9 @@
 // open windows, closed at the end of the plan) and the pose state with default poses for the
 // DOFs the profile has no column of.
 
+#include "io/library.h"
+#include "modeltest.h"
+#include "profile/compute.h"
 #include "profile/profilequery.h"
 
 #include "machinetest.h"
@@ -83,6 +86,7 @@ private slots:
     void activeAtTheEndOfTheGrid();
     void poseState();
     void poseStateOfAnEmptyProfile();
+    void cycleFiguresAddUp();
 };
 
 void TestProfileQuery::nearest_data() {
@@ -239,6 +243,35 @@ void TestProfileQuery::poseStateOfAnEmptyProfile() {
     QCOMPARE(s.q[0], 65 * kPi / 180);
     QCOMPARE(s.q[1], 2 * kPi / 3);
     QCOMPARE(s.payload_kg + 1, 1.0);
+}
+
+// Per-cycle figures of a three-cycle plan: their energies add up to the plan's (every trapezoid
+// interval counted once), the largest peak is the plan's, and the identical cycles 2 and 3
+// (cycle 1 starts from the initial pose) agree to within one sample interval's energy.
+void TestProfileQuery::cycleFiguresAddUp() {
+    io::LoadedPlan l =
+        io::loadPlanFile(lpgtest::examplePath("material_handler_cycle"), lpgtest::presets());
+    QVERIFY(l.ok());
+    l.plan.cycle_repeats = 3;
+    const Computation c = compute(l.plan);
+    QVERIFY(c.ok());
+    const std::vector<CycleFigures> f =
+        cycleFigures(c.profile, c.schedule.cycle_time_s, c.schedule.cycles);
+    QCOMPARE(f.size(), std::size_t{3});
+    double sum = 0, peak = 0;
+    for (const CycleFigures& x : f) {
+        sum += x.energy_demand_J;
+        peak = std::max(peak, x.peak_demand_W);
+    }
+    QVERIFY(std::fabs(sum / c.summary.energy_demand_J - 1) < 1e-12);
+    QCOMPARE(peak, c.summary.peak_total_demand.value);
+    QCOMPARE(f[0].cycle, 1);
+    QCOMPARE(f[2].cycle, 3);
+    const double perSample = c.summary.peak_total_demand.value * c.schedule.dt;
+    QVERIFY(std::fabs(f[1].energy_demand_J - f[2].energy_demand_J) < perSample);
+    QVERIFY(std::fabs(f[1].energy_demand_J - c.summary.energy_per_cycle_J) < 2 * perSample);
+    // One cycle: no trend.
+    QVERIFY(cycleFigures(c.profile, c.schedule.cycle_time_s, 1).empty());
 }
 
 QTEST_GUILESS_MAIN(TestProfileQuery)

@@ -13,6 +13,7 @@
 #include "uitestsupport.h"
 
 #include "plan/planjson.h"
+#include "profile/profilequery.h"
 #include "variability/ensemble.h"
 #include "json/jsonwriter.h"
 
@@ -60,6 +61,7 @@ private slots:
     void tableSortsAndOpensAVariant();
     void cancelKeepsThePreviousResults();
     void singlePlanLoadDuration();
+    void perCycleTrend();
     void mainWindowDock();
     void screenshots();
 
@@ -254,6 +256,29 @@ void TestEnsemblePanel::singlePlanLoadDuration() {
     QCOMPARE(pts[50].y(), var::percentile(kW, 0.5));
     QCOMPARE(panel_->ldcPlot()->xTitle(), QStringLiteral("Share of the time [%]"));
     QCOMPARE(panel_->ldcPlot()->yTitle(), QStringLiteral("Total demand [kW]"));
+}
+
+// A plan of one cycle has no trend; of three, one point per cycle: cycleFigures() in kWh, kW.
+void TestEnsemblePanel::perCycleTrend() {
+    QVERIFY(panel_->cycleEnergyPlot()->isEmpty());
+    Plan p = doc_->plan();
+    p.cycle_repeats = 3;
+    doc_->reset(p, {});
+    QVERIFY(doc_->waitForComputation());
+    const auto c = doc_->computation();
+    const std::vector<CycleFigures> f =
+        cycleFigures(c->profile, c->schedule.cycle_time_s, c->schedule.cycles);
+    QCOMPARE(f.size(), std::size_t{3});
+    QCOMPARE(panel_->cycleEnergyPlot()->lineCount(), 1);
+    const QList<QPointF>& e = panel_->cycleEnergyPlot()->line(0).points;
+    const QList<QPointF>& pk = panel_->cyclePeakPlot()->line(0).points;
+    QCOMPARE(e.size(), 3);
+    for (int i = 0; i < 3; ++i) {
+        QCOMPARE(e[i].x(), double(i + 1));
+        QCOMPARE(e[i].y(), f[std::size_t(i)].energy_demand_J / 3.6e6);
+        QCOMPARE(pk[i].y(), f[std::size_t(i)].peak_demand_W / 1e3);
+    }
+    QCOMPARE(panel_->cycleEnergyPlot()->yTitle(), QStringLiteral("Energy demand [kWh]"));
 }
 
 void TestEnsemblePanel::mainWindowDock() {
