@@ -5594,6 +5594,10 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
         <source>Ensemble</source>
         <translation>Ensemble</translation>
     </message>
+    <message>
+        <source>Ensemble of %1 variants: P5–P95 and P50 of the total demand (%2-s means)</source>
+        <translation>Ensemble aus %1 Varianten: P5–P95 und P50 des Gesamtbedarfs (%2-s-Mittel)</translation>
+    </message>
 </context>
 <context>
     <name>lpg::ui::PlanDocument</name>

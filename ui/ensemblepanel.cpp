@@ -193,7 +193,7 @@ EnsemblePanel::EnsemblePanel(PlanDocument* document, QWidget* parent)
     h->addWidget(peakHistogram_);
     tabs_->addTab(histograms, tr("Histograms"));
     auto* cycles = new QWidget(this);
-    auto* v = new QVBoxLayout(cycles);
+    auto* v = new QHBoxLayout(cycles);
     v->setContentsMargins(0, 0, 0, 0);
     cycleEnergy_ = plot(tr("Cycle"), tr("Energy demand [kWh]"),
                         tr("The per-cycle trend appears for a plan of several cycles."));
@@ -253,6 +253,7 @@ EnsemblePanel::EnsemblePanel(PlanDocument* document, QWidget* parent)
         ensemble_.reset();
         loadForm();
         showResults();
+        emit ensembleChanged();
     });
     connect(document_, &PlanDocument::computationChanged, this, [this] {
         showPlanCurves();
@@ -383,6 +384,7 @@ void EnsemblePanel::finished() {
     ensemblePlan_ = std::move(job->plan);
     ensembleGeneration_ = job->generation;
     showResults();
+    emit ensembleChanged();
     emit statusMessage(tr("Ensemble of %n variant(s) computed in %1 s", nullptr,
                           static_cast<int>(result->records.size()))
                            .arg(QLocale().toString(job->clock.elapsed() / 1000.0, 'f', 2)));

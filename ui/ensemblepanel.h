@@ -75,10 +75,15 @@ public:
     QTabWidget* tabs() const { return tabs_; }
     QString statusText() const;
 
+    //! Modest, as the other bottom docks: the dock must not take the charts' height.
+    QSize sizeHint() const override { return {900, 200}; }
+
 signals:
     //! A row was activated: open this plan as an untitled copy.
     void openPlanRequested(const lpg::Plan& plan, const QString& name);
     void statusMessage(const QString& text);
+    //! ensemble() changed (a run finished, or the plan was replaced and it was dropped).
+    void ensembleChanged();
 
 private:
     struct Job;

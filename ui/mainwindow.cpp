@@ -33,6 +33,7 @@
 #include <QDockWidget>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -90,6 +91,25 @@ MainWindow::MainWindow(std::shared_ptr<const PresetCatalog> presets, QWidget* pa
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
     connect(ensemblePanel_, &EnsemblePanel::statusMessage, this,
             [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(ensemblePanel_, &EnsemblePanel::ensembleChanged, this, [this] {
+        // The ensemble's time bands over the power chart.
+        const auto e = ensemblePanel_->ensemble();
+        if (!e || e->records.empty()) {
+            chartPanel_->setEnsembleBand(std::nullopt);
+            return;
+        }
+        const var::Curve c = var::ensembleBands(*e);
+        ChartOverlay::Band band{c.x,
+                                c.p5,
+                                c.p50,
+                                c.p95,
+                                e->window_s,
+                                tr("Ensemble of %1 variants: P5–P95 and P50 of the total demand "
+                                   "(%2-s means)")
+                                    .arg(e->records.size())
+                                    .arg(QLocale().toString(e->window_s))};
+        chartPanel_->setEnsembleBand(std::move(band));
+    });
     connect(ensemblePanel_, &EnsemblePanel::openPlanRequested, this,
             [this](const Plan& plan, const QString& name) { files_->openUntitled(plan, name); });
     connect(variantTable_, &VariantTable::statusMessage, this,

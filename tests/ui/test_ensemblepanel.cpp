@@ -4,6 +4,7 @@
 // table sorts by value and opens a variant as an untitled plan, the plots hold the curves of
 // the ensemble (and the plan's own load-duration curve). Screenshots of the panel.
 
+#include "charts/chartpanel.h"
 #include "ensemblepanel.h"
 #include "ensembleplot.h"
 #include "ensembletablemodel.h"
@@ -281,11 +282,51 @@ void TestEnsemblePanel::perCycleTrend() {
     QCOMPARE(panel_->cycleEnergyPlot()->yTitle(), QStringLiteral("Energy demand [kWh]"));
 }
 
+// In the main window: the dock, and the finished ensemble's time bands over the power chart
+// (removed with the plan); a row opens its variant as the untitled document.
 void TestEnsemblePanel::mainWindowDock() {
     MainWindow w(test::presets());
     QVERIFY(w.ensembleDock());
     QCOMPARE(w.ensembleDock()->windowTitle(), QStringLiteral("Ensemble"));
-    QVERIFY(w.ensemblePanel());
+    EnsemblePanel* panel = w.ensemblePanel();
+    QVERIFY(panel);
+    QVERIFY(test::loadExample(*w.document(), "material_handler_cycle"));
+    QVERIFY(w.document()->waitForComputation());
+    QVERIFY(!w.chartPanel()->ensembleBand());
+    var::Settings s = *var::preset("novice");
+    s.variants = 200;
+    panel->setSettings(s, QStringLiteral("test"), {});
+    panel->run();
+    QVERIFY(panel->waitForFinished());
+    const auto& band = w.chartPanel()->ensembleBand();
+    QVERIFY(band);
+    const var::Curve c = var::ensembleBands(*panel->ensemble());
+    QCOMPARE(band->p50, c.p50);
+    QCOMPARE(band->p95, c.p95);
+    QCOMPARE(band->window_s, 1.0);
+    QVERIFY(band->label.contains(QStringLiteral("200 variants")));
+    // Screenshot: the main window with the band over the power chart.
+    w.resize(1400, 850);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.ensembleDock()->raise();
+    QCoreApplication::processEvents();
+    QVERIFY(w.grab().save(screenshotDir() + QStringLiteral("/ensemble-main-window.png")));
+    QString error;
+    QVERIFY2(
+        w.chartPanel()->exportImage(screenshotDir() + QStringLiteral("/ensemble-power-chart.png"),
+                                    QSize(1000, 820), error),
+        qPrintable(error));
+    // Opening a variant replaces the plan (untitled; the edited settings are discarded) and
+    // drops the band.
+    QString question;
+    test::answerNextMessageBox(QMessageBox::Discard, &question);
+    emit panel->table()->activated(panel->proxy()->index(3, 0));
+    QVERIFY(w.document()->filePath().isEmpty());
+    QVERIFY(w.document()->displayName().contains(QStringLiteral("variant")));
+    QVERIFY(!w.chartPanel()->ensembleBand());
+    QVERIFY(!panel->ensemble());
+    QVERIFY(!question.isEmpty()); // it asked first
 }
 
 // docs/screenshots/ensemble-*.png: 300 novice variants of the material-handler cycle.

@@ -6,6 +6,7 @@
 
 #include <QFontMetricsF>
 #include <QPainter>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <limits>
@@ -140,6 +141,46 @@ void ChartOverlay::paint(QPainter* painter, const QRectF& plot, const QPalette& 
             }
         }
     }
+    painter->restore();
+}
+
+void ChartOverlay::paintBand(QPainter* painter, const QRectF& plot, const TimeWindow& window,
+                             std::pair<double, double> range, const Band& band,
+                             const QColor& colour, const QFont& font) {
+    const double t0 = window.start(), t1 = window.end();
+    const auto [y0, y1] = range;
+    if (!(t1 > t0) || !(y1 > y0) || band.start.empty())
+        return;
+    auto x = [&](double t) { return plot.left() + (t - t0) / (t1 - t0) * plot.width(); };
+    auto y = [&](double v) { return plot.bottom() - (v - y0) / (y1 - y0) * plot.height(); };
+    const std::size_t n =
+        std::min({band.start.size(), band.p5.size(), band.p50.size(), band.p95.size()});
+    QPainterPath area, median;
+    for (std::size_t j = 0; j < n; ++j) {
+        const QPointF a(x(band.start[j]), y(band.p95[j]));
+        const QPointF b(x(band.start[j] + band.window_s), y(band.p95[j]));
+        j == 0 ? area.moveTo(a) : area.lineTo(a);
+        area.lineTo(b);
+        const QPointF m0(x(band.start[j]), y(band.p50[j]));
+        j == 0 ? median.moveTo(m0) : median.lineTo(m0);
+        median.lineTo(x(band.start[j] + band.window_s), y(band.p50[j]));
+    }
+    for (std::size_t j = n; j-- > 0;) {
+        area.lineTo(x(band.start[j] + band.window_s), y(band.p5[j]));
+        area.lineTo(x(band.start[j]), y(band.p5[j]));
+    }
+    area.closeSubpath();
+    painter->save();
+    painter->setClipRect(plot.adjusted(0, 0, 1, 1));
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    QColor fill = colour;
+    fill.setAlpha(60);
+    painter->fillPath(area, fill);
+    painter->setPen(QPen(colour, 1.6));
+    painter->drawPath(median);
+    painter->setFont(font);
+    painter->setPen(colour.darker(120));
+    painter->drawText(plot.adjusted(6, 4, -6, -4), Qt::AlignRight | Qt::AlignTop, band.label);
     painter->restore();
 }
 

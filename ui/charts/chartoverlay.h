@@ -14,6 +14,7 @@
 #include <QRectF>
 #include <QString>
 
+#include <utility>
 #include <vector>
 
 class QPainter;
@@ -48,6 +49,19 @@ public:
                       const TimeWindow& window, const TaskWindows& tasks,
                       const QList<int>& highlighted, const std::vector<Line>& readout,
                       const QFont& labelFont);
+
+    //! An ensemble's time bands over the power chart (variability.md §3): per window
+    //! [start_j, start_j + window) the P5–P95 band of the total demand and its P50 [kW].
+    struct Band {
+        std::vector<double> start, p5, p50, p95; //!< [s], [kW]
+        double window_s = 60;
+        QString label; //!< drawn at the plot's top left
+    };
+    //! Paints `band` as steps on the plot: time from `window`, values on the axis `range`
+    //! [kW]; clipped to the plot.
+    static void paintBand(QPainter* painter, const QRectF& plot, const TimeWindow& window,
+                          std::pair<double, double> range, const Band& band, const QColor& colour,
+                          const QFont& font);
 
     //! The tasks' shading: the highlight colour, a little stronger on a dark palette.
     static QColor shadeColour(const QPalette& palette);

@@ -394,9 +394,14 @@ void ChartPanel::paintOverlay(int chart, QPainter* painter) {
     ChartOverlay::paintTitles(painter, charts_->def(chart).titles, backend.isValueAxisVisible(1),
                               backend.chartSize().width(), charts_->titleHeight(chart),
                               charts_->titleFont(), pal.color(QPalette::WindowText));
+    const QRectF plot = plotArea(chart);
+    // The ensemble's band is data: in exports too.
+    if (computation_ && ensembleBand_ && charts_->def(chart).kind == ChartKind::Power &&
+        charts_->def(chart).units[0] == QStringLiteral("kW"))
+        ChartOverlay::paintBand(painter, plot, window_, backend.valueAxis(0), *ensembleBand_,
+                                QColor(46, 110, 190), charts_->labelFont());
     if (exportCopy_)
         return;
-    const QRectF plot = plotArea(chart);
     if (!computation_) {
         ChartOverlay::paintPlaceholder(painter, plot, pal, document_->isComputing());
         return;
@@ -413,6 +418,13 @@ void ChartPanel::paintOverlay(int chart, QPainter* painter) {
     }
     ChartOverlay::paint(painter, plot, pal, window_, taskWindows_, highlighted_, readout,
                         charts_->labelFont());
+}
+
+void ChartPanel::setEnsembleBand(std::optional<ChartOverlay::Band> band) {
+    ensembleBand_ = std::move(band);
+    for (int c = 0; c < chartCount(); ++c)
+        if (charts_->has(c))
+            charts_->backend(c).update();
 }
 
 void ChartPanel::chartPainted(int chart) {
@@ -552,6 +564,7 @@ void ChartPanel::render(QPainter* painter, const QRectF& target) {
     copy.showAccel_ = showAccel_;
     copy.charts_->setVisibility(charts_->visibility());
     copy.highlighted_ = highlighted_;
+    copy.ensembleBand_ = ensembleBand_;
     copy.rebuild();
     for (int i = 0; i < chartCount() && i < copy.chartCount(); ++i)
         for (int a = 0; a < 2; ++a)

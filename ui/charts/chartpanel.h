@@ -26,6 +26,7 @@
 #include "actuatorcolours.h"
 #include "charts/chartbackend.h"
 #include "charts/chartlayout.h"
+#include "charts/chartoverlay.h"
 #include "charts/chartstack.h"
 #include "charts/timewindow.h"
 
@@ -115,6 +116,12 @@ public:
     const QList<int>& highlightedTasks() const { return highlighted_; }
     //! The tasks active at time t [s] (0-based, plan order).
     QList<int> tasksAt(double t) const;
+
+    // --- ensemble -----------------------------------------------------------------------------
+    //! Draws an ensemble's P5–P95 band and P50 of the total demand over the power chart (the
+    //! ensemble dock's time bands, variability.md §3); nullopt removes it.
+    void setEnsembleBand(std::optional<ChartOverlay::Band> band);
+    const std::optional<ChartOverlay::Band>& ensembleBand() const { return ensembleBand_; }
 
     // --- export -----------------------------------------------------------------------------
     //! Draws every shown chart, stacked, into `target` (re-laid out for its size).
@@ -222,6 +229,7 @@ private:
     TimeWindow window_;
 
     QList<int> highlighted_;
+    std::optional<ChartOverlay::Band> ensembleBand_;
     LoadQuantity load_ = LoadQuantity::Force;
     bool showAccel_ = false;
     bool exportCopy_ = false; //!< a panel laid out off screen for an image: no cursors, no shading
