@@ -96,6 +96,21 @@ char* formatCsvNumber(char* p, double v, char decimal) {
     return p;
 }
 
+void appendCsvText(std::string& out, std::string_view text, char separator) {
+    const char special[] = {'"', '\r', '\n', separator, '\0'};
+    if (text.find_first_of(special) == std::string_view::npos) {
+        out += text;
+        return;
+    }
+    out += '"';
+    for (char c : text) {
+        if (c == '"')
+            out += '"';
+        out += c;
+    }
+    out += '"';
+}
+
 bool appendCsvNumber(std::string& out, double v, char decimal) {
     if (!std::isfinite(v))
         return false;

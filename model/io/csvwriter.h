@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -27,6 +28,9 @@ struct CsvFormat {
 
 //! Writes a finite number with 12 significant digits (%.12g style) at p; returns the end.
 char* formatCsvNumber(char* p, double value, char decimal);
+
+//! Appends one text field, quoted (RFC 4180) if it holds a quote, a line break or `separator`.
+void appendCsvText(std::string& out, std::string_view text, char separator);
 
 //! Appends one number in CSV form. Returns false if it is not finite.
 bool appendCsvNumber(std::string& out, double value, char decimal);

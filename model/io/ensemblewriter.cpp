@@ -13,20 +13,6 @@ void appendField(std::string& out, double v) {
         appendCsvNumber(out, v, '.');
 }
 
-void appendText(std::string& out, const std::string& text) {
-    if (text.find_first_of(",\"\r\n") == std::string::npos) {
-        out += text;
-        return;
-    }
-    out += '"';
-    for (char c : text) {
-        if (c == '"')
-            out += '"';
-        out += c;
-    }
-    out += '"';
-}
-
 std::string curveCsv(const char* first, const var::Curve& c) {
     std::string out = std::string(first) + ",p5_kW,p50_kW,p95_kW\r\n";
     for (std::size_t j = 0; j < c.x.size() && j < c.p50.size(); ++j) {
@@ -55,7 +41,7 @@ std::string ensembleTableCsv(const var::Ensemble& e) {
                 appendField(out, r.values[k]);
         }
         out += ',';
-        appendText(out, r.error);
+        appendCsvText(out, r.error, ',');
         out += "\r\n";
     }
     return out;

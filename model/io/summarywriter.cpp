@@ -22,19 +22,7 @@ public:
         : f_(f) {}
     CsvBuilder& text(const std::string& s) {
         sep();
-        const bool quote =
-            s.find_first_of(std::string("\"\r\n") + f_.separator) != std::string::npos;
-        if (quote) {
-            out_ += '"';
-            for (char c : s) {
-                if (c == '"')
-                    out_ += '"';
-                out_ += c;
-            }
-            out_ += '"';
-        } else {
-            out_ += s;
-        }
+        appendCsvText(out_, s, f_.separator);
         return *this;
     }
     CsvBuilder& num(double v) {

@@ -1,5 +1,6 @@
 #include "jsonvalue.h"
 
+#include "core/numberformat.h"
 #include "core/text.h"
 
 #include <algorithm>
@@ -114,6 +115,17 @@ Value diff(const Value& value, const Value& base) {
         }
     }
     return out;
+}
+
+std::string describe(const Value& v) {
+    switch (v.type()) {
+    case Type::Number:
+        return formatNumber(v.toNumber());
+    case Type::String:
+        return "\"" + v.toString() + "\"";
+    default:
+        return typeName(v.type());
+    }
 }
 
 } // namespace lpg::json

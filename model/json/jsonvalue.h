@@ -87,6 +87,10 @@ private:
 //! Name of a type as used in messages ("a number", "an object", ...), translated.
 std::string typeName(Type t);
 
+//! A value as error messages quote it: a number in its shortest form, a string in quotes,
+//! otherwise its type name ("object", "array").
+std::string describe(const Value& v);
+
 //! Recursively merges `overlay` into `base`: objects merge member by member, every other value
 //! (arrays included) replaces the base value whole.
 void deepMerge(Value& base, const Value& overlay);

@@ -28,14 +28,7 @@ void planError(Messages& m, const std::string& field, const std::string& text, c
 }
 
 std::string gotText(const json::Value& v) {
-    switch (v.type()) {
-    case json::Type::Number:
-        return formatNumber(v.toNumber());
-    case json::Type::String:
-        return "\"" + v.toString() + "\"";
-    default:
-        return std::string(json::typeName(v.type()));
-    }
+    return json::describe(v);
 }
 
 } // namespace

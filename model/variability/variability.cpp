@@ -33,14 +33,7 @@ Settings presetValues(std::string_view name) {
 }
 
 std::string gotText(const json::Value& v) {
-    switch (v.type()) {
-    case json::Type::Number:
-        return formatNumber(v.toNumber());
-    case json::Type::String:
-        return "\"" + v.toString() + "\"";
-    default:
-        return std::string(json::typeName(v.type()));
-    }
+    return json::describe(v);
 }
 
 void error(Messages& m, const std::string& field, const std::string& text, const char* code) {
