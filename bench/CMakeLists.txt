@@ -16,3 +16,7 @@ lpg_set_warnings(bench_decimate)
 add_executable(bench_powertrain bench_powertrain.cpp)
 target_link_libraries(bench_powertrain PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_powertrain)
+
+add_executable(bench_startup bench_startup.cpp)
+target_link_libraries(bench_startup PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_startup)
