@@ -12,6 +12,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#if defined(__unix__)
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#endif
+
 #ifndef LPG_INSTALL_DATA_DIR
 #define LPG_INSTALL_DATA_DIR ""
 #endif
@@ -38,6 +44,39 @@ std::vector<std::string> listFiles(const fs::path& dir, const std::string& suffi
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+//! io::readFile for the data files and plans read on every run: a regular file that opens and
+//! reads without trouble is read with POSIX calls; anything else (missing, a directory, too
+//! large, unreadable, not a regular file) is left to io::readFile, so every message is its.
+//! Why: io::readFile goes through QFile, whose first use in a process costs ~1 ms (QtCore's
+//! file engine warming up) — as much as reading and parsing all the presets.
+std::optional<std::string> readDataFile(const std::string& path, std::string& error,
+                                        std::size_t maxBytes = 512u << 20) {
+#if defined(__unix__)
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+        std::optional<std::string> data;
+        struct stat st {};
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+            static_cast<std::size_t>(st.st_size) <= maxBytes) {
+            std::string text(static_cast<std::size_t>(st.st_size), '\0');
+            std::size_t got = 0;
+            while (got < text.size()) {
+                const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+                if (n <= 0)
+                    break;
+                got += static_cast<std::size_t>(n);
+            }
+            if (got == text.size())
+                data = std::move(text);
+        }
+        ::close(fd);
+        if (data)
+            return data;
+    }
+#endif
+    return readFile(path, error, maxBytes);
 }
 
 } // namespace
@@ -89,7 +128,7 @@ PresetCatalog loadPresets(Messages& messages) {
     }
     for (const std::string& path : listFiles(fs::path(dir) / "machines", ".json")) {
         std::string error;
-        auto text = readFile(path, error);
+        auto text = readDataFile(path, error);
         if (!text) {
             messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
             continue;
@@ -112,7 +151,7 @@ pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages) {
         return defaults;
     for (const std::string& path : listFiles(fs::path(dir) / "powertrains", ".json")) {
         std::string error;
-        auto text = readFile(path, error);
+        auto text = readDataFile(path, error);
         if (!text) {
             messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
             continue;
@@ -172,7 +211,7 @@ LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
 
 LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets) {
     std::string error;
-    auto text = readFile(path, error);
+    auto text = readDataFile(path, error);
     if (!text) {
         LoadedPlan out;
         out.messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
