@@ -1,5 +1,6 @@
 // lpg-cli — LPG's headless runner: plan in, CSV out.
 
+#include "core/memory.h"
 #include "core/messages.h"
 #include "core/numberformat.h"
 #include "io/csvwriter.h"
@@ -335,6 +336,9 @@ bool writeText(const std::string& path, const std::string& text) {
 int cmdRun(const Args& a, bool checkOnly) {
     if (a.positional.size() != 1)
         return usageError(std::string(checkOnly ? "check" : "run") + " needs exactly one PLAN");
+    // The schedule and the summary of a long plan are megabytes of fresh heap: on huge pages
+    // they cost a few faults instead of thousands (before the computation's threads start).
+    useHugePageHeap();
     ComputeOptions opt;
     if (auto it = a.options.find("--dt"); it != a.options.end()) {
         double dt = 0;
