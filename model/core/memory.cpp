@@ -1,7 +1,9 @@
 #include "core/memory.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -32,6 +34,26 @@ void resizeColumn(Eigen::ArrayXd& column, Eigen::Index n) {
         return;
     column.resize(n);
     adviseHugePages(column.data(), static_cast<std::size_t>(n) * sizeof(double));
+}
+
+PageScratch::~PageScratch() {
+    std::free(data_);
+}
+
+double* PageScratch::get(std::size_t n) {
+    if (n <= capacity_)
+        return data_;
+    constexpr std::size_t kPage = 4096;
+    // Whole pages for the values, then one page that nothing uses.
+    const std::size_t bytes = (n * sizeof(double) + kPage - 1) / kPage * kPage + kPage;
+    void* p = std::aligned_alloc(kPage, bytes);
+    if (!p)
+        throw std::bad_alloc();
+    std::free(data_);
+    data_ = static_cast<double*>(p);
+    capacity_ = (bytes - kPage) / sizeof(double);
+    std::fill(data_, data_ + capacity_, 0.0);
+    return data_;
 }
 
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE) && __GLIBC_PREREQ(2, 33) && \

@@ -19,6 +19,29 @@ void adviseHugePages(void* p, std::size_t bytes);
 //! allocated large buffer, advises huge pages before anything is written to it.
 void resizeColumn(Eigen::ArrayXd& column, Eigen::Index n);
 
+//! A thread's scratch of doubles on pages of its own: the buffer starts on a 4 KiB page and is
+//! followed by an unused page, so no other allocation shares its pages. Why: the summary-only
+//! computation sweeps a small per-thread buffer (43 channels × 256 samples) for every block; a
+//! core's stream prefetcher running on past the end of its buffer pulls the start of the next
+//! thread's buffer, when malloc put it right behind, into its cache, and every block that
+//! thread then waits for its lines back (on the 8-hour shift the second thread ran ~30 %
+//! slower, in a fresh process whose two buffers were neighbours). New memory is zero-filled,
+//! like a std::vector's (a grown buffer is zero-filled anew).
+class PageScratch {
+public:
+    PageScratch() = default;
+    ~PageScratch();
+    PageScratch(const PageScratch&) = delete;
+    PageScratch& operator=(const PageScratch&) = delete;
+
+    //! At least `n` values; the pointer stays valid until a larger request.
+    double* get(std::size_t n);
+
+private:
+    double* data_ = nullptr;
+    std::size_t capacity_ = 0; //!< values
+};
+
 //! For a short-lived process that builds megabytes of small objects at once (lpg-cli run: the
 //! schedule's task copies, the summary's per-chunk ledgers): serves the heap from huge pages.
 //! A fresh process gets every heap page from the kernel on its first write, one fault per

@@ -456,16 +456,20 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 totalOut = options.total_demand->data();
         }
         pool.run(chunks, [&](std::size_t ch) {
-            thread_local std::vector<double> scratch;
+            thread_local PageScratch scratch; // pages of its own: see PageScratch
             thread_local std::vector<double*> cols;
             thread_local std::vector<const double*> ccols;
             thread_local BlockStats one;
+            // The chunk's stats are folded here and copied out once: stats[ch] of the chunks
+            // that other threads fold at the same time are its neighbours in memory.
+            thread_local BlockStats chunk;
             thread_local std::vector<EvalEvent> ev;
-            scratch.resize(channels * B);
+            chunk.n = 0; // empty: the first append copies (into the memory it holds)
+            double* const buffer = scratch.get(channels * B);
             cols.resize(channels);
             ccols.resize(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                ccols[c] = cols[c] = scratch.data() + c * B;
+                ccols[c] = cols[c] = buffer + c * B;
             const std::size_t bEnd = std::min(blocks, (ch + 1) * perChunk);
             for (std::size_t b = ch * perChunk; b < bEnd; ++b) {
                 const std::size_t k0 = b * B;
@@ -479,9 +483,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                         ptSums[ch], k0, n, cols, [&](std::size_t v) { return ptBus.at(v, k0); },
                         false);
                 summary.reduce(k0, n, ccols, one);
-                stats[ch].append(one);
+                chunk.append(one);
                 mergeEvents(chunkEvents[ch], ev);
             }
+            stats[ch] = chunk;
         });
         for (std::size_t ch = 0; ch < chunks; ++ch) {
             summary.merge(stats[ch]);
