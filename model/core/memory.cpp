@@ -63,9 +63,9 @@ void useHugePageHeap(std::size_t reserve) {
     if (done)
         return;
     done = true;
-    // One arena for all threads: a worker's own arena would be a fresh mmap outside the huge
-    // pages (the computation allocates little per thread, so they hardly contend).
-    mallopt(M_ARENA_MAX, 1);
+    // Only the main thread's heap (malloc's main arena): other threads keep arenas of their own.
+    // Sharing this one would put their small per-thread buffers next to the main thread's,
+    // sharing cache lines that both write for every block (measured: ~2 ms slower).
     // Blocks up to 32 MiB from the heap instead of a fresh mmap each (faulted page by page).
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     // Every extension of the heap reserves `reserve` more (and a trim keeps that much).

@@ -46,8 +46,8 @@ private:
 //! schedule's task copies, the summary's per-chunk ledgers): serves the heap from huge pages.
 //! A fresh process gets every heap page from the kernel on its first write, one fault per
 //! 4 KiB (~10 µs each on a VM; the 8-hour shift's ~3 MB cost ~8 ms of faults). This reserves
-//! `reserve` bytes of heap in one step on huge pages, and makes every thread and every block
-//! below 32 MiB allocate from it. Call once, early, before other threads start. Only with
+//! `reserve` bytes of the main thread's heap in one step on huge pages, and makes blocks below
+//! 32 MiB come from the heap instead of a fresh mapping each. Call once, early. Only with
 //! glibc's malloc on Linux (a no-op elsewhere and under the sanitizers' allocators); the
 //! reserve is address space only until it is written.
 void useHugePageHeap(std::size_t reserve = std::size_t{64} << 20);
