@@ -338,19 +338,24 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     out.messages.append(out.schedule.messages);
     if (out.messages.hasErrors())
         return out;
-    checkContextAngles(plan, out.schedule, out.messages);
 
     const Machine& machine = *plan.machine.machine;
     const std::unique_ptr<MachineEvaluator> evaluator = machine.prepare(plan);
     const Schedule& s = out.schedule;
-    ChannelLayout layout = channelLayout(machine);
-    PowertrainStages pts(plan, options, s, layout);
     const std::size_t N = s.samples;
     // A summary-only block (every channel, per-thread scratch) fits the core's L2 cache.
     const std::size_t B = std::max<std::size_t>(
         64, options.block_size ? options.block_size
                                : (options.keep_profile || sink ? 8192 : kSummaryBlockSize));
     const std::size_t blocks = (N + B - 1) / B;
+    // The workers start now, while this thread prepares the rest: a new thread can take
+    // milliseconds to get a core of its own (a fresh process on a VM).
+    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
+    ThreadPool pool(threads);
+
+    checkContextAngles(plan, out.schedule, out.messages);
+    ChannelLayout layout = channelLayout(machine);
+    PowertrainStages pts(plan, options, s, layout);
     const std::size_t channels = layout.specs.size();
     SummaryAccumulator summary(plan, s, layout);
     std::vector<EvalEvent> events;
@@ -358,9 +363,6 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         sink->begin(layout, s);
     out.evaluated = true;
     Messages ptMessages; // the variants' warnings follow the plan check
-
-    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
-    ThreadPool pool(threads);
 
     if (options.keep_profile) {
         Profile& p = out.profile;
