@@ -21,12 +21,12 @@ void resizeColumn(Eigen::ArrayXd& column, Eigen::Index n);
 
 //! A thread's scratch of doubles on pages of its own: the buffer starts on a 4 KiB page and is
 //! followed by an unused page, so no other allocation shares its pages. Why: the summary-only
-//! computation sweeps a small per-thread buffer (43 channels × 256 samples) for every block; a
-//! core's stream prefetcher running on past the end of its buffer pulls the start of the next
-//! thread's buffer, when malloc put it right behind, into its cache, and every block that
-//! thread then waits for its lines back (on the 8-hour shift the second thread ran ~30 %
-//! slower, in a fresh process whose two buffers were neighbours). New memory is zero-filled,
-//! like a std::vector's (a grown buffer is zero-filled anew).
+//! computation sweeps a small per-thread buffer (43 channels × 256 samples) for every block. In
+//! a fresh process malloc put the second thread's buffer right behind the first one's, and
+//! that thread ran ~30 % slower on the 8-hour shift (a buffer 32 KiB further on: full speed) —
+//! most likely the first core's prefetcher running on past the end of its buffer into the
+//! other's lines, which that core then has to fetch back for every block. New memory is
+//! zero-filled, like a std::vector's (a grown buffer is zero-filled anew).
 class PageScratch {
 public:
     PageScratch() = default;
