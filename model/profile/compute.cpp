@@ -338,19 +338,24 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
     out.messages.append(out.schedule.messages);
     if (out.messages.hasErrors())
         return out;
-    checkContextAngles(plan, out.schedule, out.messages);
 
     const Machine& machine = *plan.machine.machine;
     const std::unique_ptr<MachineEvaluator> evaluator = machine.prepare(plan);
     const Schedule& s = out.schedule;
-    ChannelLayout layout = channelLayout(machine);
-    PowertrainStages pts(plan, options, s, layout);
     const std::size_t N = s.samples;
     // A summary-only block (every channel, per-thread scratch) fits the core's L2 cache.
     const std::size_t B = std::max<std::size_t>(
         64, options.block_size ? options.block_size
                                : (options.keep_profile || sink ? 8192 : kSummaryBlockSize));
     const std::size_t blocks = (N + B - 1) / B;
+    // The workers start now, while this thread prepares the rest: a new thread can take
+    // milliseconds to get a core of its own (a fresh process on a VM).
+    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
+    ThreadPool pool(threads);
+
+    checkContextAngles(plan, out.schedule, out.messages);
+    ChannelLayout layout = channelLayout(machine);
+    PowertrainStages pts(plan, options, s, layout);
     const std::size_t channels = layout.specs.size();
     SummaryAccumulator summary(plan, s, layout);
     std::vector<EvalEvent> events;
@@ -358,9 +363,6 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
         sink->begin(layout, s);
     out.evaluated = true;
     Messages ptMessages; // the variants' warnings follow the plan check
-
-    const unsigned threads = evaluator->sequential() ? 1 : workerCount(blocks, options.threads);
-    ThreadPool pool(threads);
 
     if (options.keep_profile) {
         Profile& p = out.profile;
@@ -456,16 +458,20 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                 totalOut = options.total_demand->data();
         }
         pool.run(chunks, [&](std::size_t ch) {
-            thread_local std::vector<double> scratch;
+            thread_local PageScratch scratch; // pages of its own: see PageScratch
             thread_local std::vector<double*> cols;
             thread_local std::vector<const double*> ccols;
             thread_local BlockStats one;
+            // The chunk's stats are folded here and copied out once: stats[ch] of the chunks
+            // that other threads fold at the same time are its neighbours in memory.
+            thread_local BlockStats chunk;
             thread_local std::vector<EvalEvent> ev;
-            scratch.resize(channels * B);
+            chunk.n = 0; // empty: the first append copies (into the memory it holds)
+            double* const buffer = scratch.get(channels * B);
             cols.resize(channels);
             ccols.resize(channels);
             for (std::size_t c = 0; c < channels; ++c)
-                ccols[c] = cols[c] = scratch.data() + c * B;
+                ccols[c] = cols[c] = buffer + c * B;
             const std::size_t bEnd = std::min(blocks, (ch + 1) * perChunk);
             for (std::size_t b = ch * perChunk; b < bEnd; ++b) {
                 const std::size_t k0 = b * B;
@@ -479,9 +485,10 @@ Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* 
                         ptSums[ch], k0, n, cols, [&](std::size_t v) { return ptBus.at(v, k0); },
                         false);
                 summary.reduce(k0, n, ccols, one);
-                stats[ch].append(one);
+                chunk.append(one);
                 mergeEvents(chunkEvents[ch], ev);
             }
+            stats[ch] = chunk;
         });
         for (std::size_t ch = 0; ch < chunks; ++ch) {
             summary.merge(stats[ch]);
