@@ -20,6 +20,7 @@ lpg_set_warnings(bench_powertrain)
 add_executable(bench_ensemble bench_ensemble.cpp)
 target_link_libraries(bench_ensemble PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_ensemble)
+
 add_executable(bench_startup bench_startup.cpp)
 target_link_libraries(bench_startup PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_startup)
