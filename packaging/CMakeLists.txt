@@ -63,6 +63,8 @@ install(FILES
             ${PROJECT_SOURCE_DIR}/docs/model.md
             ${PROJECT_SOURCE_DIR}/docs/machines.md
             ${PROJECT_SOURCE_DIR}/docs/machines-agri-industry.md
+            ${PROJECT_SOURCE_DIR}/docs/powertrain.md
+            ${PROJECT_SOURCE_DIR}/docs/cluster.md
             ${PROJECT_SOURCE_DIR}/docs/geometry.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg)
 # The build tree mirrors the installed documentation, so Help → Model documentation finds it
@@ -73,7 +75,8 @@ set(LPG_DOC_PICTURES
     screenshots/pose-tractor.png screenshots/pose-forklift.png)
 list(TRANSFORM LPG_DOC_PICTURES PREPEND ${PROJECT_SOURCE_DIR}/docs/ OUTPUT_VARIABLE LPG_DOC_PICTURE_FILES)
 install(FILES ${LPG_DOC_PICTURE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg/screenshots)
-foreach(doc model.md machines.md machines-agri-industry.md geometry.svg ${LPG_DOC_PICTURES})
+foreach(doc model.md machines.md machines-agri-industry.md powertrain.md cluster.md geometry.svg
+        ${LPG_DOC_PICTURES})
     configure_file(${PROJECT_SOURCE_DIR}/docs/${doc} ${CMAKE_BINARY_DIR}/share/doc/lpg/${doc} COPYONLY)
 endforeach()
 
