@@ -40,6 +40,8 @@ using namespace lpg::ui;
 
 namespace {
 
+using test::loadWithPowertrain;
+
 double planEnd(const PlanDocument& doc) {
     const Profile& p = doc.computation()->profile;
     return static_cast<double>(p.size - 1) * p.dt;
@@ -74,20 +76,6 @@ struct Window {
         QCoreApplication::processEvents();
     }
 };
-
-//! Loads the material handler with the plan keys `keys` added ("compare": [...]).
-bool loadWithPowertrain(PlanDocument& doc, const QString& keys) {
-    QFile f(test::examplePath("material_handler_cycle"));
-    if (!f.open(QIODevice::ReadOnly))
-        return false;
-    QString text = QString::fromUtf8(f.readAll());
-    text.insert(text.indexOf(QLatin1Char('{')) + 1, keys + QLatin1Char(','));
-    io::LoadedPlan l = io::parsePlanText(text.toStdString(), "test", doc.presets());
-    if (!l.ok())
-        return false;
-    doc.reset(std::move(l.plan), {}, QStringLiteral("material_handler_cycle"));
-    return doc.waitForComputation() && doc.computation()->ok();
-}
 
 const QString kLsThenEh = QStringLiteral(
     R"("compare": [{"id": "ls", "supply": "load_sensing", "drive": "diesel"},

@@ -27,18 +27,7 @@ using namespace lpg::ui;
 
 namespace {
 
-bool loadWithPowertrain(PlanDocument& doc, const QString& keys) {
-    QFile f(test::examplePath("material_handler_cycle"));
-    if (!f.open(QIODevice::ReadOnly))
-        return false;
-    QString text = QString::fromUtf8(f.readAll());
-    text.insert(text.indexOf(QLatin1Char('{')) + 1, keys + QLatin1Char(','));
-    io::LoadedPlan l = io::parsePlanText(text.toStdString(), "test", doc.presets());
-    if (!l.ok())
-        return false;
-    doc.reset(std::move(l.plan), {}, QStringLiteral("material_handler_cycle"));
-    return doc.waitForComputation() && doc.computation()->ok();
-}
+using test::loadWithPowertrain;
 
 const QString kTwoVariants = QStringLiteral(
     R"("compare": [{"id": "ls_diesel", "supply": "load_sensing", "drive": "diesel"},

@@ -30,6 +30,8 @@ using namespace lpg::ui;
 
 namespace {
 
+using test::loadWithPowertrain;
+
 const SankeyNode& nodeOf(const SankeyLayout& L, const char* id) {
     const int i = L.find(id);
     if (i < 0)
@@ -61,20 +63,6 @@ std::vector<pt::Flow> loopFlows() {
         {"bus", "aux", 1},         {"bus", "units", 9},   {"units", "bus", 3},
         {"units", "loss:pump", 1}, {"units", "boom", 8},  {"load", "boom", 2},
         {"boom", "units", 3},      {"boom", "work", 6},   {"boom", "loss:actuator_friction", 1}};
-}
-
-//! The material handler with the plan keys `keys` added (`"compare": [...]`).
-bool loadWithPowertrain(PlanDocument& doc, const QString& keys) {
-    QFile f(test::examplePath("material_handler_cycle"));
-    if (!f.open(QIODevice::ReadOnly))
-        return false;
-    QString text = QString::fromUtf8(f.readAll());
-    text.insert(text.indexOf(QLatin1Char('{')) + 1, keys + QLatin1Char(','));
-    io::LoadedPlan l = io::parsePlanText(text.toStdString(), "test", doc.presets());
-    if (!l.ok())
-        return false;
-    doc.reset(std::move(l.plan), {}, QStringLiteral("material_handler_cycle"));
-    return doc.waitForComputation() && doc.computation()->ok();
 }
 
 const QString kTwoVariants = QStringLiteral(

@@ -12,6 +12,7 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCoreApplication>
+#include <QFile>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTimer>
@@ -53,6 +54,21 @@ inline bool loadExample(PlanDocument& doc, const char* id) {
         return false;
     doc.reset(std::move(l.plan), {});
     return doc.waitForComputation();
+}
+
+//! Loads the material handler with the plan keys `keys` added (`"compare": [...]`) and waits
+//! for a computation without errors.
+inline bool loadWithPowertrain(PlanDocument& doc, const QString& keys) {
+    QFile f(examplePath("material_handler_cycle"));
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    QString text = QString::fromUtf8(f.readAll());
+    text.insert(text.indexOf(QLatin1Char('{')) + 1, keys + QLatin1Char(','));
+    io::LoadedPlan l = io::parsePlanText(text.toStdString(), "test", doc.presets());
+    if (!l.ok())
+        return false;
+    doc.reset(std::move(l.plan), {}, QStringLiteral("material_handler_cycle"));
+    return doc.waitForComputation() && doc.computation()->ok();
 }
 
 //! Answers the next message box with `button` once it is shown; records its text.
