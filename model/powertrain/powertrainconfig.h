@@ -134,6 +134,12 @@ struct PowertrainConfig {
     bool ideal = false; //!< every efficiency 1, no losses, margins, standby or auxiliaries
 };
 
+//! The fuel an engine drive burns: hydrogen for `h2_engine` and HVO for `hvo` whatever the
+//! `fuel` key says (it chooses between diesel and gas oil for `diesel` and `diesel_electric`).
+inline Fuel burnedFuel(const PowertrainConfig& c) {
+    return c.drive == Drive::H2Engine ? Fuel::H2 : c.drive == Drive::Hvo ? Fuel::Hvo : c.fuel;
+}
+
 //! The parameter table of a variant (keys as powertrain.md §6.1, "engine.P_r_kW" …).
 struct PowertrainParam {
     ParamSpec spec;

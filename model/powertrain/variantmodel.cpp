@@ -135,7 +135,7 @@ Model makeModel(const PowertrainConfig& cfg, const Sizing& sz,
     m.P_1C = m.E_nom / kHour;
     m.P_fc = sz.fc_P_r;
     m.meanBus = sz.mean_bus;
-    m.fuel = fuelData(c.drive == Drive::H2Engine ? Fuel::H2 : c.fuel);
+    m.fuel = fuelData(burnedFuel(c));
     return m;
 }
 
@@ -152,9 +152,8 @@ std::string lossNode(Loss l) {
 }
 
 std::string_view fuelNode(const PowertrainConfig& c) {
-    if (c.drive == Drive::H2Engine || c.fuel == Fuel::H2)
-        return "h2";
-    return c.fuel == Fuel::Hvo ? "hvo" : "diesel";
+    const Fuel f = burnedFuel(c);
+    return f == Fuel::H2 ? "h2" : f == Fuel::Hvo ? "hvo" : "diesel";
 }
 
 } // namespace
