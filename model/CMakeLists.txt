@@ -8,6 +8,8 @@ add_library(lpg_model STATIC
     core/simd.cpp core/simd.h
     core/suggest.cpp core/suggest.h
     core/text.cpp core/text.h
+    fleet/fleet.cpp fleet/fleet.h
+    fleet/scenario.cpp fleet/scenario.h
     json/jsonparser.cpp json/jsonparser.h
     json/jsonvalue.cpp json/jsonvalue.h
     json/jsonwriter.cpp json/jsonwriter.h
@@ -86,6 +88,7 @@ add_library(lpg_io STATIC
     io/csvwriter.cpp io/csvwriter.h
     io/ensemblewriter.cpp io/ensemblewriter.h
     io/files.cpp io/files.h
+    io/fleetio.cpp io/fleetio.h
     io/library.cpp io/library.h
     io/summarywriter.cpp io/summarywriter.h
 )

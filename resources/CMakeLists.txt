@@ -25,14 +25,18 @@ set(LPG_POWERTRAINS
     powertrains/tractor_default.json
     powertrains/wheel_loader_default.json
 )
+set(LPG_FLEETS
+    fleets/example_region.lpg-fleet.json
+)
 set(LPG_LISTINGS
     listings/paper_listing2.txt
     listings/paper_listing3.txt
 )
-foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_POWERTRAINS LPG_LISTINGS)
+foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_POWERTRAINS LPG_FLEETS LPG_LISTINGS)
     configure_file(${f} ${LPG_BUILD_DATA_DIR}/${f} COPYONLY)
 endforeach()
 install(FILES ${LPG_PRESETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/machines)
 install(FILES ${LPG_EXAMPLES} DESTINATION ${LPG_INSTALL_DATA_DIR}/examples)
 install(FILES ${LPG_LISTINGS} DESTINATION ${LPG_INSTALL_DATA_DIR}/listings)
+install(FILES ${LPG_FLEETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/fleets)
 install(FILES ${LPG_POWERTRAINS} DESTINATION ${LPG_INSTALL_DATA_DIR}/powertrains)

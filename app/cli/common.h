@@ -10,6 +10,7 @@
 #include "plan/plan.h"
 #include "powertrain/powertrainconfig.h"
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -53,7 +54,13 @@ std::vector<pt::PowertrainConfig> runVariants(const Args& a, const Plan& plan, M
 //! Writes `text` to `path` atomically; prints the error and returns false on failure.
 bool writeText(const std::string& path, const std::string& text);
 
+//! The value of an option, or nullptr.
+const std::string* option(const Args& a, const char* name);
+//! The output files of the command that are given: checked before anything is computed.
+bool checkOutputs(const Args& a, std::initializer_list<const char*> names);
+
 int cmdEnsemble(const Args& a);
+int cmdFleet(const Args& a);
 int cmdMerge(const Args& a);
 
 } // namespace lpg::cli

@@ -19,16 +19,6 @@
 
 namespace lpg::cli {
 
-namespace {
-
-//! A whole number in [lo, hi] (an option's value), else nullopt.
-std::optional<double> wholeNumber(const std::string& s, double lo, double hi) {
-    double v = 0;
-    if (!parseNumber(s, v) || v != std::floor(v) || v < lo || v > hi)
-        return std::nullopt;
-    return v;
-}
-
 const std::string* option(const Args& a, const char* name) {
     auto it = a.options.find(name);
     return it == a.options.end() ? nullptr : &it->second;
@@ -45,6 +35,16 @@ bool checkOutputs(const Args& a, std::initializer_list<const char*> names) {
             }
         }
     return true;
+}
+
+namespace {
+
+//! A whole number in [lo, hi] (an option's value), else nullopt.
+std::optional<double> wholeNumber(const std::string& s, double lo, double hi) {
+    double v = 0;
+    if (!parseNumber(s, v) || v != std::floor(v) || v < lo || v > hi)
+        return std::nullopt;
+    return v;
 }
 
 //! Writes the summary, table, LDC and band files that are asked for.

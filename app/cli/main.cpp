@@ -70,6 +70,13 @@ Commands:
         Write variant V as an ordinary plan (cycles and copies expanded).
   merge PART.json... -o FILE.json [--table FILE.csv] [--ldc FILE.csv] [--bands FILE.csv]
         Combine the partial summaries of one sharded ensemble.
+  fleet SCENARIO [--summary FILE.json|FILE.csv] [--hourly FILE.csv]
+          [--by class|category|carrier] [--threads T]
+        A region's fleet (*.lpg-fleet.json, fleet.md): every class's plans computed
+        with its powertrains; print the annual table (fuel l and TWh, grid TWh, H2 t
+        and TWh, CO2 t, operating hours, peak MW per carrier); write the summary and
+        the hourly load curve of the year in local time (MW per carrier; --by adds
+        one column per class or category and carrier).
 
 PLAN is a *.lpg.json file or the id of a bundled example (e.g. )";
 const char* kUsageTextAfterExample = R"().
@@ -107,7 +114,7 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
         "--csv",      "--summary", "--dt",           "--repeat",     "--locale", "-o",
         "--output",   "--machine", "--mass",         "--powertrain", "--sankey", "--nrtc",
         "--variants", "--seed",    "--operator",     "--shard",      "--table",  "--ldc",
-        "--bands",    "--window",  "--emit-variant", "--threads"};
+        "--bands",    "--window",  "--emit-variant", "--threads",    "--hourly", "--by"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -656,5 +663,7 @@ int main(int argc, char** argv) {
         return cmdEnsemble(*args);
     if (cmd == "merge")
         return cmdMerge(*args);
+    if (cmd == "fleet")
+        return cmdFleet(*args);
     return usageError("unknown command '" + cmd + "'");
 }

@@ -176,7 +176,7 @@ pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages) {
 }
 
 LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
-                         const PresetCatalog& presets) {
+                         const PresetCatalog& presets, const json::Value* machineOverlay) {
     LoadedPlan out;
     // A hostile or broken file must not exhaust memory while it is read: no list may be longer
     // than the largest supported task list, and the document has a bounded number of values.
@@ -205,11 +205,19 @@ LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
                           std::nullopt, "io.syntax"});
         return out;
     }
+    if (machineOverlay && !machineOverlay->isNull() && r.value.isObject()) {
+        json::Value* machine = r.value.find("machine");
+        if (machine && machine->isObject())
+            json::deepMerge(*machine, *machineOverlay);
+        else
+            r.value.set("machine", *machineOverlay);
+    }
     out.plan = planFromJson(r.value, presets, out.messages);
     return out;
 }
 
-LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets) {
+LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets,
+                        const json::Value* machineOverlay) {
     std::string error;
     auto text = readDataFile(path, error);
     if (!text) {
@@ -217,7 +225,7 @@ LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets) {
         out.messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
         return out;
     }
-    return parsePlanText(*text, path, presets);
+    return parsePlanText(*text, path, presets, machineOverlay);
 }
 
 LoadedPlan importListingFile(const std::string& path, const std::string& presetId,

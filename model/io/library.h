@@ -38,10 +38,12 @@ struct LoadedPlan {
 };
 
 //! Reads and parses a plan file (*.lpg.json). Syntax errors carry the file name, line and column.
-LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets);
+//! `machineOverlay` (a fleet class's "machine") is deep-merged into the plan's "machine" first.
+LoadedPlan loadPlanFile(const std::string& path, const PresetCatalog& presets,
+                        const json::Value* machineOverlay = nullptr);
 //! Parses plan text (same messages as loadPlanFile, prefixed with `sourceName`).
 LoadedPlan parsePlanText(const std::string& text, const std::string& sourceName,
-                         const PresetCatalog& presets);
+                         const PresetCatalog& presets, const json::Value* machineOverlay = nullptr);
 
 //! Imports a paper listing file onto a preset machine.
 LoadedPlan importListingFile(const std::string& path, const std::string& presetId,

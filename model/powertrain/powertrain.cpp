@@ -55,6 +55,37 @@ namespace {
 
 using namespace detail;
 
+//! Per operating hour with the shift's idle share (fleet.md §2.1). At idle the engine runs at
+//! low idle carrying the auxiliaries (fuel power `idleFuelPower`); a battery, the cable or the
+//! fuel cell (at its mean efficiency, as the SoC-corrected hydrogen) carries them alone.
+void operatingHour(VariantResult& r, const Model& m, double idleFuelPower, bool liquid) {
+    const PowertrainConfig& cfg = r.config;
+    ShiftFigures& f = r.figures;
+    const double ws = m.c.shift.hours > 0 ? m.c.shift.work_share : 1.0;
+    const double idle = 1.0 - ws;
+    const double auxKWh = m.P_aux * kHour / 3.6e6; // [kWh per idle hour]
+    f.op_fuel_kg = f.op_h2_kg = f.op_battery_chemical_kWh = f.op_grid_kWh = 0;
+    if (liquid)
+        f.op_fuel_kg = ws * f.fuel_kg + idle * idleFuelPower / m.fuel.LHV_J_kg * kHour;
+    switch (cfg.drive) {
+    case Drive::H2Engine:
+        f.op_h2_kg = ws * f.h2_kg + idle * idleFuelPower / kH2LHV * kHour;
+        break;
+    case Drive::FuelCell:
+        f.op_h2_kg = ws * f.h2_kg_soc_corrected + idle * m.P_aux / kEtaFcMean / kH2LHV * kHour;
+        break;
+    case Drive::Battery:
+        f.op_battery_chemical_kWh = ws * f.battery_chemical_kWh + idle * auxKWh;
+        f.op_grid_kWh = f.op_battery_chemical_kWh / m.chem.eta_recharge;
+        break;
+    case Drive::Grid:
+        f.op_grid_kWh = ws * f.grid_kWh + idle * auxKWh;
+        break;
+    default:
+        break;
+    }
+}
+
 //! Per hour and per shift (§3.2): the run repeats for hours·work_share, the rest idles.
 void shiftFigures(VariantResult& r, const Model& m, const Storage& st, double peakPm) {
     const PowertrainConfig& cfg = r.config;
@@ -88,9 +119,14 @@ void shiftFigures(VariantResult& r, const Model& m, const Storage& st, double pe
     f.prime_mover_peak_kW = peakPm * 1e-3;
     f.engine_load_factor = fuelDrive ? L.prime_mover / T / (m.c.engine.P_r_kW * 1e3) : nan;
     // Idle: the engine at low idle carrying the auxiliaries; e-motors stopped.
+    const double idleFuelPower = // [W]
+        fuelDrive
+            ? (m.ideal ? m.P_aux
+                       : fuelPower(m.c.engine, m.P_aux, m.c.engine.n_idle_rpm / m.c.engine.n_r_rpm))
+            : 0.0;
+    operatingHour(r, m, idleFuelPower, liquid);
     if (liquid) {
-        const double nHat = m.c.engine.n_idle_rpm / m.c.engine.n_r_rpm;
-        const double Pf = m.ideal ? m.P_aux : fuelPower(m.c.engine, m.P_aux, nHat);
+        const double Pf = idleFuelPower;
         const double idleL = Pf / m.fuel.LHV_J_kg * kHour / m.fuel.rho_kg_l;
         f.shift_fuel_l = f.fuel_l * workH + idleL * idleH;
     } else {

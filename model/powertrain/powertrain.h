@@ -97,6 +97,12 @@ struct ShiftFigures {
     double shift_fuel_l = 0, battery_kWh_bol = 0, battery_kWh_eol = 0, battery_mass_kg = 0;
     double battery_volume_l = 0, peak_c_rate = 0, c_rate_60s = 0, soc_min = 0;
     double fc_rating_kW = 0, shift_h2_kg = 0, h2_tank_mass_kg = 0, h2_tank_volume_l = 0;
+    // per operating hour, the shift's idle share included (fleet.md §2.1): work_share · (per
+    // hour of work) + (1 − work_share) · (per hour at idle); 0 where a carrier is not used
+    double op_fuel_kg = 0;              //!< liquid fuel (diesel, gas oil, HVO) [kg/h]
+    double op_h2_kg = 0;                //!< hydrogen, SoC-corrected for the fuel cell [kg/h]
+    double op_battery_chemical_kWh = 0; //!< battery, chemical [kWh/h]
+    double op_grid_kWh = 0;             //!< from the grid: charging or the cable [kWh/h]
 };
 
 //! One Sankey flow [J per cycle].
