@@ -69,6 +69,7 @@ if(LPG_BUILD_GUI)
         chartlayout
         chartpanel
         ensemblepanel
+        fleetwindow
         german
         machineeditor
         mainwindow

@@ -22,6 +22,11 @@ add_library(lpg_ui STATIC
     checkpanel.cpp checkpanel.h
     coretranslation.cpp coretranslation.h
     documentfiles.cpp documentfiles.h
+    fleet/fleetdocument.cpp fleet/fleetdocument.h
+    fleet/fleetloadchart.cpp fleet/fleetloadchart.h
+    fleet/fleetmixmodel.cpp fleet/fleetmixmodel.h
+    fleet/fleettablemodel.cpp fleet/fleettablemodel.h
+    fleet/fleetwindow.cpp fleet/fleetwindow.h
     ensemblepanel.cpp ensemblepanel.h
     ensembleplot.cpp ensembleplot.h
     ensembletablemodel.cpp ensembletablemodel.h

@@ -4,6 +4,7 @@
 #include "checkpanel.h"
 #include "documentfiles.h"
 #include "ensemblepanel.h"
+#include "fleet/fleetwindow.h"
 #include "helpwindows.h"
 #include "machineeditor.h"
 #include "plandocument.h"
@@ -24,6 +25,7 @@
 #include "varianttable.h"
 
 #include "core/messages.h"
+#include "io/library.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -31,6 +33,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLocale>
@@ -238,6 +241,9 @@ void MainWindow::createMenus() {
         ->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     file->addAction(tr("&Import Paper Listing…"), files_, &DocumentFiles::importListing);
+    QAction* fleet = file->addAction(tr("&Fleet Scenario…"), this, &MainWindow::openFleetScenario);
+    fleet->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+    fleet->setToolTip(tr("A region's fleet: annual energy per carrier and the hourly load curve"));
     file->addAction(tr("E&xport CSV Report…"), this, &MainWindow::exportCsvReport)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addAction(chartPanel_->exportImageAction());
@@ -558,6 +564,23 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
     files_->markCleanExit();
     event->accept();
+}
+
+} // namespace lpg::ui
+
+namespace lpg::ui {
+
+void MainWindow::openFleetScenario() {
+    const QString dir = QString::fromStdString(io::dataDirectory()) + QStringLiteral("/fleets");
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open Fleet Scenario"), dir,
+                                     tr("Fleet scenarios (*.lpg-fleet.json);;JSON files (*.json)"));
+    if (path.isEmpty())
+        return;
+    auto* window = new FleetWindow(this);
+    window->setWindowFlag(Qt::Window);
+    window->show();
+    window->openScenario(path);
 }
 
 } // namespace lpg::ui

@@ -106,6 +106,8 @@ public slots:
     bool openFile(const QString& path);
     //! File → Export CSV Report…: asks for the file and the format.
     void exportCsvReport();
+    //! File → Fleet Scenario…: asks for a *.lpg-fleet.json and opens it in a fleet window.
+    void openFleetScenario();
     void about();
     //! Edit → Plan Settings…: name, Δt, default ramp, cycle repeats, dynamics, initial pose.
     void editPlanSettings();
