@@ -858,6 +858,177 @@
     </message>
 </context>
 <context>
+    <name>Fleet</name>
+    <message>
+        <source>allows no hour of the year (weekdays, hours, month weights and season leave nothing)</source>
+        <translation>lässt keine Stunde des Jahres zu (Wochentage, Uhrzeiten, Monatsgewichte und Saison lassen nichts übrig)</translation>
+    </message>
+    <message>
+        <source>%1 h is more than the schedule allows: at most %2 h (Σ month weight over the allowed hours / the largest weight)</source>
+        <translation>%1 h sind mehr, als der Zeitplan zulässt: höchstens %2 h (Σ Monatsgewicht über die zulässigen Stunden / größtes Gewicht)</translation>
+    </message>
+    <message>
+        <source>the hourly load curve does not add up to the annual figures (relative residual %1)</source>
+        <translation>der stündliche Lastgang ergibt nicht die Jahreswerte (relativer Rest %1)</translation>
+    </message>
+    <message>
+        <source>machines</source>
+        <translation>Maschinen</translation>
+    </message>
+    <message>
+        <source>operating h</source>
+        <translation>Betriebs-h</translation>
+    </message>
+    <message>
+        <source>diesel l</source>
+        <translation>Diesel l</translation>
+    </message>
+    <message>
+        <source>diesel TWh</source>
+        <translation>Diesel TWh</translation>
+    </message>
+    <message>
+        <source>HVO l</source>
+        <translation>HVO l</translation>
+    </message>
+    <message>
+        <source>HVO TWh</source>
+        <translation>HVO TWh</translation>
+    </message>
+    <message>
+        <source>grid TWh</source>
+        <translation>Netz TWh</translation>
+    </message>
+    <message>
+        <source>H₂ t</source>
+        <translation>H₂ t</translation>
+    </message>
+    <message>
+        <source>H₂ TWh</source>
+        <translation>H₂ TWh</translation>
+    </message>
+    <message>
+        <source>CO₂ fossil t</source>
+        <translation>CO₂ fossil t</translation>
+    </message>
+    <message>
+        <source>CO₂ biogenic t</source>
+        <translation>CO₂ biogen t</translation>
+    </message>
+    <message>
+        <source>class / category</source>
+        <translation>Klasse / Kategorie</translation>
+    </message>
+    <message>
+        <source>total</source>
+        <translation>gesamt</translation>
+    </message>
+    <message>
+        <source>fleet: %1, %2 (%3, %4 h)</source>
+        <translation>Flotte: %1, %2 (%3, %4 h)</translation>
+    </message>
+    <message>
+        <source>peak hour of the total:</source>
+        <translation>Spitzenstunde der Summe:</translation>
+    </message>
+    <message>
+        <source>at</source>
+        <translation>am</translation>
+    </message>
+    <message>
+        <source>class &quot;%1&quot;</source>
+        <translation>Klasse „%1“</translation>
+    </message>
+    <message>
+        <source>unknown key%1</source>
+        <translation>unbekannter Schlüssel%1</translation>
+    </message>
+    <message>
+        <source>must be an object, got %1</source>
+        <translation>muss ein Objekt sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>is missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <source>must be a number, got %1</source>
+        <translation>muss eine Zahl sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be a whole number in [%1, %2], got %3</source>
+        <translation>muss eine ganze Zahl in [%1, %2] sein, ist aber %3</translation>
+    </message>
+    <message>
+        <source>must be in [%1, %2], got %3</source>
+        <translation>muss in [%1, %2] liegen, ist aber %3</translation>
+    </message>
+    <message>
+        <source>must be a non-empty text, got %1</source>
+        <translation>muss ein nicht leerer Text sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be a non-empty list, got %1</source>
+        <translation>muss eine nicht leere Liste sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>the shares sum to %1, not 1</source>
+        <translation>die Anteile ergeben %1, nicht 1</translation>
+    </message>
+    <message>
+        <source>must be a non-empty list of ISO weekdays (1 = Monday … 7 = Sunday), got %1</source>
+        <translation>muss eine nicht leere Liste von ISO-Wochentagen sein (1 = Montag … 7 = Sonntag), ist aber %1</translation>
+    </message>
+    <message>
+        <source>weekday %1 is listed twice</source>
+        <translation>Wochentag %1 steht zweimal in der Liste</translation>
+    </message>
+    <message>
+        <source>must be after start_h (%1 h), got %2 h; an overnight shift is two classes</source>
+        <translation>muss nach start_h (%1 h) liegen, ist aber %2 h; eine Nachtschicht sind zwei Klassen</translation>
+    </message>
+    <message>
+        <source>must be a list of 12 numbers ≥ 0 (January … December), got %1</source>
+        <translation>muss eine Liste von 12 Zahlen ≥ 0 sein (Januar … Dezember), ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be [first_day, last_day] (days of the year, 1 … 366), got %1</source>
+        <translation>muss [erster_Tag, letzter_Tag] sein (Tage des Jahres, 1 … 366), ist aber %1</translation>
+    </message>
+    <message>
+        <source>the class id &quot;%1&quot; is used twice</source>
+        <translation>die Klassen-ID „%1“ wird zweimal verwendet</translation>
+    </message>
+    <message>
+        <source>must be &quot;lpg-fleet&quot;, got %1</source>
+        <translation>muss „lpg-fleet“ sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported (this LPG reads version %2)</source>
+        <translation>Version %1 wird nicht unterstützt (dieses LPG liest Version %2)</translation>
+    </message>
+    <message>
+        <source>timezone: &quot;%1&quot; is not a known time zone (an IANA id such as &quot;Europe/Berlin&quot; or &quot;UTC&quot;; Debian&apos;s tzdata package provides them)</source>
+        <translation>timezone: „%1“ ist keine bekannte Zeitzone (eine IANA-ID wie „Europe/Berlin“ oder „UTC“; Debians Paket tzdata stellt sie bereit)</translation>
+    </message>
+    <message>
+        <source>plan &quot;%1&quot;</source>
+        <translation>Plan „%1“</translation>
+    </message>
+    <message>
+        <source>a charging window is only for battery variants (drive &quot;battery&quot;)</source>
+        <translation>ein Ladefenster gibt es nur für Batterievarianten (Antrieb „battery“)</translation>
+    </message>
+    <message>
+        <source>the computation was cancelled</source>
+        <translation>die Berechnung wurde abgebrochen</translation>
+    </message>
+</context>
+<context>
     <name>Implement</name>
     <message>
         <source>Disk mower</source>
@@ -5245,6 +5416,330 @@ Möchten Sie sie wiederherstellen?</translation>
     </message>
 </context>
 <context>
+    <name>lpg::ui::FleetDocument</name>
+    <message>
+        <source>The scenario could not be computed.</source>
+        <translation>Das Szenario konnte nicht berechnet werden.</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::FleetLoadChart</name>
+    <message>
+        <source>Diesel (LHV) [MW]</source>
+        <translation>Diesel (Heizwert) [MW]</translation>
+    </message>
+    <message>
+        <source>HVO (LHV) [MW]</source>
+        <translation>HVO (Heizwert) [MW]</translation>
+    </message>
+    <message>
+        <source>Grid electricity [MW]</source>
+        <translation>Netzstrom [MW]</translation>
+    </message>
+    <message>
+        <source>Hydrogen (LHV) [MW]</source>
+        <translation>Wasserstoff (Heizwert) [MW]</translation>
+    </message>
+    <message>
+        <source>Wheel or +/− to zoom, drag or arrow keys to pan, Home or double-click for the whole year</source>
+        <translation>Mausrad oder +/− zoomt, Ziehen oder Pfeiltasten verschieben, Pos1 oder Doppelklick zeigt das ganze Jahr</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 MW</source>
+        <translation>%1: %2 MW</translation>
+    </message>
+    <message>
+        <source>No fleet scenario is open.
+File → Open Scenario… reads a *.lpg-fleet.json file.</source>
+        <translation>Kein Flottenszenario geöffnet.
+Datei → Szenario öffnen… liest eine *.lpg-fleet.json-Datei.</translation>
+    </message>
+    <message>
+        <source>not used by this fleet in this window</source>
+        <translation>in diesem Ausschnitt von der Flotte nicht genutzt</translation>
+    </message>
+    <message>
+        <source>local time (%1), %2</source>
+        <translation>Ortszeit (%1), %2</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::FleetMixModel</name>
+    <message>
+        <source>default supply</source>
+        <translation>Standard-Versorgung</translation>
+    </message>
+    <message>
+        <source>default drive</source>
+        <translation>Standard-Antrieb</translation>
+    </message>
+    <message>
+        <source>Double-click to edit; the other shares of the list are scaled so that they sum to 100 %</source>
+        <translation>Doppelklick zum Bearbeiten; die übrigen Anteile der Liste werden so skaliert, dass sie 100 % ergeben</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Powertrain</source>
+        <translation>Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>from %1 h for %2 h</source>
+        <translation>ab %1 h für %2 h</translation>
+    </message>
+    <message>
+        <source>Part</source>
+        <translation>Teil</translation>
+    </message>
+    <message>
+        <source>Plan or powertrain</source>
+        <translation>Plan oder Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Share [%]</source>
+        <translation>Anteil [%]</translation>
+    </message>
+    <message>
+        <source>Charging window</source>
+        <translation>Ladefenster</translation>
+    </message>
+    <message>
+        <source>%1: a share is a number from 0 to 100 %</source>
+        <translation>%1: ein Anteil ist eine Zahl von 0 bis 100 %</translation>
+    </message>
+    <message>
+        <source>Set share of %1 in %2 to %3 %</source>
+        <translation>Anteil von %1 in %2 auf %3 % setzen</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::FleetTableModel</name>
+    <message>
+        <source>Double-click to edit (undoable)</source>
+        <translation>Doppelklick zum Bearbeiten (rückgängig machbar)</translation>
+    </message>
+    <message>
+        <source>Total</source>
+        <translation>Gesamt</translation>
+    </message>
+    <message>
+        <source>Σ %1</source>
+        <translation>Σ %1</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>Category</source>
+        <translation>Kategorie</translation>
+    </message>
+    <message>
+        <source>Machines</source>
+        <translation>Maschinen</translation>
+    </message>
+    <message>
+        <source>Hours per year [h]</source>
+        <translation>Stunden pro Jahr [h]</translation>
+    </message>
+    <message>
+        <source>Operating hours [h]</source>
+        <translation>Betriebsstunden [h]</translation>
+    </message>
+    <message>
+        <source>Diesel [l]</source>
+        <translation>Diesel [l]</translation>
+    </message>
+    <message>
+        <source>Diesel [TWh]</source>
+        <translation>Diesel [TWh]</translation>
+    </message>
+    <message>
+        <source>HVO [l]</source>
+        <translation>HVO [l]</translation>
+    </message>
+    <message>
+        <source>HVO [TWh]</source>
+        <translation>HVO [TWh]</translation>
+    </message>
+    <message>
+        <source>Grid [TWh]</source>
+        <translation>Netz [TWh]</translation>
+    </message>
+    <message>
+        <source>H₂ [t]</source>
+        <translation>H₂ [t]</translation>
+    </message>
+    <message>
+        <source>H₂ [TWh]</source>
+        <translation>H₂ [TWh]</translation>
+    </message>
+    <message>
+        <source>CO₂ fossil [t]</source>
+        <translation>CO₂ fossil [t]</translation>
+    </message>
+    <message>
+        <source>CO₂ biogenic [t]</source>
+        <translation>CO₂ biogen [t]</translation>
+    </message>
+    <message>
+        <source>%1: enter a number ≥ 0</source>
+        <translation>%1: bitte eine Zahl ≥ 0 eingeben</translation>
+    </message>
+    <message>
+        <source>Set machines of %1 to %2</source>
+        <translation>Maschinen von %1 auf %2 setzen</translation>
+    </message>
+    <message>
+        <source>Set hours per year of %1 to %2 h</source>
+        <translation>Stunden pro Jahr von %1 auf %2 h setzen</translation>
+    </message>
+</context>
+<context>
+    <name>lpg::ui::FleetWindow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Mix of the selected class</source>
+        <translation>Mix der gewählten Klasse</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open Scenario…</source>
+        <translation>Szenario ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save Scenario</source>
+        <translation>Szenario &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save Scenario &amp;As…</source>
+        <translation>Szenario speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Export &amp;Annual Table…</source>
+        <translation>&amp;Jahrestabelle exportieren…</translation>
+    </message>
+    <message>
+        <source>Export &amp;Hourly Load Curve…</source>
+        <translation>Stündlichen &amp;Lastgang exportieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>S&amp;chließen</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Whole Year</source>
+        <translation>Ganzes &amp;Jahr</translation>
+    </message>
+    <message>
+        <source>Fleet</source>
+        <translation>Flotte</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n class(es) computed</source>
+        <translation>
+            <numerusform>%n Klasse berechnet</numerusform>
+            <numerusform>%n Klassen berechnet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Computing the plans of %1…</source>
+        <translation>Die Pläne von %1 werden berechnet…</translation>
+    </message>
+    <message>
+        <source>Open Fleet Scenario</source>
+        <translation>Flottenszenario öffnen</translation>
+    </message>
+    <message>
+        <source>Fleet scenarios (*.lpg-fleet.json);;JSON files (*.json)</source>
+        <translation>Flottenszenarien (*.lpg-fleet.json);;JSON-Dateien (*.json)</translation>
+    </message>
+    <message>
+        <source>Save Scenario</source>
+        <translation>Szenario speichern</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Save Fleet Scenario</source>
+        <translation>Flottenszenario speichern</translation>
+    </message>
+    <message>
+        <source>Fleet scenarios (*.lpg-fleet.json)</source>
+        <translation>Flottenszenarien (*.lpg-fleet.json)</translation>
+    </message>
+    <message>
+        <source>Export Annual Table</source>
+        <translation>Jahrestabelle exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Export Hourly Load Curve</source>
+        <translation>Stündlichen Lastgang exportieren</translation>
+    </message>
+    <message>
+        <source>no scenario</source>
+        <translation>kein Szenario</translation>
+    </message>
+    <message>
+        <source>Fleet — %1[*]</source>
+        <translation>Flotte — %1[*]</translation>
+    </message>
+    <message>
+        <source>The scenario could not be computed.</source>
+        <translation>Das Szenario konnte nicht berechnet werden.</translation>
+    </message>
+    <message>
+        <source>Fleet Scenario</source>
+        <translation>Flottenszenario</translation>
+    </message>
+    <message>
+        <source>The scenario could not be computed; nothing was changed.</source>
+        <translation>Das Szenario konnte nicht berechnet werden; nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>The scenario has unsaved changes. Save them?</source>
+        <translation>Das Szenario hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+</context>
+<context>
     <name>lpg::ui::LedgerModel</name>
     <message>
         <source>Energy demand during every copy and cycle of the task [kJ]</source>
@@ -5597,6 +6092,22 @@ Sie wird aus der Vorlage %1 (%2) abgeleitet; Massen skalieren mit k = m / m_ref,
     <message>
         <source>Ensemble of %1 variants: P5–P95 and P50 of the total demand (%2-s means)</source>
         <translation>Ensemble aus %1 Varianten: P5–P95 und P50 des Gesamtbedarfs (%2-s-Mittel)</translation>
+    </message>
+    <message>
+        <source>&amp;Fleet Scenario…</source>
+        <translation>&amp;Flottenszenario…</translation>
+    </message>
+    <message>
+        <source>A region&apos;s fleet: annual energy per carrier and the hourly load curve</source>
+        <translation>Die Flotte einer Region: Jahresenergie je Energieträger und der stündliche Lastgang</translation>
+    </message>
+    <message>
+        <source>Open Fleet Scenario</source>
+        <translation>Flottenszenario öffnen</translation>
+    </message>
+    <message>
+        <source>Fleet scenarios (*.lpg-fleet.json);;JSON files (*.json)</source>
+        <translation>Flottenszenarien (*.lpg-fleet.json);;JSON-Dateien (*.json)</translation>
     </message>
 </context>
 <context>

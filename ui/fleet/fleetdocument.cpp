@@ -1,4 +1,4 @@
-#include "fleet/fleetdocument.h"
+#include "fleetdocument.h"
 
 #include "io/files.h"
 

@@ -1,4 +1,4 @@
-#include "fleet/fleetloadchart.h"
+#include "fleetloadchart.h"
 
 #include <QKeyEvent>
 #include <QLocale>

@@ -1,6 +1,6 @@
-#include "fleet/fleetmixmodel.h"
+#include "fleetmixmodel.h"
 
-#include "fleet/fleetdocument.h"
+#include "fleetdocument.h"
 #include "json/jsonwriter.h"
 
 #include <QLocale>

@@ -1,6 +1,6 @@
-#include "fleet/fleettablemodel.h"
+#include "fleettablemodel.h"
 
-#include "fleet/fleetdocument.h"
+#include "fleetdocument.h"
 
 #include <QBrush>
 #include <QFont>

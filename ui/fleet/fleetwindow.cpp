@@ -1,9 +1,9 @@
-#include "fleet/fleetwindow.h"
+#include "fleetwindow.h"
 
-#include "fleet/fleetdocument.h"
-#include "fleet/fleetloadchart.h"
-#include "fleet/fleetmixmodel.h"
-#include "fleet/fleettablemodel.h"
+#include "fleetdocument.h"
+#include "fleetloadchart.h"
+#include "fleetmixmodel.h"
+#include "fleettablemodel.h"
 
 #include <QCloseEvent>
 #include <QFileDialog>
