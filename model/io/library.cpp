@@ -79,6 +79,27 @@ std::optional<std::string> readDataFile(const std::string& path, std::string& er
     return readFile(path, error, maxBytes);
 }
 
+//! Reads and parses every *.json of `dir` in name order and hands each to `use(path, value)`; a
+//! file that does not read or parse is an error message ("io.read", "io.syntax") and skipped.
+template <class Use>
+void forEachJsonFile(const fs::path& dir, Messages& messages, Use use) {
+    for (const std::string& path : listFiles(dir, ".json")) {
+        std::string error;
+        auto text = readDataFile(path, error);
+        if (!text) {
+            messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
+            continue;
+        }
+        json::ParseResult r = json::parse(*text);
+        if (!r) {
+            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
+                          "io.syntax"});
+            continue;
+        }
+        use(path, r.value);
+    }
+}
+
 } // namespace
 
 std::string dataDirectory() {
@@ -126,21 +147,10 @@ PresetCatalog loadPresets(Messages& messages) {
              -1, "", std::nullopt, "io.data_dir"});
         return catalog;
     }
-    for (const std::string& path : listFiles(fs::path(dir) / "machines", ".json")) {
-        std::string error;
-        auto text = readDataFile(path, error);
-        if (!text) {
-            messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
-            continue;
-        }
-        json::ParseResult r = json::parse(*text);
-        if (!r) {
-            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
-                          "io.syntax"});
-            continue;
-        }
-        catalog.add(r.value, messages, path);
-    }
+    forEachJsonFile(fs::path(dir) / "machines", messages,
+                    [&](const std::string& path, const json::Value& value) {
+                        catalog.add(value, messages, path);
+                    });
     return catalog;
 }
 
@@ -149,29 +159,19 @@ pt::PowertrainDefaults loadPowertrainDefaults(Messages& messages) {
     const std::string dir = dataDirectory();
     if (dir.empty())
         return defaults;
-    for (const std::string& path : listFiles(fs::path(dir) / "powertrains", ".json")) {
-        std::string error;
-        auto text = readDataFile(path, error);
-        if (!text) {
-            messages.add({Severity::Error, error, -1, "", std::nullopt, "io.read"});
-            continue;
-        }
-        json::ParseResult r = json::parse(*text);
-        if (!r) {
-            messages.add({Severity::Error, path + ": " + r.error->toString(), -1, "", std::nullopt,
-                          "io.syntax"});
-            continue;
-        }
-        const json::Value* id = r.value.find("id");
-        pt::PowertrainConfig check;
-        if (!id || !id->isString() || !pt::readPowertrain(r.value, check, messages, path)) {
-            if (!id || !id->isString())
-                messages.add({Severity::Error, path + ": " + translate("Files", "no \"id\""), -1,
-                              "", std::nullopt, "io.syntax"});
-            continue;
-        }
-        defaults.emplace(id->toString(), r.value);
-    }
+    forEachJsonFile(
+        fs::path(dir) / "powertrains", messages,
+        [&](const std::string& path, const json::Value& value) {
+            const json::Value* id = value.find("id");
+            pt::PowertrainConfig check;
+            if (!id || !id->isString() || !pt::readPowertrain(value, check, messages, path)) {
+                if (!id || !id->isString())
+                    messages.add({Severity::Error, path + ": " + translate("Files", "no \"id\""),
+                                  -1, "", std::nullopt, "io.syntax"});
+                return;
+            }
+            defaults.emplace(id->toString(), value);
+        });
     return defaults;
 }
 
