@@ -2,6 +2,7 @@
 
 #include "core/simd.h"
 
+#include <array>
 #include <cmath>
 
 namespace lpg::fastmath {
@@ -19,28 +20,35 @@ constexpr double kInvTwoPi = 0.159154943091895335769;
 constexpr double kRound =
     6755399441055744.0; // 1.5·2^52: adding and subtracting rounds to an integer
 
-// Taylor coefficients (−1)^k / (2k+1)! and (−1)^k / (2k)!.
-constexpr double S1 = -1.0 / 6;
-constexpr double S2 = 1.0 / 120;
-constexpr double S3 = -1.0 / 5040;
-constexpr double S4 = 1.0 / 362880;
-constexpr double S5 = -1.0 / 39916800;
-constexpr double S6 = 1.0 / 6227020800;
-constexpr double S7 = -1.0 / 1307674368000;
-constexpr double S8 = 1.0 / 355687428096000;
-constexpr double S9 = -1.0 / 121645100408832000;
-constexpr double S10 = 1.0 / 51090942171709440000.0;
-constexpr double C1 = -1.0 / 2;
-constexpr double C2 = 1.0 / 24;
-constexpr double C3 = -1.0 / 720;
-constexpr double C4 = 1.0 / 40320;
-constexpr double C5 = -1.0 / 3628800;
-constexpr double C6 = 1.0 / 479001600;
-constexpr double C7 = -1.0 / 87178291200;
-constexpr double C8 = 1.0 / 20922789888000;
-constexpr double C9 = -1.0 / 6402373705728000;
-constexpr double C10 = 1.0 / 2432902008176640000.0;
-constexpr double C11 = -1.0 / 1124000727777607680000.0;
+//! (−1)^k / n! with k = ⌊n/2⌋, the Taylor coefficient of x^n in sin (odd n) or cos (even n).
+//! n! up to 22! is exact in a double, so the quotient is the correctly rounded one.
+constexpr double taylorCoefficient(int n) {
+    double factorial = 1;
+    for (int i = 2; i <= n; ++i)
+        factorial *= i;
+    return (n / 2 % 2 ? -1.0 : 1.0) / factorial;
+}
+
+//! The coefficients of x^(2k + parity), k = 1 … count.
+template <std::size_t count>
+constexpr std::array<double, count> taylorSeries(int parity) {
+    std::array<double, count> c{};
+    for (std::size_t k = 1; k <= count; ++k)
+        c[k - 1] = taylorCoefficient(static_cast<int>(2 * k) + parity);
+    return c;
+}
+
+constexpr std::array<double, 10> S = taylorSeries<10>(1); //!< S[k − 1]: x^(2k+1) of sin
+constexpr std::array<double, 11> C = taylorSeries<11>(0); //!< C[k − 1]: x^(2k) of cos
+
+//! c[first] + z·(c[first + 1] + z·(… + z·c[N − 1])), evaluated from the inside out.
+template <std::size_t first, std::size_t N>
+inline double horner(const std::array<double, N>& c, double z) {
+    double p = c[N - 1];
+    for (std::size_t j = N - 1; j-- > first;)
+        p = c[j] + z * p;
+    return p;
+}
 
 } // namespace
 
@@ -60,18 +68,10 @@ LPG_HOT_CLONES void sinCos(const double* x, double* s, double* c, std::size_t n)
         r = below ? down : r;
         const double sign = (above | below) ? -1.0 : 1.0;
         const double z = r * r;
-        const double ps =
-            S1 +
-            z * (S2 +
-                 z * (S3 +
-                      z * (S4 + z * (S5 + z * (S6 + z * (S7 + z * (S8 + z * (S9 + z * S10))))))));
-        const double pc =
-            C2 +
-            z * (C3 +
-                 z * (C4 +
-                      z * (C5 + z * (C6 + z * (C7 + z * (C8 + z * (C9 + z * (C10 + z * C11))))))));
+        const double ps = horner<0>(S, z);
+        const double pc = horner<1>(C, z);
         s[i] = r + r * z * ps;
-        c[i] = sign * (1.0 + z * (C1 + z * pc));
+        c[i] = sign * (1.0 + z * (C[0] + z * pc));
     }
     // Arguments beyond the reduction's accuracy (and NaN) take the library route.
     for (std::size_t i = 0; i < n; ++i) {
