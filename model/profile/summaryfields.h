@@ -62,79 +62,87 @@ struct ActuatorSummaryField {
 
 namespace summaryfield {
 
+//! The SI values the fields read: a member of the summary or of an actuator's summary, or the
+//! value or time of one of their peaks (an actuator's optional peaks: nullopt where it has none).
+namespace si {
+
+template <auto member>
+double plan(const Summary& s) {
+    return static_cast<double>(s.*member);
+}
+template <auto peak, double Peak::*part>
+double planPeak(const Summary& s) {
+    return (s.*peak).*part;
+}
+template <auto member>
+std::optional<double> actuator(const ActuatorSummary& a) {
+    return a.*member;
+}
+template <auto peak, double Peak::*part>
+std::optional<double> actuatorPeak(const ActuatorSummary& a) {
+    return (a.*peak).*part;
+}
+template <auto peak>
+std::optional<double> optionalPeak(const ActuatorSummary& a) {
+    return a.*peak ? std::optional<double>((a.*peak)->value) : std::nullopt;
+}
+
+} // namespace si
+
 // --- the plan ---------------------------------------------------------------------------------
 
 inline constexpr PlanSummaryField kCycleTime{"cycle_time", kUnitSecond,
-                                             [](const Summary& s) { return s.cycle_time_s; }};
-inline constexpr PlanSummaryField kCycles{
-    "cycles", kUnitCount, [](const Summary& s) { return static_cast<double>(s.cycles); }};
+                                             si::plan<&Summary::cycle_time_s>};
+inline constexpr PlanSummaryField kCycles{"cycles", kUnitCount, si::plan<&Summary::cycles>};
 inline constexpr PlanSummaryField kDuration{"duration", kUnitSecond,
-                                            [](const Summary& s) { return s.duration_s; }};
+                                            si::plan<&Summary::duration_s>};
 inline constexpr PlanSummaryField kEnergyDemand{"energy_demand", kUnitKilowattHour,
-                                                [](const Summary& s) { return s.energy_demand_J; }};
-inline constexpr PlanSummaryField kEnergyPerCycle{
-    "energy_demand_per_cycle", kUnitKilojoule,
-    [](const Summary& s) { return s.energy_per_cycle_J; }};
-inline constexpr PlanSummaryField kEnergyRecoverable{
-    "energy_recoverable", kUnitKilowattHour,
-    [](const Summary& s) { return s.energy_recoverable_J; }};
+                                                si::plan<&Summary::energy_demand_J>};
+inline constexpr PlanSummaryField kEnergyPerCycle{"energy_demand_per_cycle", kUnitKilojoule,
+                                                  si::plan<&Summary::energy_per_cycle_J>};
+inline constexpr PlanSummaryField kEnergyRecoverable{"energy_recoverable", kUnitKilowattHour,
+                                                     si::plan<&Summary::energy_recoverable_J>};
 inline constexpr PlanSummaryField kMeanPower{"mean_power", kUnitKilowatt,
-                                             [](const Summary& s) { return s.mean_power_W; }};
+                                             si::plan<&Summary::mean_power_W>};
 inline constexpr PlanSummaryField kEnergyPerHour{
-    "energy_per_operating_hour", kUnitKilowattHourPerHour,
-    [](const Summary& s) { return s.energy_per_hour_J; }};
+    "energy_per_operating_hour", kUnitKilowattHourPerHour, si::plan<&Summary::energy_per_hour_J>};
 inline constexpr PlanSummaryField kPeakTotalDemand{
-    "peak_total_demand", kUnitKilowatt, [](const Summary& s) { return s.peak_total_demand.value; }};
+    "peak_total_demand", kUnitKilowatt, si::planPeak<&Summary::peak_total_demand, &Peak::value>};
 inline constexpr PlanSummaryField kPeakTotalDemandTime{
     "peak_total_demand_time", kUnitSecond,
-    [](const Summary& s) { return s.peak_total_demand.time_s; }};
+    si::planPeak<&Summary::peak_total_demand, &Peak::time_s>};
 
 // --- per actuator -----------------------------------------------------------------------------
 
 inline constexpr ActuatorSummaryField kPeakDemand{
-    "peak_demand", kUnitKilowatt,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.peak_demand.value); }};
+    "peak_demand", kUnitKilowatt, si::actuatorPeak<&ActuatorSummary::peak_demand, &Peak::value>};
 inline constexpr ActuatorSummaryField kPeakDemandTime{
     "peak_demand_time", kUnitSecond,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.peak_demand.time_s); }};
-inline constexpr ActuatorSummaryField kMeanDemand{
-    "mean_demand", kUnitKilowatt,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.mean_demand_W); }};
+    si::actuatorPeak<&ActuatorSummary::peak_demand, &Peak::time_s>};
+inline constexpr ActuatorSummaryField kMeanDemand{"mean_demand", kUnitKilowatt,
+                                                  si::actuator<&ActuatorSummary::mean_demand_W>};
 inline constexpr ActuatorSummaryField kActuatorEnergyKJ{
-    "energy_demand", kUnitKilojoule,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.energy_demand_J); }};
+    "energy_demand", kUnitKilojoule, si::actuator<&ActuatorSummary::energy_demand_J>};
 inline constexpr ActuatorSummaryField kActuatorEnergyKWh{
-    "energy_demand", kUnitKilowattHour,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.energy_demand_J); }};
+    "energy_demand", kUnitKilowattHour, si::actuator<&ActuatorSummary::energy_demand_J>};
 inline constexpr ActuatorSummaryField kActuatorRecoverableKJ{
-    "energy_recoverable", kUnitKilojoule,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.energy_recoverable_J); }};
+    "energy_recoverable", kUnitKilojoule, si::actuator<&ActuatorSummary::energy_recoverable_J>};
 inline constexpr ActuatorSummaryField kActuatorRecoverableKWh{
-    "energy_recoverable", kUnitKilowattHour,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.energy_recoverable_J); }};
-inline constexpr ActuatorSummaryField kNetWork{
-    "net_work", kUnitKilojoule,
-    [](const ActuatorSummary& a) { return std::optional<double>(a.energy_power_J); }};
-inline constexpr ActuatorSummaryField kPeakForce{
-    "peak_force", kUnitKilonewton, [](const ActuatorSummary& a) {
-        return a.peak_force ? std::optional<double>(a.peak_force->value) : std::nullopt;
-    }};
+    "energy_recoverable", kUnitKilowattHour, si::actuator<&ActuatorSummary::energy_recoverable_J>};
+inline constexpr ActuatorSummaryField kNetWork{"net_work", kUnitKilojoule,
+                                               si::actuator<&ActuatorSummary::energy_power_J>};
+inline constexpr ActuatorSummaryField kPeakForce{"peak_force", kUnitKilonewton,
+                                                 si::optionalPeak<&ActuatorSummary::peak_force>};
 inline constexpr ActuatorSummaryField kPeakPressure{
-    "peak_pressure", kUnitBar, [](const ActuatorSummary& a) {
-        return a.peak_pressure ? std::optional<double>(a.peak_pressure->value) : std::nullopt;
-    }};
+    "peak_pressure", kUnitBar, si::optionalPeak<&ActuatorSummary::peak_pressure>};
 inline constexpr ActuatorSummaryField kPeakRodSpeed{
-    "peak_rod_speed", kUnitMetrePerSecond, [](const ActuatorSummary& a) {
-        return a.peak_rod_speed ? std::optional<double>(a.peak_rod_speed->value) : std::nullopt;
-    }};
-inline constexpr ActuatorSummaryField kPeakTorque{
-    "peak_torque", kUnitKilonewtonMetre, [](const ActuatorSummary& a) {
-        return a.peak_torque ? std::optional<double>(a.peak_torque->value) : std::nullopt;
-    }};
-inline constexpr ActuatorSummaryField kMinLength{
-    "min_length", kUnitMetre, [](const ActuatorSummary& a) { return a.min_length_m; }};
-inline constexpr ActuatorSummaryField kMaxLength{
-    "max_length", kUnitMetre, [](const ActuatorSummary& a) { return a.max_length_m; }};
+    "peak_rod_speed", kUnitMetrePerSecond, si::optionalPeak<&ActuatorSummary::peak_rod_speed>};
+inline constexpr ActuatorSummaryField kPeakTorque{"peak_torque", kUnitKilonewtonMetre,
+                                                  si::optionalPeak<&ActuatorSummary::peak_torque>};
+inline constexpr ActuatorSummaryField kMinLength{"min_length", kUnitMetre,
+                                                 si::actuator<&ActuatorSummary::min_length_m>};
+inline constexpr ActuatorSummaryField kMaxLength{"max_length", kUnitMetre,
+                                                 si::actuator<&ActuatorSummary::max_length_m>};
 
 } // namespace summaryfield
 
