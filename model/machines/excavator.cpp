@@ -220,40 +220,21 @@ std::span<const DofInfo> Excavator::dofs() const {
 
 std::span<const TaskKind> Excavator::taskKinds() const {
     static const std::vector<TaskKind> kinds = [] {
-        const TaskParamSpec soilClass{"soil_class",
-                                      TaskParamType::Number,
-                                      "",
-                                      3,
-                                      5,
-                                      false,
-                                      {},
-                                      "Soil class 3, 4 or 5; sets k_c from the machine's table."};
-        const TaskParamSpec kc{"k_c", TaskParamType::Number,
-                               "kPa", 0,
-                               1e5,   true,
-                               {},    "Specific cutting resistance; overrides soil_class."};
-        const TaskParamSpec cutDepth{"cut_depth", TaskParamType::Number,
-                                     "m",         0,
-                                     10,          true,
-                                     {},          "Chip thickness h (default 0.17 m)."};
-        const TaskParamSpec surfaceY{"surface_y",
-                                     TaskParamType::Number,
-                                     "m",
-                                     -1000,
-                                     1000,
-                                     false,
-                                     {},
-                                     "Height of the soil surface relative to the boom foot pin A "
-                                     "(default: the ground, −pin_A_height)."};
-        const TaskParamSpec undercarriage{"undercarriage",
-                                          TaskParamType::String,
-                                          "",
-                                          0,
-                                          0,
-                                          false,
-                                          {"crawler", "wheeled"},
-                                          "Sets the rolling resistance (crawler f_crawler, wheeled "
-                                          "f_wheeled); default: the machine's undercarriage."};
+        const TaskParamSpec soilClass =
+            parts::numberParam("soil_class", "", 3, 5, false,
+                               "Soil class 3, 4 or 5; sets k_c from the machine's table.");
+        const TaskParamSpec kc = parts::numberParam(
+            "k_c", "kPa", 0, 1e5, true, "Specific cutting resistance; overrides soil_class.");
+        const TaskParamSpec cutDepth =
+            parts::numberParam("cut_depth", "m", 0, 10, true, "Chip thickness h (default 0.17 m).");
+        const TaskParamSpec surfaceY =
+            parts::numberParam("surface_y", "m", -1000, 1000, false,
+                               "Height of the soil surface relative to the boom foot pin A "
+                               "(default: the ground, −pin_A_height).");
+        const TaskParamSpec undercarriage =
+            parts::textParam("undercarriage", {"crawler", "wheeled"},
+                             "Sets the rolling resistance (crawler f_crawler, wheeled "
+                             "f_wheeled); default: the machine's undercarriage.");
         const TaskParamSpec grade = parts::gradeParam();
         const TaskParamSpec rolling = parts::rollingResistanceParam(
             "Rolling-resistance coefficient f; overrides undercarriage.");

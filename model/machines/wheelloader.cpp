@@ -156,44 +156,22 @@ std::span<const TaskKind> WheelLoader::taskKinds() const {
         const TaskParamSpec surface = parts::groundSurfaceParam();
         const TaskParamSpec rolling =
             parts::rollingResistanceParam("Rolling-resistance coefficient f; overrides surface.");
-        const TaskParamSpec sp{"s_p", TaskParamType::Number,
-                               "m",   0,
-                               100,   true,
-                               {},    "Penetration depth: the pile face is at value_fin − s_p."};
-        const TaskParamSpec kp{"K_p",   TaskParamType::Number,
-                               "kN/m²", 0,
-                               1e5,     true,
-                               {},      "Penetration resistance; overrides material."};
-        const TaskParamSpec material{"material",
-                                     TaskParamType::String,
-                                     "",
-                                     0,
-                                     0,
-                                     false,
-                                     {"gravel", "blasted_rock"},
-                                     "Sets K_p from the machine (default gravel)."};
-        const TaskParamSpec fpen{
-            "f_pen", TaskParamType::Number,
-            "",      0,
-            1,       true,
-            {},      "Fill fraction after penetrating s_p (default: the machine's)."};
-        const TaskParamSpec inPile{"in_pile",
-                                   TaskParamType::Bool,
-                                   "",
-                                   0,
-                                   0,
-                                   false,
-                                   {},
-                                   "Curl in the pile: breakout force and the bucket fills to "
-                                   "m_max with the progress."};
-        const TaskParamSpec kc{"k_c", TaskParamType::Number,
-                               "kPa", 0,
-                               1e5,   true,
-                               {},    "Breakout cutting resistance (default: the machine's)."};
-        const TaskParamSpec hbo{"h_bo", TaskParamType::Number,
-                                "m",    0,
-                                10,     true,
-                                {},     "Breakout chip thickness (default: the machine's)."};
+        const TaskParamSpec sp = parts::numberParam(
+            "s_p", "m", 0, 100, true, "Penetration depth: the pile face is at value_fin − s_p.");
+        const TaskParamSpec kp = parts::numberParam("K_p", "kN/m²", 0, 1e5, true,
+                                                    "Penetration resistance; overrides material.");
+        const TaskParamSpec material = parts::textParam(
+            "material", {"gravel", "blasted_rock"}, "Sets K_p from the machine (default gravel).");
+        const TaskParamSpec fpen =
+            parts::numberParam("f_pen", "", 0, 1, true,
+                               "Fill fraction after penetrating s_p (default: the machine's).");
+        const TaskParamSpec inPile =
+            parts::boolParam("in_pile", "Curl in the pile: breakout force and the bucket fills to "
+                                        "m_max with the progress.");
+        const TaskParamSpec kc = parts::numberParam(
+            "k_c", "kPa", 0, 1e5, true, "Breakout cutting resistance (default: the machine's).");
+        const TaskParamSpec hbo = parts::numberParam(
+            "h_bo", "m", 0, 10, true, "Breakout chip thickness (default: the machine's).");
         return std::vector<TaskKind>{
             parts::driveTask(Travel, {grade, surface, rolling}),
             {"dig",

@@ -17,6 +17,10 @@ TaskParamSpec textParam(std::string_view key, std::vector<std::string_view> choi
     return TaskParamSpec{key, TaskParamType::String, "", 0, 0, false, std::move(choices), help};
 }
 
+TaskParamSpec boolParam(std::string_view key, std::string_view help) {
+    return TaskParamSpec{key, TaskParamType::Bool, "", 0, 0, false, {}, help};
+}
+
 TaskKind driveTask(int dof, std::vector<TaskParamSpec> params) {
     return {"drive", {},
             dof,     0,

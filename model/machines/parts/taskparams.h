@@ -20,6 +20,8 @@ TaskParamSpec numberParam(std::string_view key, std::string_view unit, double mi
 //! A string key of a task with its allowed values.
 TaskParamSpec textParam(std::string_view key, std::vector<std::string_view> choices,
                         std::string_view help);
+//! A bool key of a task.
+TaskParamSpec boolParam(std::string_view key, std::string_view help);
 
 //! One setting per task of the plan: `resolve(task, kind, setting)` fills it for the tasks whose
 //! kind the plan's machine knows (the others keep a default Setting).
