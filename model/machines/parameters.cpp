@@ -56,18 +56,17 @@ namespace lpg::spec {
 ParamSpec number(std::string_view key, std::string_view group, std::string_view label,
                  std::string_view symbol, std::string_view unit, double min, double max,
                  bool minOpen, ScaleLaw law, std::string_view help) {
-    ParamSpec s;
-    s.key = key;
-    s.group = group;
-    s.label = label;
-    s.symbol = symbol;
-    s.unit = unit;
-    s.min = min;
-    s.max = max;
-    s.min_open = minOpen;
-    s.scale = law;
-    s.help = help;
-    return s;
+    return {.key = key,
+            .group = group,
+            .label = label,
+            .symbol = symbol,
+            .unit = unit,
+            .min = min,
+            .max = max,
+            .min_open = minOpen,
+            .scale = law,
+            .choices = {},
+            .help = help};
 }
 
 ParamSpec length(std::string_view key, std::string_view group, std::string_view label,
