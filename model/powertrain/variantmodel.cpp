@@ -276,31 +276,22 @@ void mergeWarning(Warning& into, const Warning& next) {
     into.count += next.count;
 }
 
+//! The ledger's energies and masses that add up from stretch to stretch (besides the losses).
+constexpr double Ledger::*kLedgerSums[] = {
+    &Ledger::carrier,     &Ledger::work,       &Ledger::recoverable,      &Ledger::recovered,
+    &Ledger::aux,         &Ledger::standby,    &Ledger::fuel_kg,          &Ledger::h2_kg,
+    &Ledger::fc_out,      &Ledger::grid,       &Ledger::battery_terminal, &Ledger::battery_chemical,
+    &Ledger::prime_mover, &Ledger::pump_shaft, &Ledger::pump_hydraulic,   &Ledger::traction,
+    &Ledger::pto};
+
 } // namespace
 
 //! Folds a later stretch into `into` (sums add, first times stay).
 void mergeAcc(Acc& into, const Acc& n) {
-    Ledger& a = into.L;
-    const Ledger& b = n.L;
-    a.carrier += b.carrier;
-    a.work += b.work;
-    a.recoverable += b.recoverable;
-    a.recovered += b.recovered;
-    a.aux += b.aux;
-    a.standby += b.standby;
+    for (double Ledger::*sum : kLedgerSums)
+        into.L.*sum += n.L.*sum;
     for (std::size_t l = 0; l < kLossCount; ++l)
-        a.loss[l] += b.loss[l];
-    a.fuel_kg += b.fuel_kg;
-    a.h2_kg += b.h2_kg;
-    a.fc_out += b.fc_out;
-    a.grid += b.grid;
-    a.battery_terminal += b.battery_terminal;
-    a.battery_chemical += b.battery_chemical;
-    a.prime_mover += b.prime_mover;
-    a.pump_shaft += b.pump_shaft;
-    a.pump_hydraulic += b.pump_hydraulic;
-    a.traction += b.traction;
-    a.pto += b.pto;
+        into.L.loss[l] += n.L.loss[l];
     if (into.flows.size() < n.flows.size())
         into.flows.resize(n.flows.size(), 0.0);
     for (std::size_t i = 0; i < n.flows.size(); ++i)
