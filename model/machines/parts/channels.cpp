@@ -14,6 +14,15 @@ ChannelSpec channel(std::string name, std::string label, std::string unit, doubl
     return c;
 }
 
+void appendPowerChannels(std::vector<ChannelSpec>& out, const std::string& id,
+                         const std::string& label) {
+    out.push_back(channel(id + "_power_kW", label + " power", "kW", 1e-3, ChannelRole::Power, id));
+    out.push_back(
+        channel(id + "_demand_kW", label + " demand", "kW", 1e-3, ChannelRole::Demand, id));
+    out.push_back(channel(id + "_recoverable_kW", label + " recoverable", "kW", 1e-3,
+                          ChannelRole::Recoverable, id));
+}
+
 ActuatorPort actuatorPort(const std::string& id, std::string label, ActuatorKind kind,
                           std::string_view dof, std::string speed, std::string effort) {
     ActuatorPort a;

@@ -156,11 +156,7 @@ void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id
         p.limit.param = "p_max_bar";
     }
     out.push_back(std::move(p));
-    out.push_back(channel(id + "_power_kW", label + " power", "kW", 1e-3, ChannelRole::Power, id));
-    out.push_back(
-        channel(id + "_demand_kW", label + " demand", "kW", 1e-3, ChannelRole::Demand, id));
-    out.push_back(channel(id + "_recoverable_kW", label + " recoverable", "kW", 1e-3,
-                          ChannelRole::Recoverable, id));
+    appendPowerChannels(out, id, label);
 }
 
 void appendCylinderChannels(std::vector<ChannelSpec>& out, const std::string& id,

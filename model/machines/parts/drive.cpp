@@ -84,12 +84,7 @@ DriveSettings resolveDrive(const Task& task, double f, std::string_view surfaceK
 void appendDriveChannels(std::vector<ChannelSpec>& out) {
     out.push_back(
         channel("drive_force_kN", "Traction force", "kN", 1e-3, ChannelRole::Force, "drive"));
-    out.push_back(
-        channel("drive_power_kW", "Drive power", "kW", 1e-3, ChannelRole::Power, "drive"));
-    out.push_back(
-        channel("drive_demand_kW", "Drive demand", "kW", 1e-3, ChannelRole::Demand, "drive"));
-    out.push_back(channel("drive_recoverable_kW", "Drive recoverable", "kW", 1e-3,
-                          ChannelRole::Recoverable, "drive"));
+    appendPowerChannels(out, "drive", "Drive");
 }
 
 void checkAdhesion(const SampleBlock& b, const double* force, double mu, double mass) {

@@ -16,10 +16,7 @@ ParamSpec ptoInertiaSpec() {
 
 void appendPtoChannels(std::vector<ChannelSpec>& out) {
     out.push_back(channel("pto_torque_kNm", "PTO torque", "kNm", 1e-3, ChannelRole::Torque, "pto"));
-    out.push_back(channel("pto_power_kW", "PTO power", "kW", 1e-3, ChannelRole::Power, "pto"));
-    out.push_back(channel("pto_demand_kW", "PTO demand", "kW", 1e-3, ChannelRole::Demand, "pto"));
-    out.push_back(channel("pto_recoverable_kW", "PTO recoverable", "kW", 1e-3,
-                          ChannelRole::Recoverable, "pto"));
+    appendPowerChannels(out, "pto", "PTO");
 }
 
 ActuatorPort ptoPort(const DofInfo& shaft) {

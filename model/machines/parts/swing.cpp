@@ -39,12 +39,7 @@ void appendSwingChannels(std::vector<ChannelSpec>& out, double torque_limit_Nm,
     out.push_back(torque);
     out.push_back(channel("swing_friction_kNm", "Slewing-ring friction", "kNm", 1e-3,
                           ChannelRole::Friction, "swing"));
-    out.push_back(
-        channel("swing_power_kW", "Swing power", "kW", 1e-3, ChannelRole::Power, "swing"));
-    out.push_back(
-        channel("swing_demand_kW", "Swing demand", "kW", 1e-3, ChannelRole::Demand, "swing"));
-    out.push_back(channel("swing_recoverable_kW", "Swing recoverable", "kW", 1e-3,
-                          ChannelRole::Recoverable, "swing"));
+    appendPowerChannels(out, "swing", "Swing");
 }
 
 ActuatorPort swingPort(const DofInfo& swing, double D_eff, double p_back) {
