@@ -22,46 +22,24 @@ namespace lpg {
 std::span<const DraftImplement> draftImplements() {
     // machines.md Table 3.1 (ASABE D497 as reproduced in public code). The grain drill's A is
     // the 2–4 m class here; coefficientA() picks the class from the width.
+    // Texture factors F_i shared by implements of one kind (the seeding tools keep 1, 1, 1).
+    constexpr std::array<double, 3> plough{1, 0.70, 0.45};
+    constexpr std::array<double, 3> disk{1, 0.88, 0.78};
+    constexpr std::array<double, 3> cultivator{1, 0.85, 0.65};
     static const DraftImplement table[] = {
-        {"moldboard_plough",
-         "Moldboard plough",
-         652,
-         0,
-         5.1,
-         DraftUnit::WidthDepth,
-         {1, 0.70, 0.45}},
-        {"subsoiler", "Subsoiler", 226, 0, 1.8, DraftUnit::ToolDepth, {1, 0.70, 0.45}},
-        {"tandem_disk_primary",
-         "Tandem disk harrow, primary tillage",
-         309,
-         16,
-         0,
-         DraftUnit::Width,
-         {1, 0.88, 0.78}},
-        {"tandem_disk_secondary",
-         "Tandem disk harrow, secondary tillage",
-         216,
-         11.2,
-         0,
-         DraftUnit::Width,
-         {1, 0.88, 0.78}},
-        {"field_cultivator_primary",
-         "Field cultivator, primary tillage",
-         46,
-         2.8,
-         0,
-         DraftUnit::ToolDepth,
-         {1, 0.85, 0.65}},
-        {"field_cultivator_secondary",
-         "Field cultivator, secondary tillage",
-         32,
-         1.9,
-         0,
-         DraftUnit::ToolDepth,
-         {1, 0.85, 0.65}},
-        {"grain_drill", "Grain drill", 300, 0, 0, DraftUnit::Row, {1, 1, 1}},
-        {"row_planter_mounted", "Row planter, mounted", 500, 0, 0, DraftUnit::Row, {1, 1, 1}},
-        {"row_planter_drawn", "Row planter, drawn", 900, 0, 0, DraftUnit::Row, {1, 1, 1}},
+        {"moldboard_plough", "Moldboard plough", 652, 0, 5.1, DraftUnit::WidthDepth, plough},
+        {"subsoiler", "Subsoiler", 226, 0, 1.8, DraftUnit::ToolDepth, plough},
+        {"tandem_disk_primary", "Tandem disk harrow, primary tillage", 309, 16, 0, DraftUnit::Width,
+         disk},
+        {"tandem_disk_secondary", "Tandem disk harrow, secondary tillage", 216, 11.2, 0,
+         DraftUnit::Width, disk},
+        {"field_cultivator_primary", "Field cultivator, primary tillage", 46, 2.8, 0,
+         DraftUnit::ToolDepth, cultivator},
+        {"field_cultivator_secondary", "Field cultivator, secondary tillage", 32, 1.9, 0,
+         DraftUnit::ToolDepth, cultivator},
+        {"grain_drill", "Grain drill", 300, 0, 0, DraftUnit::Row},
+        {"row_planter_mounted", "Row planter, mounted", 500, 0, 0, DraftUnit::Row},
+        {"row_planter_drawn", "Row planter, drawn", 900, 0, 0, DraftUnit::Row},
     };
     return table;
 }
