@@ -10,6 +10,7 @@ packages=(
   fonts-dejavu-core xvfb xauth
   dpkg-dev file desktop-file-utils appstream clang-format lintian
   poppler-utils # pdfinfo and pdftotext read the PDF report back (test_ui_reportpdf)
+  python3-pandas # reads lpg-cli fleet's hourly CSV back (test_cli_fleet)
 )
 
 missing=()

@@ -41,6 +41,7 @@ set(LPG_MODEL_TESTS
     nrtc
     powertrainjson
     variability
+    fleet
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
@@ -61,6 +62,10 @@ add_dependencies(test_cli_powertrain lpg-cli)
 # lpg-cli ensemble and merge (variability.md §4).
 lpg_add_test(test_cli_ensemble cli/test_cli_ensemble.cpp)
 add_dependencies(test_cli_ensemble lpg-cli)
+
+# lpg-cli fleet (fleet.md §3): summary JSON, hourly CSV (read back by pandas), exit codes.
+lpg_add_test(test_cli_fleet cli/test_cli_fleet.cpp)
+add_dependencies(test_cli_fleet lpg-cli)
 
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
