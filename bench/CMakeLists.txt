@@ -24,3 +24,7 @@ lpg_set_warnings(bench_ensemble)
 add_executable(bench_startup bench_startup.cpp)
 target_link_libraries(bench_startup PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_startup)
+
+add_executable(bench_fleet bench_fleet.cpp)
+target_link_libraries(bench_fleet PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_fleet)
