@@ -80,8 +80,9 @@ target_compile_options(lpg_model PRIVATE
 # The powertrain's column passes sum their samples inside the loops: the vectorizer may
 # reassociate those sums (lanes), and must not turn the clearing loops into memset calls. The
 # sums are then the same for any thread count, and may differ from another CPU's in the last bit.
+# (-fno-tree-loop-distribute-patterns is GCC's; clang, of the fuzz preset, does not know it.)
 set_source_files_properties(powertrain/variantkernel.cpp PROPERTIES COMPILE_OPTIONS
-    "-fassociative-math;-fno-signed-zeros;-fno-tree-loop-distribute-patterns")
+    "-fassociative-math;-fno-signed-zeros;$<$<CXX_COMPILER_ID:GNU>:-fno-tree-loop-distribute-patterns>")
 
 # lpg::io — files, data directory, CSV/JSON on disk. The only part of model/ that uses QtCore.
 add_library(lpg_io STATIC
