@@ -415,6 +415,22 @@ void TestCliFleet::ownScenario() {
     QVERIFY(rows[0].startsWith("section,id,category,machines,hours_per_year,diesel_l,diesel_TWh"));
     QVERIFY(rows[1].startsWith("class,mh,industry,40,1500,"));
     QVERIFY(rows[2].startsWith("class,fl,logistics,100,800,"));
+    // Every row has the header's fields; the peak rows carry the JSON's peaks.
+    const qsizetype fields = rows[0].count(',');
+    QCOMPARE(rows.back(), QByteArray());
+    for (qsizetype i = 1; i + 1 < rows.size(); ++i)
+        QVERIFY2(rows[i].count(',') == fields, rows[i].constData());
+    for (const QString& c : kCarriers) {
+        const QByteArray prefix = "peak," + c.toUtf8() + "_MW,";
+        const auto row = std::find_if(rows.begin(), rows.end(),
+                                      [&](const QByteArray& x) { return x.startsWith(prefix); });
+        QVERIFY2(row != rows.end(), prefix.constData());
+        const QList<QByteArray> f = row->split(',');
+        const QJsonObject p = e["peaks"].toObject()[c + "_MW"].toObject();
+        QVERIFY(near(f[f.size() - 2].toDouble(), p["value"].toDouble(), 1e-12) ||
+                p["value"].toDouble() == 0);
+        QCOMPARE(QString::fromUtf8(f.back()), p["time"].toString());
+    }
 }
 
 // Exit codes: 1 scenario errors, 2 bad options, 3 unreadable files; nothing is written.

@@ -902,6 +902,34 @@ void TestFleet::planErrorsAndLookup() {
     QVERIFY(litres[0] > 0);
     QCOMPARE(litres[1], litres[0]);
     QCOMPARE(litres[2], litres[0]);
+
+    // The class's "machine" acts as the plan's own: an example id with {"scale_to_mass": 22000}
+    // gives the figures of a copy of the plan whose machine says so.
+    QFile exc(QString::fromStdString(io::examplePlanPath("excavator_truck_loading")));
+    QVERIFY(exc.open(QIODevice::ReadOnly));
+    std::string scaled = exc.readAll().toStdString();
+    const std::string machine = R"("machine": {"preset": "excavator_20t"})";
+    QVERIFY(scaled.find(machine) != std::string::npos);
+    scaled.replace(scaled.find(machine), machine.size(),
+                   R"("machine": {"preset": "excavator_20t", "scale_to_mass": 22000})");
+    writeText(dir.filePath("plans/exc22.lpg.json"), scaled);
+    const auto excavator = [&](const std::string& plan, const std::string& override) {
+        std::string text = scenarioWith(plan, "");
+        if (!override.empty())
+            text.replace(text.find("\"plans\""), 0, "\"machine\": " + override + ", ");
+        writeText(dir.filePath("e.lpg-fleet.json"), text);
+        const io::FleetRun run =
+            io::runFleetFile(dir.filePath("e.lpg-fleet.json").toStdString(), 1);
+        if (!run.ok())
+            qWarning("%s", qPrintable(lpgtest::allTexts(run.messages)));
+        return run.ok() ? run.result.classes.at(0).per_hour.diesel_l : -1.0;
+    };
+    const double plain = excavator("excavator_truck_loading", "");
+    const double overridden = excavator("excavator_truck_loading", R"({"scale_to_mass": 22000})");
+    const double copy = excavator("plans/exc22.lpg.json", "");
+    QVERIFY(plain > 0 && overridden > 0);
+    QVERIFY2(overridden != plain, qPrintable(text(overridden, plain)));
+    QCOMPARE(overridden, copy);
 }
 
 // §2.1: the use of one operating hour of a computed variant, against its shift figures.
