@@ -65,6 +65,7 @@ install(FILES
             ${PROJECT_SOURCE_DIR}/docs/machines-agri-industry.md
             ${PROJECT_SOURCE_DIR}/docs/powertrain.md
             ${PROJECT_SOURCE_DIR}/docs/cluster.md
+            ${PROJECT_SOURCE_DIR}/docs/fleet.md
             ${PROJECT_SOURCE_DIR}/docs/geometry.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg)
 # The build tree mirrors the installed documentation, so Help → Model documentation finds it
@@ -72,10 +73,12 @@ install(FILES
 # The pose-view pictures of the machines the documents show.
 set(LPG_DOC_PICTURES
     screenshots/pose-excavator.png screenshots/pose-wheel_loader.png
-    screenshots/pose-tractor.png screenshots/pose-forklift.png)
+    screenshots/pose-tractor.png screenshots/pose-forklift.png
+    screenshots/fleet.png screenshots/fleet-week.png)
 list(TRANSFORM LPG_DOC_PICTURES PREPEND ${PROJECT_SOURCE_DIR}/docs/ OUTPUT_VARIABLE LPG_DOC_PICTURE_FILES)
 install(FILES ${LPG_DOC_PICTURE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/lpg/screenshots)
-foreach(doc model.md machines.md machines-agri-industry.md powertrain.md cluster.md geometry.svg
+foreach(doc model.md machines.md machines-agri-industry.md powertrain.md cluster.md fleet.md
+        geometry.svg
         ${LPG_DOC_PICTURES})
     configure_file(${PROJECT_SOURCE_DIR}/docs/${doc} ${CMAKE_BINARY_DIR}/share/doc/lpg/${doc} COPYONLY)
 endforeach()

@@ -4,9 +4,11 @@
 
 #include "fleet/fleet.h"
 #include "io/fleetio.h"
+#include "io/library.h"
 #include "json/jsonwriter.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 namespace lpg::cli {
@@ -32,7 +34,15 @@ int cmdFleet(const Args& a) {
     }
     if (!checkOutputs(a, {"--summary", "--hourly"}))
         return kIoError;
-    const io::FleetRun run = io::runFleetFile(a.positional[0], threads);
+    // A file, or the id of a bundled scenario ("example_region").
+    std::string path = a.positional[0];
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        const std::string bundled = io::dataDirectory() + "/fleets/" + path + ".lpg-fleet.json";
+        if (std::filesystem::exists(bundled, ec))
+            path = bundled;
+    }
+    const io::FleetRun run = io::runFleetFile(path, threads);
     printMessages(run.messages, a.quiet);
     if (!run.ok()) {
         std::cerr << countsLine(run.messages) << "; no file was written\n";

@@ -72,7 +72,8 @@ Commands:
         Combine the partial summaries of one sharded ensemble.
   fleet SCENARIO [--summary FILE.json|FILE.csv] [--hourly FILE.csv]
           [--by class|category|carrier] [--threads T]
-        A region's fleet (*.lpg-fleet.json, fleet.md): every class's plans computed
+        A region's fleet (a *.lpg-fleet.json file or the id of a bundled scenario,
+        e.g. example_region; fleet.md): every class's plans computed
         with its powertrains; print the annual table (fuel l and TWh, grid TWh, H2 t
         and TWh, CO2 t, operating hours, peak MW per carrier); write the summary and
         the hourly load curve of the year in local time (MW per carrier; --by adds
