@@ -1,7 +1,7 @@
 # Entry points: lpg-cli (headless; links only the core) and the lpg GUI (only main.cpp; the
 # application itself is the lpg::ui library).
 add_executable(lpg-cli cli/main.cpp cli/common.h cli/ensemblecommands.cpp
-    cli/fleetcommand.cpp)
+    cli/fleetcommand.cpp cli/measurecommands.cpp)
 target_link_libraries(lpg-cli PRIVATE lpg::io)
 target_compile_definitions(lpg-cli PRIVATE LPG_VERSION="${PROJECT_VERSION}")
 lpg_set_warnings(lpg-cli)

@@ -1,5 +1,6 @@
 # lpg::model — the computation core: plain C++20 + Eigen, no Qt.
 add_library(lpg_model STATIC
+    core/civil.h
     core/fastmath.cpp core/fastmath.h
     core/memory.cpp core/memory.h
     core/messages.cpp core/messages.h
@@ -13,6 +14,9 @@ add_library(lpg_model STATIC
     json/jsonparser.cpp json/jsonparser.h
     json/jsonvalue.cpp json/jsonvalue.h
     json/jsonwriter.cpp json/jsonwriter.h
+    measure/compare.cpp measure/compare.h
+    measure/logmap.cpp measure/logmap.h
+    measure/logreader.cpp measure/logreader.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h
     machines/boomarmmechanics.cpp
     machines/excavator.cpp machines/excavator.h

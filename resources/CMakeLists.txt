@@ -28,15 +28,20 @@ set(LPG_POWERTRAINS
 set(LPG_FLEETS
     fleets/example_region.lpg-fleet.json
 )
+set(LPG_MEASUREMENTS
+    measurements/material_handler_synthetic_log.csv
+    measurements/material_handler_synthetic.lpg-map.json
+)
 set(LPG_LISTINGS
     listings/paper_listing2.txt
     listings/paper_listing3.txt
 )
-foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_POWERTRAINS LPG_FLEETS LPG_LISTINGS)
+foreach(f IN LISTS LPG_PRESETS LPG_EXAMPLES LPG_POWERTRAINS LPG_FLEETS LPG_MEASUREMENTS LPG_LISTINGS)
     configure_file(${f} ${LPG_BUILD_DATA_DIR}/${f} COPYONLY)
 endforeach()
 install(FILES ${LPG_PRESETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/machines)
 install(FILES ${LPG_EXAMPLES} DESTINATION ${LPG_INSTALL_DATA_DIR}/examples)
 install(FILES ${LPG_LISTINGS} DESTINATION ${LPG_INSTALL_DATA_DIR}/listings)
 install(FILES ${LPG_FLEETS} DESTINATION ${LPG_INSTALL_DATA_DIR}/fleets)
+install(FILES ${LPG_MEASUREMENTS} DESTINATION ${LPG_INSTALL_DATA_DIR}/measurements)
 install(FILES ${LPG_POWERTRAINS} DESTINATION ${LPG_INSTALL_DATA_DIR}/powertrains)

@@ -70,6 +70,12 @@ Commands:
         Write variant V as an ordinary plan (cycles and copies expanded).
   merge PART.json... -o FILE.json [--table FILE.csv] [--ldc FILE.csv] [--bands FILE.csv]
         Combine the partial summaries of one sharded ensemble.
+  compare PLAN LOG --map MAP.lpg-map.json [--align CHANNEL] [--max-lag S | --lag S]
+          [--summary FILE.json] [--csv FILE.csv]
+        Compare the plan with a measured log (measurements.md): the log mapped onto
+        LPG's channels, resampled onto the plan's dt, aligned by the lag that maximises
+        the correlation of the reference channel (or --lag), and per channel rmse, mae,
+        bias, nrmse, r, r2, energies and peaks; --csv writes the aligned series.
   fleet SCENARIO [--summary FILE.json|FILE.csv] [--hourly FILE.csv]
           [--by class|category|carrier] [--threads T]
         A region's fleet (a *.lpg-fleet.json file or the id of a bundled scenario,
@@ -115,7 +121,8 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
         "--csv",      "--summary", "--dt",           "--repeat",     "--locale", "-o",
         "--output",   "--machine", "--mass",         "--powertrain", "--sankey", "--nrtc",
         "--variants", "--seed",    "--operator",     "--shard",      "--table",  "--ldc",
-        "--bands",    "--window",  "--emit-variant", "--threads",    "--hourly", "--by"};
+        "--bands",    "--window",  "--emit-variant", "--threads",    "--hourly", "--by",
+        "--map",      "--align",   "--max-lag",      "--lag"};
     for (int i = 1; i < argc; ++i) {
         std::string s = argv[i];
         if (s == "-h" || s == "--help") {
@@ -666,5 +673,7 @@ int main(int argc, char** argv) {
         return cmdMerge(*args);
     if (cmd == "fleet")
         return cmdFleet(*args);
+    if (cmd == "compare")
+        return cmdCompare(*args);
     return usageError("unknown command '" + cmd + "'");
 }

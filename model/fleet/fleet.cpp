@@ -1,5 +1,6 @@
 #include "fleet/fleet.h"
 
+#include "core/civil.h"
 #include "core/numberformat.h"
 #include "core/text.h"
 #include "powertrain/components.h"
@@ -85,36 +86,9 @@ namespace {
 
 constexpr std::int64_t kDay = 86400;
 
-//! Days since 1970-01-01 of a civil date (H. Hinnant's algorithm).
-std::int64_t daysFromCivil(std::int64_t y, int m, int d) {
-    y -= m <= 2;
-    const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-    const std::int64_t yoe = y - era * 400;
-    const std::int64_t doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-    const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    return era * 146097 + doe - 719468;
-}
-
-struct Civil {
-    std::int64_t y;
-    int m, d;
-};
-
-Civil civilFromDays(std::int64_t z) {
-    z += 719468;
-    const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-    const std::int64_t doe = z - era * 146097;
-    const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-    const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    const std::int64_t mp = (5 * doy + 2) / 153;
-    const int d = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
-    const int m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
-    return {yoe + era * 400 + (m <= 2), m, d};
-}
-
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
-    return a / b - ((a % b != 0) && ((a < 0) != (b < 0)));
-}
+using civil::civilFromDays;
+using civil::daysFromCivil;
+using civil::floorDiv;
 
 //! The UTC instant of a local wall time (the earlier one where a wall time repeats).
 std::int64_t utcOfLocal(std::int64_t local, const std::function<int(std::int64_t)>& offsetAt) {
@@ -143,7 +117,7 @@ Calendar makeCalendar(int year, const std::string& zone,
         h.offset_s = offsetAt(h.utc);
         const std::int64_t local = h.utc + h.offset_s;
         const std::int64_t day = floorDiv(local, kDay);
-        const Civil cv = civilFromDays(day);
+        const civil::Date cv = civilFromDays(day);
         h.month = cv.m;
         h.yday = static_cast<int>(day - d0 + 1);
         h.weekday = static_cast<int>(((day % 7) + 7 + 3) % 7 + 1); // 1970-01-01 was a Thursday
@@ -155,7 +129,7 @@ Calendar makeCalendar(int year, const std::string& zone,
 std::string isoTime(const Hour& h) {
     const std::int64_t local = h.utc + h.offset_s;
     const std::int64_t day = floorDiv(local, kDay);
-    const Civil cv = civilFromDays(day);
+    const civil::Date cv = civilFromDays(day);
     const std::int64_t sod = local - day * kDay;
     const int off = std::abs(h.offset_s);
     char buf[48];
