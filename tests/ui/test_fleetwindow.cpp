@@ -262,6 +262,17 @@ void TestFleetWindow::screenshots() {
     w.chart()->setWindow(static_cast<double>(peak) - 24 * 3, static_cast<double>(peak) + 24 * 4);
     QCoreApplication::processEvents();
     QVERIFY(w.chart()->grab().save(screenshotDir() + QStringLiteral("/fleet-week.png")));
+    // A small window still shows the table, the mix and the four panels (checked by eye).
+    w.chart()->resetZoom();
+    w.resize(760, 540);
+    QCoreApplication::processEvents();
+    QVERIFY(w.grab().save(screenshotDir() + QStringLiteral("/fleet-small.png")));
+    // The empty state, before a scenario is open.
+    FleetWindow empty;
+    empty.resize(900, 600);
+    empty.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&empty));
+    QVERIFY(empty.grab().save(screenshotDir() + QStringLiteral("/fleet-empty.png")));
 }
 
 QTEST_MAIN(TestFleetWindow)

@@ -311,7 +311,9 @@ void FleetLoadChart::paintEvent(QPaintEvent*) {
         p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
         for (int k = 0; k < panels; ++k) {
             const QRectF panel(area.left(), area.top() + k * (ph + gap), area.width(), ph);
-            const QString text = readout(static_cast<fleet::Carrier>(k));
+            const QString text =
+                fm.elidedText(readout(static_cast<fleet::Carrier>(k)), Qt::ElideRight,
+                              static_cast<int>(panel.width()) - 16);
             const QRectF box = fm.boundingRect(panel.adjusted(6, 0, -6, 0).toRect(),
                                                Qt::AlignRight | Qt::AlignTop, text);
             const QRectF padded = box.adjusted(-3, 1, 3, 3);

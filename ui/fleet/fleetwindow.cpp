@@ -145,6 +145,8 @@ FleetWindow::FleetWindow(QWidget* parent)
     };
     connect(table_, &FleetTableModel::editRefused, this, refused);
     connect(mix_, &FleetMixModel::editRefused, this, refused);
+    tableView_->resizeColumnsToContents();
+    mixView_->resizeColumnsToContents();
     updateTitle();
     resize(1200, 820);
 }
