@@ -37,11 +37,7 @@ using namespace lpg::ui;
 
 namespace {
 
-QString screenshotDir() {
-    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
-    QDir().mkpath(dir);
-    return dir;
-}
+using lpg::ui::test::screenshotDir;
 
 QuantitySpinBox* spinAt(EnsemblePanel& panel, int i) {
     return panel.findChildren<QuantitySpinBox*>().at(i);

@@ -29,11 +29,7 @@ using namespace lpg::ui;
 
 namespace {
 
-QString screenshotDir() {
-    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
-    QDir().mkpath(dir);
-    return dir;
-}
+using lpg::ui::test::screenshotDir;
 
 std::string examplePath() {
     return io::dataDirectory() + "/fleets/example_region.lpg-fleet.json";

@@ -139,11 +139,7 @@ QPalette darkPalette() {
     return p;
 }
 
-QString screenshotDir() {
-    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
-    QDir().mkpath(dir);
-    return dir;
-}
+using lpg::ui::test::screenshotDir;
 
 } // namespace
 

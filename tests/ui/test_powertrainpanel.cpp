@@ -56,11 +56,7 @@ json::Value parse(const char* text) {
     return r.value;
 }
 
-QString screenshotDir() {
-    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
-    QDir().mkpath(dir);
-    return dir;
-}
+using lpg::ui::test::screenshotDir;
 
 } // namespace
 

@@ -12,6 +12,7 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
 #include <QMessageBox>
 #include <QStandardPaths>
@@ -30,6 +31,13 @@ inline bool toolBarOverflows(const QWidget* widget) {
     const auto* chevron =
         bar ? bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button")) : nullptr;
     return !bar || (chevron && !chevron->isHidden());
+}
+
+//! build/…/screenshots (created): where the UI tests write the README's screenshots.
+inline QString screenshotDir() {
+    const QString dir = QStringLiteral(LPG_BINARY_DIR "/screenshots");
+    QDir().mkpath(dir);
+    return dir;
 }
 
 inline void isolateSettings() {
