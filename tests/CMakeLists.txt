@@ -42,6 +42,7 @@ set(LPG_MODEL_TESTS
     powertrainjson
     variability
     fleet
+    logcompare
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
