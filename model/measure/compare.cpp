@@ -109,8 +109,15 @@ Comparison compareLog(const Profile& profile, const Log& log, const LogMap& map,
     const double dt = profile.dt;
     if (log.rows() < 2 || map.channels.empty() || profile.size == 0 || !(dt > 0))
         return c;
-    const std::size_t Nm = static_cast<std::size_t>(std::floor(log.time.back() / dt + 1e-9)) + 1;
     const std::size_t Ns = profile.size;
+    // The log's samples on the plan's grid, but only as many as a lag in range can meet (the
+    // plan's length plus the largest lag): a log far longer than the plan, or a time column in
+    // ms mapped as s, must not allocate its whole span (nor overflow the cast).
+    const double lagLimit =
+        options.lag_s ? std::fabs(*options.lag_s) : std::max(0.0, options.max_lag_s);
+    const double span = std::floor(log.time.back() / dt + 1e-9) + 1;
+    const double reach = static_cast<double>(Ns) + std::ceil(lagLimit / dt) + 1;
+    const std::size_t Nm = static_cast<std::size_t>(std::min(span, reach));
     // Resample every channel; the simulated series in display units.
     std::vector<std::vector<double>> meas(map.channels.size()), sim(map.channels.size());
     std::vector<std::pair<double, double>> logGaps;
