@@ -382,7 +382,8 @@ Log readLog(const std::string& path, const LogMap& map, Messages& messages) {
         t *= timeScale;
         if (log.time.empty())
             t0 = t;
-        if (!(t > previous)) {
+        // Strictly increasing as stored (t − t0): far from t0 two times may round to one.
+        if (!(t - t0 > previous - t0)) {
             fail(in.line(), map.time_column,
                  substitute(
                      translate("Measurements", "the time does not increase (%1 s after %2 s)"),
