@@ -2,7 +2,7 @@
 # they are built with a replay main (replay_main.cpp) and CTest runs them over the seed and
 # regression corpora and seeded mutations of those.
 set(LPG_FUZZ_MUTATIONS 3000 CACHE STRING "Mutated inputs per fuzz target in test_fuzz_*")
-set(LPG_FUZZ_TARGETS fuzz_plan fuzz_listing fuzz_fleet)
+set(LPG_FUZZ_TARGETS fuzz_plan fuzz_listing fuzz_fleet fuzz_logreader)
 foreach(t IN LISTS LPG_FUZZ_TARGETS)
     if(LPG_FUZZ)
         add_executable(${t} ${t}.cpp fuzzcommon.h)
@@ -14,9 +14,9 @@ foreach(t IN LISTS LPG_FUZZ_TARGETS)
     target_link_libraries(${t} PRIVATE lpg::io)
     lpg_set_warnings(${t})
     if(LPG_BUILD_TESTS AND NOT LPG_FUZZ)
-        # test_fuzz_plan, test_fuzz_listing, test_fuzz_fleet: the fuzz smoke of the test suite.
-        # Every seed and regression input, then LPG_FUZZ_MUTATIONS seeded mutations of them (a
-        # few seconds).
+        # test_fuzz_plan, test_fuzz_listing, test_fuzz_fleet, test_fuzz_logreader: the fuzz
+        # smoke of the test suite. Every seed and regression input, then LPG_FUZZ_MUTATIONS
+        # seeded mutations of them (a few seconds).
         string(REPLACE "fuzz_" "" corpus ${t})
         add_test(NAME test_fuzz_${corpus}
                  COMMAND ${t} --mutations ${LPG_FUZZ_MUTATIONS} --seed 1

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang + libclang-rt-14-dev) and runs each for SECONDS.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET…]
-#        (default: 600 s, fuzz_plan, fuzz_listing and fuzz_fleet)
+#        (default: 600 s, fuzz_plan, fuzz_listing, fuzz_fleet and fuzz_logreader)
 # New crashing inputs land in fuzz/artifacts/ and the script exits 1; copy them to
 # fuzz/regression/<corpus>/ so CTest (test_fuzz_<corpus>) replays them from then on.
-# The test suite's fuzz smoke is test_fuzz_plan / test_fuzz_listing / test_fuzz_fleet (no clang
-# needed).
+# The test suite's fuzz smoke is test_fuzz_plan / test_fuzz_listing / test_fuzz_fleet /
+# test_fuzz_logreader (no clang needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_plan fuzz_listing fuzz_fleet)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_plan fuzz_listing fuzz_fleet fuzz_logreader)
 missing=()
 for p in clang libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
