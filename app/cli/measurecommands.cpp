@@ -21,14 +21,17 @@ namespace lpg::cli {
 
 namespace {
 
-//! Reads a mapping file; errors are printed. nullopt on failure.
-std::optional<meas::LogMap> loadMap(const std::string& path) {
+//! Reads a mapping file; errors are printed. nullopt on failure, with `exit` kIoError for a file
+//! that cannot be read and kPlanError for a bad mapping.
+std::optional<meas::LogMap> loadMap(const std::string& path, int& exit) {
     std::string error;
     const auto text = io::readFile(path, error, 4u << 20);
     if (!text) {
         std::cerr << "error: " << error << "\n";
+        exit = kIoError;
         return std::nullopt;
     }
+    exit = kPlanError;
     const json::ParseResult r = json::parse(*text);
     if (!r) {
         std::cerr << "error: " << path << ": " << r.error->toString() << "\n";
@@ -40,6 +43,7 @@ std::optional<meas::LogMap> loadMap(const std::string& path) {
         std::cerr << "error: " << path << ": " << msg.text << "\n";
     if (m.hasErrors())
         return std::nullopt;
+    exit = kOk;
     return map;
 }
 
@@ -81,9 +85,9 @@ int cmdCompare(const Args& a) {
         opt.align = *v;
     if (!checkOutputs(a, {"--summary", "--csv"}))
         return kIoError;
-    std::optional<meas::LogMap> map = loadMap(*mapPath);
+    std::optional<meas::LogMap> map = loadMap(*mapPath, exit);
     if (!map)
-        return kPlanError;
+        return exit;
     Loaded l = loadPlan(a.positional[0]);
     if (l.exitCode != kOk)
         return l.exitCode;
@@ -106,7 +110,14 @@ int cmdCompare(const Args& a) {
             return c.profile.layout.specs[static_cast<std::size_t>(i)].unit;
         },
         m);
-    if (!m.hasErrors()) {
+    // A unit that does not fit or an unknown channel key: the mapping file's error.
+    if (m.hasErrors()) {
+        for (const Message& msg : m.items())
+            std::cerr << "error: " << *mapPath << ": " << msg.text << "\n";
+        std::cerr << countsLine(m) << "; no file was written\n";
+        return kPlanError;
+    }
+    {
         const meas::Log log = meas::readLog(a.positional[1], *map, m);
         if (!m.hasErrors()) {
             const meas::Comparison cmp = meas::compareLog(c.profile, log, *map, opt, m);
