@@ -68,6 +68,10 @@ add_dependencies(test_cli_ensemble lpg-cli)
 lpg_add_test(test_cli_fleet cli/test_cli_fleet.cpp)
 add_dependencies(test_cli_fleet lpg-cli)
 
+# lpg-cli compare (measurements.md §2, §4): the bundled synthetic log, summary JSON, CSV, exit codes.
+lpg_add_test(test_cli_compare cli/test_cli_compare.cpp)
+add_dependencies(test_cli_compare lpg-cli)
+
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
     set(LPG_UI_TESTS
