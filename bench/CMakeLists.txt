@@ -28,3 +28,7 @@ lpg_set_warnings(bench_startup)
 add_executable(bench_fleet bench_fleet.cpp)
 target_link_libraries(bench_fleet PRIVATE lpg::io benchmark::benchmark)
 lpg_set_warnings(bench_fleet)
+
+add_executable(bench_logcompare bench_logcompare.cpp)
+target_link_libraries(bench_logcompare PRIVATE lpg::io benchmark::benchmark)
+lpg_set_warnings(bench_logcompare)
