@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace lpg::meas {
 
@@ -31,14 +32,25 @@ std::vector<double> decimate(const std::vector<double>& x, std::size_t D) {
 std::vector<double> resample(const std::vector<double>& time, const std::vector<double>& values,
                              double dt, std::size_t samples, double maxGap,
                              std::vector<std::pair<double, double>>* gaps) {
-    std::vector<double> tv, vv;
-    tv.reserve(time.size());
-    vv.reserve(time.size());
-    for (std::size_t i = 0; i < time.size() && i < values.size(); ++i)
-        if (std::isfinite(values[i])) {
-            tv.push_back(time[i]);
-            vv.push_back(values[i]);
-        }
+    // The finite rows; without a gap (the usual case) the log's own arrays, not a copy.
+    const std::size_t rows = std::min(time.size(), values.size());
+    const bool complete =
+        std::all_of(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rows),
+                    [](double v) { return std::isfinite(v); });
+    std::vector<double> tcopy, vcopy;
+    if (!complete) {
+        tcopy.reserve(rows);
+        vcopy.reserve(rows);
+        for (std::size_t i = 0; i < rows; ++i)
+            if (std::isfinite(values[i])) {
+                tcopy.push_back(time[i]);
+                vcopy.push_back(values[i]);
+            }
+    }
+    const std::span<const double> tv =
+        complete ? std::span<const double>(time.data(), rows) : std::span<const double>(tcopy);
+    const std::span<const double> vv =
+        complete ? std::span<const double>(values.data(), rows) : std::span<const double>(vcopy);
     std::vector<double> out(samples, kNaN);
     if (tv.empty()) {
         if (gaps && !time.empty())
@@ -134,9 +146,9 @@ Comparison compareLog(const Profile& profile, const Log& log, const LogMap& map,
         }
         const auto& column = profile.columns[static_cast<std::size_t>(col)];
         const double scale = profile.layout.specs[static_cast<std::size_t>(col)].scale;
-        sim[i].resize(Ns);
+        sim[i].reserve(Ns);
         for (std::size_t k = 0; k < Ns; ++k)
-            sim[i][k] = column[static_cast<Eigen::Index>(k)] * scale;
+            sim[i].push_back(column[static_cast<Eigen::Index>(k)] * scale);
     }
     // The reference channel.
     std::size_t ref = 0;
@@ -232,14 +244,25 @@ Comparison compareLog(const Profile& profile, const Log& log, const LogMap& map,
         ChannelMetrics m;
         m.channel = map.channels[i].channel;
         m.column = map.channels[i].column;
-        std::vector<double> s(sim[i].begin() + k0, sim[i].begin() + k1);
-        std::vector<double> y(static_cast<std::size_t>(k1 - k0));
-        for (long k = k0; k < k1; ++k)
-            y[static_cast<std::size_t>(k - k0)] = meas[i][static_cast<std::size_t>(k + L)];
+        // The overlap's samples, in the resampled series' own memory: s[k − k0] = sim[k] and
+        // y[k − k0] = meas[k + L] for k in [k0, k1).
+        const auto window = [k0, k1](std::vector<double>& v, long start) {
+            v.erase(v.begin(), v.begin() + start);
+            v.resize(static_cast<std::size_t>(k1 - k0));
+            return std::move(v);
+        };
+        std::vector<double> s = window(sim[i], k0);
+        std::vector<double> y = window(meas[i], k0 + L);
         double n = 0, se = 0, sa = 0, sb = 0, maxE = 0, sy = 0, ymin = 0, ymax = 0;
+        double pn = 0, ps = 0, py = 0; // laggedCorrelation(s, y, 0)'s first pass, inline
         for (std::size_t k = 0; k < s.size(); ++k) {
             if (!std::isfinite(y[k]))
                 continue;
+            if (std::isfinite(s[k])) {
+                pn += 1;
+                ps += s[k];
+                py += y[k];
+            }
             const double e = s[k] - y[k];
             if (n == 0)
                 ymin = ymax = y[k];
@@ -261,13 +284,24 @@ Comparison compareLog(const Profile& profile, const Log& log, const LogMap& map,
             m.bias = sb / n;
             m.max_abs_error = maxE;
             m.nrmse = ymax > ymin ? m.rmse / (ymax - ymin) : kNaN;
+            // Σ(y − ȳ)² and the Pearson r of laggedCorrelation(s, y, 0) in one pass (the same
+            // operations in the same order: the same numbers).
             const double ym = sy / n;
-            double syy = 0;
-            for (std::size_t k = 0; k < s.size(); ++k)
-                if (std::isfinite(y[k]))
-                    syy += (y[k] - ym) * (y[k] - ym);
+            const double ms = pn > 0 ? ps / pn : 0, my = pn > 0 ? py / pn : 0;
+            double syy = 0, rss = 0, ryy = 0, rsy = 0;
+            for (std::size_t k = 0; k < s.size(); ++k) {
+                const double yk = y[k], sk = s[k];
+                if (!std::isfinite(yk))
+                    continue;
+                syy += (yk - ym) * (yk - ym);
+                if (std::isfinite(sk)) {
+                    rss += (sk - ms) * (sk - ms);
+                    ryy += (yk - my) * (yk - my);
+                    rsy += (sk - ms) * (yk - my);
+                }
+            }
             m.r2 = syy > 0 ? 1 - se / syy : kNaN;
-            m.r = laggedCorrelation(s, y, 0);
+            m.r = pn < 3 || rss <= 0 || ryy <= 0 ? kNaN : rsy / std::sqrt(rss * ryy);
         }
         const int col = profile.find(m.channel);
         if (profile.layout.specs[static_cast<std::size_t>(col)].unit == "kW") {

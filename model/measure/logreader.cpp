@@ -9,6 +9,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -19,6 +21,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 //! Reads a file line by line in 1 MiB chunks (CRLF and LF); a line stays valid until the next.
+//! One buffer, neither zero-filled nor reallocated per chunk (it grows only for a line longer
+//! than itself).
 class LineReader {
 public:
     explicit LineReader(const std::string& path)
@@ -28,26 +32,38 @@ public:
 
     bool next(std::string_view& out) {
         for (;;) {
-            const std::size_t nl = buf_.find('\n', pos_);
-            if (nl != std::string::npos) {
-                out = std::string_view(buf_).substr(pos_, nl - pos_);
-                pos_ = nl + 1;
+            const char* b = buf_.get() + pos_;
+            if (const void* nl = pos_ < end_ ? std::memchr(b, '\n', end_ - pos_) : nullptr) {
+                const char* e = static_cast<const char*>(nl);
+                out = std::string_view(b, static_cast<std::size_t>(e - b));
+                pos_ = static_cast<std::size_t>(e - buf_.get()) + 1;
                 return finish(out);
             }
             if (eof_) {
-                if (pos_ >= buf_.size())
+                if (pos_ >= end_)
                     return false;
-                out = std::string_view(buf_).substr(pos_);
-                pos_ = buf_.size();
+                out = std::string_view(b, end_ - pos_);
+                pos_ = end_;
                 return finish(out);
             }
-            buf_.erase(0, pos_);
+            // The partial line to the front, then fill the rest of the buffer.
+            const std::size_t rest = end_ - pos_;
+            if (rest == capacity_) {
+                const std::size_t bigger = std::max(kChunk, 2 * capacity_);
+                std::unique_ptr<char[]> grown(new char[bigger]);
+                if (rest > 0)
+                    std::memcpy(grown.get(), b, rest);
+                buf_ = std::move(grown);
+                capacity_ = bigger;
+            } else if (rest > 0 && pos_ > 0) {
+                std::memmove(buf_.get(), b, rest);
+            }
             pos_ = 0;
-            const std::size_t old = buf_.size();
-            buf_.resize(old + kChunk);
-            const std::size_t got = std::fread(buf_.data() + old, 1, kChunk, file_.get());
-            buf_.resize(old + got);
-            if (got < kChunk)
+            end_ = rest;
+            const std::size_t want = capacity_ - end_;
+            const std::size_t got = std::fread(buf_.get() + end_, 1, want, file_.get());
+            end_ += got;
+            if (got < want)
                 eof_ = true;
         }
     }
@@ -63,8 +79,8 @@ private:
     }
     static constexpr std::size_t kChunk = 1u << 20;
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
-    std::string buf_;
-    std::size_t pos_ = 0;
+    std::unique_ptr<char[]> buf_;
+    std::size_t capacity_ = 0, pos_ = 0, end_ = 0;
     bool eof_ = false;
     int line_ = 0;
 };
@@ -351,9 +367,31 @@ Log readLog(const std::string& path, const LogMap& map, Messages& messages) {
     log.values.assign(map.channels.size(), {});
     double t0 = 0, previous = -std::numeric_limits<double>::infinity();
     const double timeScale = map.time_unit == TimeUnit::Milliseconds ? 1e-3 : 1.0;
+    // Room for every row, estimated from the file's size and the first rows' length (no
+    // reallocation and copy of the columns while they grow; bounded by the shortest row that can
+    // hold the mapped columns).
+    std::error_code sizeError;
+    const auto fileSize = std::filesystem::file_size(path, sizeError);
+    std::size_t sampleBytes = 0, sampleRows = 0;
+    constexpr std::size_t kSampleRows = 256;
+    const auto reserve = [&](std::size_t rows) {
+        log.time.reserve(rows);
+        for (std::vector<double>& v : log.values)
+            v.reserve(rows);
+    };
     while (in.next(line)) {
         if (trim(line).empty())
             continue;
+        if (!sizeError && sampleRows < kSampleRows) {
+            sampleBytes += line.size() + 1;
+            if (++sampleRows == kSampleRows) {
+                const double perRow = static_cast<double>(sampleBytes) / kSampleRows;
+                const double rows = static_cast<double>(fileSize) / perRow * 1.05 + 16;
+                const double most =
+                    static_cast<double>(fileSize) / static_cast<double>(maxCol + 1) + 16;
+                reserve(static_cast<std::size_t>(std::min(rows, most)));
+            }
+        }
         splitFields(line, log.delimiter, fields, store);
         if (static_cast<int>(fields.size()) <= maxCol) {
             fail(in.line(), std::string(),
