@@ -42,6 +42,7 @@ set(LPG_MODEL_TESTS
     powertrainjson
     variability
     fleet
+    logcompare
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)
@@ -66,6 +67,10 @@ add_dependencies(test_cli_ensemble lpg-cli)
 # lpg-cli fleet (fleet.md §3): summary JSON, hourly CSV (read back by pandas), exit codes.
 lpg_add_test(test_cli_fleet cli/test_cli_fleet.cpp)
 add_dependencies(test_cli_fleet lpg-cli)
+
+# lpg-cli compare (measurements.md §2, §4): the bundled synthetic log, summary JSON, CSV, exit codes.
+lpg_add_test(test_cli_compare cli/test_cli_compare.cpp)
+add_dependencies(test_cli_compare lpg-cli)
 
 # Widget tests: real widgets on the offscreen platform (QT_QPA_PLATFORM=offscreen above).
 if(LPG_BUILD_GUI)
