@@ -8,6 +8,7 @@
 
 #include "benchplans.h"
 
+#include "core/memory.h"
 #include "measure/compare.h"
 #include "measure/logmap.h"
 #include "measure/logreader.h"
@@ -142,6 +143,10 @@ meas::LogMap mapping() {
     }
     return map;
 }
+
+// As lpg-cli compare does: the heap on huge pages before anything is allocated (the page
+// faults of ~200 MB of fresh columns dominate otherwise on a VM).
+[[maybe_unused]] const bool kHugePages = (useHugePageHeap(std::size_t{512} << 20), true);
 
 void BM_ReadLog(benchmark::State& state) {
     const auto [log, mapFile] = files();

@@ -2,6 +2,7 @@
 
 #include "common.h"
 
+#include "core/memory.h"
 #include "core/numberformat.h"
 #include "io/files.h"
 #include "measure/compare.h"
@@ -85,6 +86,9 @@ int cmdCompare(const Args& a) {
         opt.align = *v;
     if (!checkOutputs(a, {"--summary", "--csv"}))
         return kIoError;
+    // The profile, the log's columns and their resampled copies are fresh heap: on huge pages
+    // they cost a few faults instead of tens of thousands (before any thread starts).
+    useHugePageHeap(std::size_t{512} << 20);
     std::optional<meas::LogMap> map = loadMap(*mapPath, exit);
     if (!map)
         return exit;
