@@ -1027,6 +1027,10 @@
         <source>the computation was cancelled</source>
         <translation>die Berechnung wurde abgebrochen</translation>
     </message>
+    <message>
+        <source>neither a bundled example (lpg-cli examples lists them) nor a file (%1)</source>
+        <translation>weder ein mitgeliefertes Beispiel (lpg-cli examples listet sie) noch eine Datei (%1)</translation>
+    </message>
 </context>
 <context>
     <name>Implement</name>
@@ -2863,6 +2867,137 @@
     <message>
         <source>wheeled</source>
         <translation>Mobil</translation>
+    </message>
+</context>
+<context>
+    <name>Measurements</name>
+    <message>
+        <source>channels.%1: the plan has no such channel</source>
+        <translation>channels.%1: der Plan hat keinen solchen Kanal</translation>
+    </message>
+    <message>
+        <source>--align: %1 is not a mapped channel%2</source>
+        <translation>--align: %1 ist kein zugeordneter Kanal%2</translation>
+    </message>
+    <message>
+        <source>%1: no lag in ±%2 s gives a correlation (the channel is constant or the log and the plan do not overlap)</source>
+        <translation>%1: kein Versatz in ±%2 s ergibt eine Korrelation (der Kanal ist konstant, oder Messung und Plan überlappen nicht)</translation>
+    </message>
+    <message>
+        <source>the log and the plan do not overlap at a lag of %1 s</source>
+        <translation>Messung und Plan überlappen bei einem Versatz von %1 s nicht</translation>
+    </message>
+    <message>
+        <source>must be a JSON object</source>
+        <translation>muss ein JSON-Objekt sein</translation>
+    </message>
+    <message>
+        <source>unknown key%1</source>
+        <translation>unbekannter Schlüssel%1</translation>
+    </message>
+    <message>
+        <source>must be &quot;lpg-log-map&quot;</source>
+        <translation>muss „lpg-log-map“ sein</translation>
+    </message>
+    <message>
+        <source>must be 1</source>
+        <translation>muss 1 sein</translation>
+    </message>
+    <message>
+        <source>must be &quot;auto&quot;, &quot;,&quot;, &quot;;&quot; or &quot;tab&quot;, got %1</source>
+        <translation>muss „auto“, „,“, „;“ oder „tab“ sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be &quot;auto&quot;, &quot;.&quot; or &quot;,&quot;, got %1</source>
+        <translation>muss „auto“, „.“ oder „,“ sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be an object {&quot;column&quot;: …, &quot;unit&quot;: &quot;s&quot;}</source>
+        <translation>muss ein Objekt {&quot;column&quot;: …, &quot;unit&quot;: &quot;s&quot;} sein</translation>
+    </message>
+    <message>
+        <source>must name the time column</source>
+        <translation>muss die Zeitspalte nennen</translation>
+    </message>
+    <message>
+        <source>must be &quot;s&quot;, &quot;ms&quot; or &quot;iso8601&quot;, got %1</source>
+        <translation>muss „s“, „ms“ oder „iso8601“ sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>must be a non-empty object {&quot;&lt;LPG channel&gt;&quot;: {&quot;column&quot;: …, &quot;unit&quot;: …}}</source>
+        <translation>muss ein nicht leeres Objekt {&quot;&lt;LPG-Kanal&gt;&quot;: {&quot;column&quot;: …, &quot;unit&quot;: …}} sein</translation>
+    </message>
+    <message>
+        <source>must be an object</source>
+        <translation>muss ein Objekt sein</translation>
+    </message>
+    <message>
+        <source>must name a log column</source>
+        <translation>muss eine Spalte der Messung nennen</translation>
+    </message>
+    <message>
+        <source>give either &quot;unit&quot; or &quot;scale&quot;/&quot;offset&quot;</source>
+        <translation>entweder „unit“ oder „scale“/„offset“ angeben</translation>
+    </message>
+    <message>
+        <source>unknown unit %1</source>
+        <translation>unbekannte Einheit %1</translation>
+    </message>
+    <message>
+        <source>must be a number, got %1</source>
+        <translation>muss eine Zahl sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>is not a channel of this machine (the keys are LPG&apos;s CSV column names, e.g. boom_angle_deg)</source>
+        <translation>ist kein Kanal dieser Maschine (die Schlüssel sind LPGs CSV-Spaltennamen, z. B. boom_angle_deg)</translation>
+    </message>
+    <message>
+        <source>%1 does not fit the channel, whose unit is %2</source>
+        <translation>%1 passt nicht zum Kanal, dessen Einheit %2 ist</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: the file is empty</source>
+        <translation>%1: die Datei ist leer</translation>
+    </message>
+    <message>
+        <source>line %1</source>
+        <translation>Zeile %1</translation>
+    </message>
+    <message>
+        <source>column &quot;%1&quot;</source>
+        <translation>Spalte „%1“</translation>
+    </message>
+    <message>
+        <source>%1 names a column the log does not have%2</source>
+        <translation>%1 nennt eine Spalte, die die Messung nicht hat%2</translation>
+    </message>
+    <message>
+        <source>the row has %1 columns, the header %2</source>
+        <translation>die Zeile hat %1 Spalten, die Kopfzeile %2</translation>
+    </message>
+    <message>
+        <source>%1 is not an ISO 8601 time (2026-05-04T10:00:00.125Z)</source>
+        <translation>%1 ist keine ISO-8601-Zeit (2026-05-04T10:00:00.125Z)</translation>
+    </message>
+    <message>
+        <source>the time %1 is not a number</source>
+        <translation>die Zeit %1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the time does not increase (%1 s after %2 s)</source>
+        <translation>die Zeit steigt nicht (%1 s nach %2 s)</translation>
+    </message>
+    <message>
+        <source>%1 is not a number</source>
+        <translation>%1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the log has fewer than two data rows</source>
+        <translation>die Messung hat weniger als zwei Datenzeilen</translation>
     </message>
 </context>
 <context>

@@ -123,6 +123,19 @@ std::vector<fleet::ClassInput> evaluateScenario(const fleet::Scenario& s,
                 fleet::classLabel(c.id) + ", " +
                 substitute(translate("Fleet", "plan \"%1\""), {c.plans[pi].plan});
             const std::string path = resolvePlan(c.plans[pi].plan, baseDir);
+            std::error_code ec;
+            if (!std::filesystem::exists(path, ec)) {
+                messages.add(
+                    {Severity::Error,
+                     prefix + ": " +
+                         substitute(translate("Fleet", "neither a bundled example (lpg-cli "
+                                                       "examples lists them) nor a file (%1)"),
+                                    {path}),
+                     -1, field + ".plan", std::nullopt, "io.read"});
+                failed = true;
+                jobOf[ci].push_back(0);
+                continue;
+            }
             LoadedPlan loaded =
                 loadPlanFile(path, presets, c.machine.isNull() ? nullptr : &c.machine);
             if (!loaded.ok() || !loaded.plan.machine.machine) {
@@ -220,7 +233,12 @@ FleetRun runFleetFile(const std::string& path, unsigned threads, const FleetProg
     run.scenario = loadScenarioFile(path, run.messages);
     if (run.messages.hasErrors())
         return run;
-    run.calendar = scenarioCalendar(run.scenario, run.messages);
+    Messages calendarMessages;
+    run.calendar = scenarioCalendar(run.scenario, calendarMessages);
+    for (Message m : calendarMessages.items()) {
+        m.text = path + ": " + m.text;
+        run.messages.add(std::move(m));
+    }
     if (run.messages.hasErrors())
         return run;
     const std::string baseDir = std::filesystem::path(path).parent_path().string();
