@@ -15,6 +15,7 @@ add_library(lpg_model STATIC
     json/jsonvalue.cpp json/jsonvalue.h
     json/jsonwriter.cpp json/jsonwriter.h
     measure/compare.cpp measure/compare.h
+    measure/derive.cpp measure/derive.h
     measure/logmap.cpp measure/logmap.h
     measure/logreader.cpp measure/logreader.h
     machines/boomarmcrane.cpp machines/boomarmcrane.h

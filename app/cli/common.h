@@ -62,6 +62,7 @@ bool checkOutputs(const Args& a, std::initializer_list<const char*> names);
 int cmdEnsemble(const Args& a);
 int cmdFleet(const Args& a);
 int cmdCompare(const Args& a);
+int cmdDerive(const Args& a);
 int cmdMerge(const Args& a);
 
 } // namespace lpg::cli

@@ -76,6 +76,11 @@ Commands:
         LPG's channels, resampled onto the plan's dt, aligned by the lag that maximises
         the correlation of the reference channel (or --lag), and per channel rmse, mae,
         bias, nrmse, r, r2, energies and peaks; --csv writes the aligned series.
+  derive LOG --map MAP.lpg-map.json --machine PRESET|FILE [--relative] [--dt S]
+          -o PLAN.lpg.json
+        Turn a measured log into a plan: every moving stretch of each mapped joint
+        becomes a trapezoid task fitted to the log (absolute starts, or with
+        --relative "append"/"simultan" and wait tasks); prints the fit RMSE per joint.
   fleet SCENARIO [--summary FILE.json|FILE.csv] [--hourly FILE.csv]
           [--by class|category|carrier] [--threads T]
         A region's fleet (a *.lpg-fleet.json file or the id of a bundled scenario,
@@ -134,6 +139,10 @@ std::optional<Args> parseArgs(int argc, char** argv, int& exitCode) {
             std::cout << "lpg-cli " << LPG_VERSION << "\n";
             exitCode = kOk;
             return std::nullopt;
+        }
+        if (s == "--relative") { // derive: a flag without a value
+            a.options[s] = "1";
+            continue;
         }
         if (s == "-q" || s == "--quiet") {
             a.quiet = true;
@@ -675,5 +684,7 @@ int main(int argc, char** argv) {
         return cmdFleet(*args);
     if (cmd == "compare")
         return cmdCompare(*args);
+    if (cmd == "derive")
+        return cmdDerive(*args);
     return usageError("unknown command '" + cmd + "'");
 }

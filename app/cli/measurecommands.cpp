@@ -5,7 +5,10 @@
 #include "core/memory.h"
 #include "core/numberformat.h"
 #include "io/files.h"
+#include "io/library.h"
+#include "machines/machine.h"
 #include "measure/compare.h"
+#include "measure/derive.h"
 #include "measure/logmap.h"
 #include "measure/logreader.h"
 #include "profile/compute.h"
@@ -158,6 +161,94 @@ int cmdCompare(const Args& a) {
                 }
                 return kOk;
             }
+        }
+    }
+    printMessages(m, false);
+    std::cerr << countsLine(m) << "; no file was written\n";
+    const bool ioError = !m.items().empty() && m.items().front().code == "io.read";
+    return ioError ? kIoError : kPlanError;
+}
+
+int cmdDerive(const Args& a) {
+    if (a.positional.size() != 1)
+        return usageError("derive needs exactly one LOG");
+    const std::string* mapPath = option(a, "--map");
+    const std::string* machineArg = option(a, "--machine");
+    const std::string* out = option(a, "--output");
+    if (!mapPath || !machineArg || !out)
+        return usageError("derive needs --map FILE.lpg-map.json, --machine PRESET|FILE and "
+                          "-o PLAN.lpg.json");
+    meas::DeriveOptions opt;
+    opt.relative = option(a, "--relative") != nullptr;
+    if (const std::string* v = option(a, "--dt")) {
+        if (!parseNumber(*v, opt.dt) || !(opt.dt >= 1e-4 && opt.dt <= 1))
+            return usageError("--dt needs a number of seconds in [0.0001, 1], got '" + *v + "'");
+    }
+    if (!checkOutputs(a, {"--output"}))
+        return kIoError;
+    useHugePageHeap(std::size_t{512} << 20);
+    int exit = kOk;
+    std::optional<meas::LogMap> map = loadMap(*mapPath, exit);
+    if (!map)
+        return exit;
+    Messages m;
+    const PresetCatalog presets = io::loadPresets(m);
+    MachineRef machine;
+    std::error_code ec;
+    if (std::filesystem::exists(*machineArg, ec)) {
+        machine.machine = io::loadMachineFile(*machineArg, m);
+    } else {
+        json::Value ref{json::Object{}};
+        ref.set("preset", *machineArg);
+        machine = resolveMachine(ref, presets, m);
+    }
+    if (m.hasErrors() || !machine.machine) {
+        printMessages(m, false);
+        return kPlanError;
+    }
+    std::vector<ChannelSpec> specs = machine.machine->channels();
+    meas::resolveUnits(
+        *map,
+        [&](const std::string& channel) -> std::optional<std::string> {
+            for (const ChannelSpec& s : specs)
+                if (s.name == channel)
+                    return s.unit;
+            for (const DofInfo& dof : machine.machine->dofs())
+                if (dof.value_name == channel)
+                    return std::string(dof.kind == DofKind::Angle    ? "deg"
+                                       : dof.kind == DofKind::Length ? "m"
+                                                                     : "rpm");
+            if (channel == "payload_kg")
+                return std::string("kg");
+            return std::nullopt;
+        },
+        m);
+    if (!m.hasErrors()) {
+        const meas::Log log = meas::readLog(a.positional[0], *map, m);
+        if (!m.hasErrors()) {
+            const meas::Derivation d = meas::derivePlan(log, *map, machine, opt, m);
+            printMessages(m, a.quiet);
+            if (m.hasErrors()) {
+                std::cerr << countsLine(m) << "; no file was written\n";
+                return kPlanError;
+            }
+            std::string error;
+            if (!io::savePlanFile(*out, d.plan, error)) {
+                std::cerr << "error: " << error << "\n";
+                return kIoError;
+            }
+            if (!a.quiet) {
+                std::cout << "derived " << d.plan.tasks.size() << " task(s) from " << log.rows()
+                          << " rows\n";
+                std::cout << std::left << std::setw(12) << "joint" << std::setw(26) << "channel"
+                          << std::right << std::setw(9) << "motions" << std::setw(12) << "rmse"
+                          << "\n";
+                for (const meas::DerivedJoint& j : d.joints)
+                    std::cout << std::left << std::setw(12) << j.dof << std::setw(26) << j.channel
+                              << std::right << std::setw(9) << j.motions << std::setw(12)
+                              << formatRounded(j.rmse, 4) << "\n";
+            }
+            return kOk;
         }
     }
     printMessages(m, false);
