@@ -43,7 +43,13 @@ void BM_Powertrain8hSummary(benchmark::State& state) {
         benchmark::DoNotOptimize(c.powertrain.data());
     }
 }
-BENCHMARK(BM_Powertrain8hSummary)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Powertrain8hSummary)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 //! One variant alone (0 LS diesel, 1 OC diesel, 2 EH diesel-electric, 3 EH battery): what each
 //! architecture costs on top of /0.
@@ -60,7 +66,10 @@ void BM_Powertrain8hVariant(benchmark::State& state) {
         benchmark::DoNotOptimize(c.powertrain.data());
     }
 }
-BENCHMARK(BM_Powertrain8hVariant)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Powertrain8hVariant)
+    ->DenseRange(0, 3)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 
