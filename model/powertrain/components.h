@@ -90,6 +90,29 @@ inline constexpr std::array<double, 10> kEmSlope = [] {
         s[i] = (kEmEta[i + 1] - kEmEta[i]) / (kEmLoad[i + 1] - kEmLoad[i]);
     return s;
 }();
+//! The hinges whose slope change is not exactly zero (a zero one adds exactly 0: skipped).
+inline constexpr std::size_t kEmHinges = [] {
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < kEmSlope.size(); ++i)
+        n += kEmSlope[i] - kEmSlope[i - 1] != 0 ? 1 : 0;
+    return n;
+}();
+inline constexpr std::array<double, kEmHinges> kEmHingeStep = [] {
+    std::array<double, kEmHinges> d{};
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < kEmSlope.size(); ++i)
+        if (kEmSlope[i] - kEmSlope[i - 1] != 0)
+            d[n++] = kEmSlope[i] - kEmSlope[i - 1];
+    return d;
+}();
+inline constexpr std::array<double, kEmHinges> kEmHingeAt = [] {
+    std::array<double, kEmHinges> d{};
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < kEmSlope.size(); ++i)
+        if (kEmSlope[i] - kEmSlope[i - 1] != 0)
+            d[n++] = kEmLoad[i];
+    return d;
+}();
 
 } // namespace detail
 
@@ -100,8 +123,8 @@ inline double eMachineEfficiency(double load, double minus = 0) {
     const double a = std::fabs(load);
     const double x = a > 0 ? (a < 1 ? a : 1.0) : 0.0;
     double eta = kEmEta[0] + kEmSlope[0] * x;
-    for (std::size_t i = 1; i < kEmSlope.size(); ++i)
-        eta += (kEmSlope[i] - kEmSlope[i - 1]) * std::max(0.0, x - kEmLoad[i]);
+    for (std::size_t j = 0; j < kEmHinges; ++j)
+        eta += kEmHingeStep[j] * std::max(0.0, x - kEmHingeAt[j]);
     return eta - minus;
 }
 
