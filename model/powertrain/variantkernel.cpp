@@ -85,7 +85,7 @@ struct ColsA {
     Col work, rec, moving, portLoss, meterout; // every supply
     Col Q, pMax, hydIn;                        // valve supply
     Col tr, pto;                               // traction and PTO shaft power
-    Col unitEl, unitShaft, unitLoss, emUnits, recovered, over, overV, emOver;
+    Col unitEl, unitLoss, emUnits, recovered, over, overV, emOver;
     // the supply and the consumers
     Col pp, Qp, thr, byp, ploss, pumpShaft, pumpIn, emPump, sat, satV;
     Col shaft, emA, resA;
@@ -93,15 +93,26 @@ struct ColsA {
     Col trEl, ptoEl; //!< electric power of the traction and PTO machines (bus drives)
 };
 
-//! Clears the columns the ports add to (a loop, not memset: 1 kB each, many per pass).
-LPG_HOT_CLONES void clearPortSums(ColsA& c, std::size_t m) {
+//! Clears the columns the ports add to (a loop, not memset: 1 kB each, many per pass): those
+//! of the valve supply, or (`EH`) those of the units.
+template <bool EH>
+[[gnu::always_inline]] inline void clearPortSumsBody(ColsA& c, std::size_t m) {
     LPG_IVDEP
     for (std::size_t k = 0; k < m; ++k) {
-        c.work[k] = c.rec[k] = c.moving[k] = c.portLoss[k] = c.meterout[k] = 0;
-        c.Q[k] = c.pMax[k] = c.hydIn[k] = c.tr[k] = c.pto[k] = 0;
-        c.unitEl[k] = c.unitShaft[k] = c.unitLoss[k] = c.emUnits[k] = c.recovered[k] = 0;
-        c.over[k] = c.overV[k] = c.emOver[k] = 0;
+        c.work[k] = c.rec[k] = c.moving[k] = c.portLoss[k] = c.tr[k] = c.pto[k] = 0;
+        c.recovered[k] = c.over[k] = c.overV[k] = c.emOver[k] = 0;
+        if constexpr (EH)
+            c.unitEl[k] = c.unitLoss[k] = c.emUnits[k] = 0;
+        else
+            c.meterout[k] = c.Q[k] = c.pMax[k] = c.hydIn[k] = 0;
     }
+}
+
+LPG_HOT_CLONES void clearPortSums(ColsA& c, std::size_t m, bool eh) {
+    if (eh)
+        clearPortSumsBody<true>(c, m);
+    else
+        clearPortSumsBody<false>(c, m);
 }
 
 //! Electric power of a machine at mechanical power P (+ motoring) and load P·invRated.
@@ -136,15 +147,15 @@ struct PortSums {
 //! A hydraulic port on valve supply (§1.1, §1.3a/b): driving, overrunning (filled at p_back,
 //! the load burnt in the meter-out orifice), holding (no flow).
 //! Sums: a supplied, b friction, c fill, d meter-out.
-LPG_HOT_CLONES PortSums valvePort(ColsA& c, const Stretch& S, Areas a, double pBack, double etaA,
-                                  const double* V, const double* P, const double* D,
-                                  const double* R) {
+LPG_HOT_CLONES PortSums valvePort(ColsA& c, const Stretch& S, std::size_t k0, std::size_t k1,
+                                  Areas a, double pBack, double etaA, const double* V,
+                                  const double* P, const double* D, const double* R) {
     const double invEta = 1 / etaA;
     const double invPb = pBack > 0 ? 1 / pBack : 0.0;
     const bool fillAtPb = pBack > 0;
     double sW = 0, sR = 0, sH = 0, sF = 0, sFill = 0, sMo = 0;
     LPG_IVDEP
-    for (std::size_t k = 0; k < S.m; ++k) {
+    for (std::size_t k = k0; k < k1; ++k) {
         const double v = V[k], w = S.w[k];
         const bool mv = v != 0;
         const double work = P[k] > 0 ? P[k] : 0.0;
@@ -182,12 +193,14 @@ LPG_HOT_CLONES PortSums valvePort(ColsA& c, const Stretch& S, Areas a, double pB
 
 //! A hydraulic port with its own 4-quadrant unit and e-machine (§1.3c): the unit's loss
 //! (§1.2, fixed displacement at variable speed), the machine's electric power; overrunning,
-//! η_a·R goes back to the unit. `shaftOut` (optional) receives the unit's shaft power.
-//! Sums: a supplied, b friction, c back to the units, d electric into the units, e out of them.
-LPG_HOT_CLONES PortSums ehPort(ColsA& c, const Stretch& S, Areas a, double etaA,
-                               const HydraulicUnit& u, double Pem, double minus, bool isIdeal,
-                               const double* V, const double* F, const double* P, const double* D,
-                               const double* R) {
+//! η_a·R goes back to the unit. `Port`: c.port receives the unit's shaft power (its channel).
+//! Sums: a supplied, b friction, c back to the units, d electric into the units, e out of them,
+//! f the units' shaft power.
+template <bool Port>
+[[gnu::always_inline]] inline PortSums
+ehPortBody(ColsA& c, const Stretch& S, std::size_t k0, std::size_t k1, Areas a, double etaA,
+           const HydraulicUnit& u, double Pem, double minus, bool isIdeal, const double* V,
+           const double* F, const double* P, const double* D, const double* R) {
     // Every constant in a local: the loop stores through `c`, which could alias a reference.
     const double leak = u.p_r > 0 ? u.C_s * u.Q_r / u.p_r : 0.0;
     const double invQr = u.Q_r > 0 ? 1 / u.Q_r : 0.0;
@@ -199,11 +212,10 @@ LPG_HOT_CLONES PortSums ehPort(ColsA& c, const Stretch& S, Areas a, double etaA,
     const double lossOn = isIdeal ? 0.0 : 1.0, ideal = isIdeal ? 1.0 : 0.0;
     const double invEta = 1 / etaA;
     const double pos = a.pos, neg = a.neg;
-    const std::size_t m = S.m;
     const double* W = S.w.data();
-    double sW = 0, sR = 0, sSup = 0, sF = 0, sTo = 0, sPos = 0, sNeg = 0;
+    double sW = 0, sR = 0, sSup = 0, sF = 0, sTo = 0, sPos = 0, sNeg = 0, sShaft = 0;
     LPG_IVDEP
-    for (std::size_t k = 0; k < m; ++k) {
+    for (std::size_t k = k0; k < k1; ++k) {
         const double v = V[k], w = W[k];
         const bool mv = v != 0;
         const double mvf = mv ? 1.0 : 0.0;
@@ -231,14 +243,14 @@ LPG_HOT_CLONES PortSums ehPort(ColsA& c, const Stretch& S, Areas a, double etaA,
         c.rec[k] += R[k];
         c.portLoss[k] += fric;
         c.unitEl[k] += el;
-        c.unitShaft[k] += shaft;
         c.unitLoss[k] += ploss;
         c.emUnits[k] += el - shaft;
         c.recovered[k] += ov * elNeg;
         c.over[k] = std::max(c.over[k], over);
         c.overV[k] = std::max(c.overV[k], over * s);
         c.emOver[k] = std::max(c.emOver[k], std::fabs(shaft) > emLimit ? 1.0 : 0.0);
-        c.port[k] = shaft;
+        if constexpr (Port)
+            c.port[k] = shaft;
         sW += work * w;
         sR += R[k] * w;
         sSup += (1 - ov) * H * w;
@@ -246,20 +258,30 @@ LPG_HOT_CLONES PortSums ehPort(ColsA& c, const Stretch& S, Areas a, double etaA,
         sTo += -ov * H * w;
         sPos += elPos * w;
         sNeg += elNeg * w;
+        sShaft += shaft * w;
     }
-    return {sW, sR, sSup, sF, sTo, sPos, sNeg};
+    return {sW, sR, sSup, sF, sTo, sPos, sNeg, sShaft};
+}
+
+LPG_HOT_CLONES PortSums ehPort(ColsA& c, const Stretch& S, std::size_t k0, std::size_t k1, Areas a,
+                               double etaA, const HydraulicUnit& u, double Pem, double minus,
+                               bool isIdeal, bool port, const double* V, const double* F,
+                               const double* P, const double* D, const double* R) {
+    return port ? ehPortBody<true>(c, S, k0, k1, a, etaA, u, Pem, minus, isIdeal, V, F, P, D, R)
+                : ehPortBody<false>(c, S, k0, k1, a, etaA, u, Pem, minus, isIdeal, V, F, P, D, R);
 }
 
 //! Traction or PTO (§1.4): D/η from the shaft or bus; braking energy back to an electric
 //! traction drive (η·R), else into the brakes.
 //! Sums: a supplied, b transmission, c back, d brakes.
-LPG_HOT_CLONES PortSums mechPort(ColsA& c, const Stretch& S, bool traction, bool back, double etaX,
-                                 const double* P, const double* D, const double* R) {
+LPG_HOT_CLONES PortSums mechPort(ColsA& c, const Stretch& S, std::size_t k0, std::size_t k1,
+                                 bool traction, bool back, double etaX, const double* P,
+                                 const double* D, const double* R) {
     Col& to = traction ? c.tr : c.pto;
     const double invEta = 1 / etaX;
     double sW = 0, sR = 0, sIn = 0, sT = 0, sB = 0, sBr = 0;
     LPG_IVDEP
-    for (std::size_t k = 0; k < S.m; ++k) {
+    for (std::size_t k = k0; k < k1; ++k) {
         const double w = S.w[k];
         const double work = P[k] > 0 ? P[k] : 0.0;
         const bool dPos = D[k] > 0, rPos = R[k] > 0;
@@ -458,8 +480,8 @@ template <bool Bus, bool Valve>
     const std::size_t m = S.m;
     const double* W = S.w.data();
     double sEmTr = 0, sTrPos = 0, sTrNeg = 0, sEmPto = 0, sPto = 0, sTr = 0, sPtoM = 0;
-    double sWork = 0, sRec = 0, sSb = 0, sShaft = 0, sUL = 0, sUE = 0, sUS = 0, nOver = 0, nEm = 0,
-           sT = 0, sPlain = 0;
+    double sWork = 0, sRec = 0, sSb = 0, sShaft = 0, sUL = 0, sUE = 0, nOver = 0, nEm = 0, sT = 0,
+           sPlain = 0;
     LPG_IVDEP
     for (std::size_t k = 0; k < m; ++k) {
         const double w = W[k];
@@ -506,7 +528,6 @@ template <bool Bus, bool Valve>
         if constexpr (!Valve) {
             sUL += c.unitLoss[k] * w;
             sUE += c.emUnits[k] * w;
-            sUS += c.unitShaft[k] * w;
         }
         nOver += c.over[k];
         nEm += c.emOver[k];
@@ -525,7 +546,6 @@ template <bool Bus, bool Valve>
     r.shaft = sShaft;
     r.unitLoss = sUL;
     r.emUnits = sUE;
-    r.unitShaft = sUS;
     r.over = nOver;
     r.emOver = nEm;
     r.time = sT;
@@ -576,7 +596,8 @@ struct EngineSums {
 //! The engine (§2.1) on the shaft, or behind the generator (`DE`, diesel-electric): the
 //! Willans line, fuel cut in overrun (the engine absorbs up to P_0·η_i, the rest is
 //! curtailed), the speed (constant or `Droop`). Ideal: P_0 = 0 and η = 1 (constants).
-template <bool DE, bool Droop>
+//! `Ch`: the columns only the channels need (torque, fuel, losses) are written too.
+template <bool DE, bool Droop, bool Ch>
 [[gnu::always_inline]] inline EngineSums engineBody(ColsB& b, const Stretch& S, const Model& M,
                                                     const ColsA& a) {
     const EngineParams& e = M.c.engine;
@@ -621,16 +642,18 @@ template <bool DE, bool Droop>
         const double curt = curtE + curtBus;
         const double lossB = engLoss + curt + genLoss;
         const double recovered = std::max(0.0, a.recovered[k] - curt);
-        if constexpr (Droop)
-            b.torque[k] = Pe / (n * (std::numbers::pi / 30));
-        else
-            b.torque[k] = Pe * invOmegaC;
+        if constexpr (Ch) {
+            if constexpr (Droop)
+                b.torque[k] = Pe / (n * (std::numbers::pi / 30));
+            else
+                b.torque[k] = Pe * invOmegaC;
+            b.Pf[k] = Pf;
+            b.genLoss[k] = genLoss;
+            b.curt[k] = curt;
+            b.recovered[k] = recovered;
+        }
         b.Pe[k] = Pe;
         b.n[k] = n;
-        b.Pf[k] = Pf;
-        b.genLoss[k] = genLoss;
-        b.curt[k] = curt;
-        b.recovered[k] = recovered;
         // Stage B closes: carrier = what the bus or shaft needs + its own losses.
         b.resB[k] = std::fabs(Pf - Pin - lossB) / std::max(std::fabs(Pf) + std::fabs(Pin), 1.0);
         b.j[k] = std::max(0.0, std::floor(S.t[k] + 1e-9));
@@ -660,11 +683,20 @@ template <bool DE, bool Droop>
     return r;
 }
 
-LPG_HOT_CLONES EngineSums enginePass(ColsB& b, const Stretch& S, const Model& M, const ColsA& a) {
+template <bool Ch>
+[[gnu::always_inline]] inline EngineSums engineOf(ColsB& b, const Stretch& S, const Model& M,
+                                                  const ColsA& a) {
     const bool de = M.c.drive == Drive::DieselElectric;
     if (M.c.engine.speed == EngineSpeed::Droop)
-        return de ? engineBody<true, true>(b, S, M, a) : engineBody<false, true>(b, S, M, a);
-    return de ? engineBody<true, false>(b, S, M, a) : engineBody<false, false>(b, S, M, a);
+        return de ? engineBody<true, true, Ch>(b, S, M, a)
+                  : engineBody<false, true, Ch>(b, S, M, a);
+    return de ? engineBody<true, false, Ch>(b, S, M, a) : engineBody<false, false, Ch>(b, S, M, a);
+}
+
+//! `ch`: the channels are written (else only the columns the sums and warnings need).
+LPG_HOT_CLONES EngineSums enginePass(ColsB& b, const Stretch& S, const Model& M, const ColsA& a,
+                                     bool ch) {
+    return ch ? engineOf<true>(b, S, M, a) : engineOf<false>(b, S, M, a);
 }
 
 //! The lug curve (§2.1): constant speed, one limit; on the droop line T_max(n)·ω per sample.
@@ -796,7 +828,10 @@ struct Scratch {
     ColsB b;
 };
 
-Scratch& scratch() {
+//! Not inlined: the callers see a plain reference. A thread-local's address in PIC code is a
+//! call (__tls_get_addr) that clobbers every vector register; propagated into the passes it
+//! would be repeated in their loops, with every value spilled around it.
+[[gnu::noipa]] Scratch& scratch() {
     thread_local Scratch s;
     return s;
 }
@@ -820,6 +855,30 @@ void put(std::span<double* const> ch, int chan, std::size_t off, const double* x
         out[k] = x[k] * scale;
 }
 
+//! Widens [lo, hi) to the samples of x (m of them) that are not at rest (|x| ≥ the smallest
+//! denormal, as in simd::countBelowAbs). Outside [lo, hi) an actuator at rest adds exactly
+//! nothing to any column or sum, so its passes run over [lo, hi) only.
+void widenActive(const double* x, std::size_t m, std::size_t& lo, std::size_t& hi) {
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    const std::size_t rest = simd::countBelowAbs(x, m, tiny);
+    if (rest == m)
+        return;
+    if (rest == 0) {
+        lo = 0;
+        hi = m;
+        return;
+    }
+    auto on = [&](std::size_t k) { return std::fabs(x[k]) >= tiny; };
+    std::size_t a = 0;
+    while (a < lo && !on(a))
+        ++a;
+    lo = std::min(lo, a);
+    std::size_t b = m;
+    while (b > hi && !on(b - 1))
+        --b;
+    hi = std::max(hi, b);
+}
+
 //! Stage A of one pass: every port, the supply, the consumers; sums into acc.
 void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t off,
             std::span<const PortSamples> samples, std::span<double* const> ch) {
@@ -827,19 +886,23 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
     const Flows& fl = v.flows;
     Ledger& L = acc.L;
     const std::size_t m = S.m;
-    clearPortSums(c, m);
+    clearPortSums(c, m, M.eh);
+    double unitShaft = 0; // Σ of the units' shaft power (EH)
     auto col = [&](const double* x) { return x ? x + off : zeros().data(); };
     // An actuator at rest in the whole pass (no speed, power, demand or recoverable power)
     // adds nothing: skipped (in a work cycle most actuators wait most of the time).
-    const double tiny = std::numeric_limits<double>::denorm_min();
-    auto zero = [&](const double* x) { return !x || simd::countBelowAbs(x + off, m, tiny) == m; };
+
     bool tractionOn = false, ptoOn = false;
     for (std::size_t i = 0; i < v.ports.size(); ++i) {
         const ActuatorPort& port = v.ports[i];
         const PortSamples& s = samples[i];
         const PortIds& d = fl.port[i];
         const int ehChannel = i < v.ix.eh.size() ? v.ix.eh[i] : -1;
-        if (zero(s.speed) && zero(s.power) && zero(s.demand) && zero(s.recoverable)) {
+        std::size_t lo = m, hi = 0; // the samples where the actuator works
+        for (const double* x : {s.speed, s.power, s.demand, s.recoverable})
+            if (x)
+                widenActive(x + off, m, lo, hi);
+        if (lo >= hi) {
             if (ehChannel >= 0 && !ch.empty())
                 std::fill_n(ch[static_cast<std::size_t>(ehChannel)] + off, m, 0.0);
             continue;
@@ -851,7 +914,8 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
         if (isHydraulic(port)) {
             const double etaA = port.kind == ActuatorKind::Rotary ? M.etaMot : M.etaCyl;
             if (!M.eh) {
-                p = valvePort(c, S, areasOf(port), port.p_back, etaA, col(s.speed), P, D, R);
+                p = valvePort(c, S, lo, hi, areasOf(port), port.p_back, etaA, col(s.speed), P, D,
+                              R);
                 add(acc, d.supplied, p.a);
                 add(acc, d.friction, p.b);
                 add(acc, d.fillLoss, p.c);
@@ -860,9 +924,15 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
                 lossOf(L, Loss::Fill) += p.c;
                 lossOf(L, Loss::MeterOut) += p.d;
             } else {
-                p = ehPort(c, S, areasOf(port), etaA, M.units[i], M.unitPem[i], M.minus, M.ideal,
-                           col(s.speed), col(s.effort), P, D, R);
-                put(ch, ehChannel, off, c.port.data(), m);
+                const bool keep = ehChannel >= 0 && !ch.empty();
+                p = ehPort(c, S, lo, hi, areasOf(port), etaA, M.units[i], M.unitPem[i], M.minus,
+                           M.ideal, keep, col(s.speed), col(s.effort), P, D, R);
+                if (keep) {
+                    std::fill_n(c.port.begin(), lo, 0.0);
+                    std::fill_n(c.port.begin() + static_cast<std::ptrdiff_t>(hi), m - hi, 0.0);
+                    put(ch, ehChannel, off, c.port.data(), m);
+                }
+                unitShaft += p.f;
                 add(acc, d.supplied, p.a);
                 add(acc, d.friction, p.b);
                 add(acc, d.toUnits, p.c);
@@ -873,7 +943,8 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
         } else {
             const bool traction = port.kind == ActuatorKind::Traction;
             (traction ? tractionOn : ptoOn) = true;
-            p = mechPort(c, S, traction, traction && M.bus, traction ? M.etaTr : M.etaPto, P, D, R);
+            p = mechPort(c, S, lo, hi, traction, traction && M.bus, traction ? M.etaTr : M.etaPto,
+                         P, D, R);
             add(acc, d.supplied, p.a);
             add(acc, d.transmission, p.b);
             add(acc, d.back, p.c);
@@ -903,6 +974,7 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
         L.pump_shaft += r.pumpShaft;
     }
     consumers(c, S, K, tractionOn || ptoOn, r);
+    r.unitShaft = unitShaft;
     if (M.eh) {
         add(acc, fl.unitsLoss, r.unitLoss);
         add(acc, fl.unitsEm, r.emUnits);
@@ -985,7 +1057,7 @@ void stageB(const Variant& v, Acc& acc, const ColsA& a, ColsB& b, const Stretch&
         put(ch, ix.curtailed, off, b.curt.data(), m);
         return;
     }
-    const EngineSums r = enginePass(b, S, M, a);
+    const EngineSums r = enginePass(b, S, M, a, !ch.empty());
     L.carrier += r.Pf;
     (M.c.drive == Drive::H2Engine ? L.h2_kg : L.fuel_kg) += r.Pf / M.fuel.LHV_J_kg;
     lossOf(L, Loss::Engine) += r.engLoss;
@@ -1057,6 +1129,47 @@ std::span<double* const> channelsOrNone(const Variant& v, std::span<double* cons
                                                                   : std::span<double* const>{};
 }
 
+struct Cols {
+    Stretch S;
+    Col Pt, soc, cr, fc, h2, curt, recovered, resB;
+};
+
+//! storageBlock()'s columns (not inlined: see scratch()).
+[[gnu::noipa]] Cols& storageScratch() {
+    thread_local Cols s;
+    return s;
+}
+
+//! The battery's state over m samples (chemical power and C-rate in b, 2 per sample): the same
+//! operations in the same order as Storage::rate(), on locals (registers), in a function of
+//! its own (noipa: no thread-local address propagated into the loop, whose access in PIC code
+//! is a call that spills every register). Returns the samples with SoC < 0.
+struct SocState {
+    double E, socMin, peakC, wSum, c60;
+    std::size_t at;
+};
+[[gnu::noipa]] double socPass(SocState& z, const double* b, std::size_t m, double dt, double invE,
+                              double invW, double* win, std::size_t W, double* socOut) {
+    double E = z.E, socMin = z.socMin, peakC = z.peakC, wSum = z.wSum, c60 = z.c60;
+    std::size_t at = z.at;
+    double nEmpty = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+        const double cr = b[2 * k + 1];
+        E -= b[2 * k] * dt;
+        const double soc = E * invE;
+        socOut[k] = soc;
+        socMin = std::min(socMin, soc);
+        peakC = std::max(peakC, cr);
+        wSum += cr - win[at];
+        win[at] = cr;
+        at = at + 1 == W ? 0 : at + 1;
+        c60 = std::max(c60, wSum * invW);
+        nEmpty += soc < 0 ? 1.0 : 0.0;
+    }
+    z = {E, socMin, peakC, wSum, c60, at};
+    return nEmpty;
+}
+
 } // namespace
 
 void evaluateBlock(const Variant& v, Acc& acc, std::size_t k0, std::size_t n,
@@ -1090,11 +1203,7 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
     const PowertrainConfig& c = M.c;
     const Flows& fl = v.flows;
     Ledger& L = acc.L;
-    struct Cols {
-        Stretch S;
-        Col Pt, soc, cr, fc, h2, curt, recovered, resB;
-    };
-    thread_local Cols s;
+    Cols& s = storageScratch();
     const std::span<double* const> ch = channelsOrNone(v, channels);
     const bool fuelCell = c.drive == Drive::FuelCell;
     const double dt = v.dt;
@@ -1114,20 +1223,16 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
         // The battery: evaluateBlock() left the chemical power and the C-rate; the state of
         // energy, its minimum and the 60-s mean C-rate follow the samples in order.
         const bool canEmpty = M.E_nom > 0;
+        const std::size_t W = st.window.size();
+        SocState z{st.E, st.socMin, st.peakC, st.windowSum, st.c60, st.windowAt};
         for (std::size_t off = 0; off < n; off += kSub) {
             const std::size_t m = std::min(kSub, n - off);
             const double* b = bus + 2 * off;
-            double nEmpty = 0;
-            for (std::size_t k = 0; k < m; ++k) {
-                const double cr = b[2 * k + 1];
-                st.E -= b[2 * k] * dt;
-                const double soc = st.E * invE;
-                s.soc[k] = soc;
-                st.socMin = std::min(st.socMin, soc);
-                st.peakC = std::max(st.peakC, cr);
-                st.rate(cr, invW);
-                nEmpty += canEmpty && soc < 0 ? 1.0 : 0.0;
-            }
+            for (std::size_t k = 0; k < m && st.head.size() < W; ++k)
+                st.head.push_back(b[2 * k + 1]);
+            const double nEmpty =
+                socPass(z, b, m, dt, invE, invW, st.window.data(), W, s.soc.data()) *
+                (canEmpty ? 1.0 : 0.0);
             if (nEmpty > 0) {
                 stretchOf(s.S, v, time, off, k0 + off, m);
                 for (std::size_t k = 0; k < m; ++k)
@@ -1136,6 +1241,12 @@ void storageBlock(const Variant& v, Acc& acc, Storage& st, std::size_t k0, std::
             }
             put(ch, v.ix.soc, off, s.soc.data(), m);
         }
+        st.E = z.E;
+        st.socMin = z.socMin;
+        st.peakC = z.peakC;
+        st.windowSum = z.wSum;
+        st.c60 = z.c60;
+        st.windowAt = z.at;
         if (k0 + n == v.N)
             st.closeWindow(v.N, invW);
         return;
