@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <set>
 
 namespace lpg {
@@ -292,24 +293,70 @@ private:
 
 //! The storage variants' bus power over the whole run (2 values per sample), left for the
 //! battery and fuel cell that follow in grid order: uninitialised (evaluate() writes every
-//! value first), on huge pages (46 MB for an 8-hour shift at 10 ms).
+//! value first), on huge pages (46 MB for an 8-hour shift at 10 ms). The buffers are kept for
+//! the next computation (at most kKept): fresh pages would be faulted in and zeroed by the
+//! kernel every time (~15 ms of CPU for an 8-hour shift, a third of a battery variant).
 class BusBuffers {
 public:
     BusBuffers(const PowertrainStages& pts, std::size_t N)
         : bufs_(pts.variants()) {
         for (std::size_t v = 0; v < bufs_.size(); ++v)
-            if (pts.storageOf(v)) {
-                bufs_[v].reset(new double[2 * N]);
-                adviseHugePages(bufs_[v].get(), 2 * N * sizeof(double));
-            }
+            if (pts.storageOf(v))
+                bufs_[v] = take(2 * N);
     }
+    ~BusBuffers() {
+        for (Buffer& b : bufs_)
+            if (b.data)
+                give(std::move(b));
+    }
+    BusBuffers(const BusBuffers&) = delete;
+    BusBuffers& operator=(const BusBuffers&) = delete;
     //! Variant v's values from sample k0 (null for a variant without storage).
     double* at(std::size_t v, std::size_t k0) const {
-        return bufs_[v] ? bufs_[v].get() + 2 * k0 : nullptr;
+        return bufs_[v].data ? bufs_[v].data.get() + 2 * k0 : nullptr;
     }
 
 private:
-    std::vector<std::unique_ptr<double[]>> bufs_;
+    struct Buffer {
+        std::unique_ptr<double[]> data;
+        std::size_t size = 0;
+    };
+    static constexpr std::size_t kKept = 2;
+    static std::mutex& poolMutex() {
+        static std::mutex m;
+        return m;
+    }
+    static std::vector<Buffer>& pool() {
+        static std::vector<Buffer> p;
+        return p;
+    }
+    static Buffer take(std::size_t n) {
+        {
+            const std::lock_guard<std::mutex> lock(poolMutex());
+            std::vector<Buffer>& p = pool();
+            for (std::size_t i = 0; i < p.size(); ++i)
+                if (p[i].size >= n) {
+                    Buffer b = std::move(p[i]);
+                    p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+                    return b;
+                }
+        }
+        Buffer b{std::unique_ptr<double[]>(new double[n]), n};
+        adviseHugePages(b.data.get(), n * sizeof(double));
+        return b;
+    }
+    static void give(Buffer b) {
+        const std::lock_guard<std::mutex> lock(poolMutex());
+        std::vector<Buffer>& p = pool();
+        p.push_back(std::move(b));
+        if (p.size() > kKept) { // the smallest goes
+            auto small = std::min_element(p.begin(), p.end(), [](const Buffer& x, const Buffer& y) {
+                return x.size < y.size;
+            });
+            p.erase(small);
+        }
+    }
+    std::vector<Buffer> bufs_;
 };
 
 Computation compute(const Plan& plan, const ComputeOptions& options, BlockSink* sink) {
