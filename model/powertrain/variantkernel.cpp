@@ -780,8 +780,10 @@ struct BatterySums {
 //! is curtailed), the loss r_1C·P_t²/P_1C, the chemical power, the C-rate. They depend on the
 //! bus power alone, so they run in parallel; storageBlock() integrates the state of energy.
 //! `bus` receives the chemical power and the C-rate of each sample.
-LPG_HOT_CLONES BatterySums batteryPass(ColsB& b, const Stretch& S, const Model& M, const ColsA& a,
-                                       double* bus) {
+//! `Ch`: the columns only the channels need (terminal power, curtailed, recovered) too.
+template <bool Ch>
+[[gnu::always_inline]] inline BatterySums batteryBody(ColsB& b, const Stretch& S, const Model& M,
+                                                      const ColsA& a, double* bus) {
     const double limit = -M.chem.c_charge * M.P_1C;
     const double r = M.P_1C > 0 ? M.chem.r_1C / M.P_1C : 0.0;
     const double invP1C = M.P_1C > 0 ? 1 / M.P_1C : 0.0;
@@ -801,11 +803,13 @@ LPG_HOT_CLONES BatterySums batteryPass(ColsB& b, const Stretch& S, const Model& 
         const double cr = std::fabs(Pt) * invP1C;
         const double recovered = std::max(0.0, a.recovered[k] - curt);
         const double peak = cr > cPeakLimit ? 1.0 : 0.0;
-        b.Pe[k] = Pt;
+        if constexpr (Ch) {
+            b.Pe[k] = Pt;
+            b.curt[k] = curt;
+            b.recovered[k] = recovered;
+        }
         b.n[k] = cr;
         b.over[k] = peak;
-        b.curt[k] = curt;
-        b.recovered[k] = recovered;
         b.resB[k] =
             std::fabs(chem - P - (loss + curt)) / std::max(std::fabs(chem) + std::fabs(P), 1.0);
         bus[2 * k] = chem;
@@ -820,6 +824,11 @@ LPG_HOT_CLONES BatterySums batteryPass(ColsB& b, const Stretch& S, const Model& 
         nPeak += peak;
     }
     return {sChem, sLoss, sCurt, sPt, sRec, sPos, sNeg, nPeak};
+}
+
+LPG_HOT_CLONES BatterySums batteryPass(ColsB& b, const Stretch& S, const Model& M, const ColsA& a,
+                                       double* bus, bool ch) {
+    return ch ? batteryBody<true>(b, S, M, a, bus) : batteryBody<false>(b, S, M, a, bus);
 }
 
 struct Scratch {
@@ -900,7 +909,7 @@ void stageA(const Variant& v, Acc& acc, ColsA& c, const Stretch& S, std::size_t 
         const int ehChannel = i < v.ix.eh.size() ? v.ix.eh[i] : -1;
         std::size_t lo = m, hi = 0; // the samples where the actuator works
         for (const double* x : {s.speed, s.power, s.demand, s.recoverable})
-            if (x)
+            if (x && (lo > 0 || hi < m)) // (once the whole pass, the rest need no look)
                 widenActive(x + off, m, lo, hi);
         if (lo >= hi) {
             if (ehChannel >= 0 && !ch.empty())
@@ -1104,7 +1113,7 @@ void batteryB(const Variant& v, Acc& acc, const ColsA& a, ColsB& b, const Stretc
     const Flows& fl = v.flows;
     Ledger& L = acc.L;
     const std::size_t m = S.m;
-    const BatterySums r = batteryPass(b, S, v.m, a, bus);
+    const BatterySums r = batteryPass(b, S, v.m, a, bus, !ch.empty());
     L.carrier += r.chem;
     L.battery_terminal += r.Pt;
     L.battery_chemical += r.chem;
