@@ -43,6 +43,7 @@ set(LPG_MODEL_TESTS
     variability
     fleet
     logcompare
+    derive
 )
 foreach(t IN LISTS LPG_MODEL_TESTS)
     lpg_add_test(test_${t} model/test_${t}.cpp LIBS lpg::io)

@@ -12,6 +12,7 @@
 #include "measure/logmap.h"
 #include "measure/logreader.h"
 #include "profile/compute.h"
+#include "profile/profile.h"
 #include "json/jsonparser.h"
 #include "json/jsonwriter.h"
 
@@ -206,21 +207,14 @@ int cmdDerive(const Args& a) {
         printMessages(m, false);
         return kPlanError;
     }
-    std::vector<ChannelSpec> specs = machine.machine->channels();
+    const ChannelLayout layout = channelLayout(*machine.machine);
     meas::resolveUnits(
         *map,
         [&](const std::string& channel) -> std::optional<std::string> {
-            for (const ChannelSpec& s : specs)
-                if (s.name == channel)
-                    return s.unit;
-            for (const DofInfo& dof : machine.machine->dofs())
-                if (dof.value_name == channel)
-                    return std::string(dof.kind == DofKind::Angle    ? "deg"
-                                       : dof.kind == DofKind::Length ? "m"
-                                                                     : "rpm");
-            if (channel == "payload_kg")
-                return std::string("kg");
-            return std::nullopt;
+            const int i = layout.find(channel);
+            if (i < 0)
+                return std::nullopt;
+            return layout.specs[static_cast<std::size_t>(i)].unit;
         },
         m);
     if (!m.hasErrors()) {

@@ -91,25 +91,29 @@ double Trapezoid::at(double t) const {
 }
 
 Trapezoid fitTrapezoid(const std::vector<double>& y, std::size_t k0, double dt, Trapezoid m) {
+    // Pattern search over (start, end, ramp): start and end are nearly independent where start
+    // and duration are not. Each step tries ± on every coordinate, and halves when none helps.
     m.ramp = std::clamp(m.ramp, 0.05, 0.5);
     m.duration = std::max(m.duration, 4 * dt);
-    double best = sse(m, y, k0, dt);
+    double x[3] = {m.start, m.start + m.duration, m.ramp};
+    const auto model = [&](const double* p) {
+        return Trapezoid{p[0], p[1] - p[0], p[2], m.from, m.to};
+    };
+    double best = sse(model(x), y, k0, dt);
     double steps[3] = {std::max(0.1, 10 * dt), std::max(0.1, 10 * dt), 0.05};
-    for (int iter = 0; iter < 400 && steps[0] > dt / 20; ++iter) {
+    for (int iter = 0; iter < 4000 && (steps[0] > 1e-5 || steps[2] > 1e-5); ++iter) {
         bool improved = false;
         for (int p = 0; p < 3; ++p)
             for (double sign : {-1.0, 1.0}) {
-                Trapezoid t = m;
-                double& x = p == 0 ? t.start : p == 1 ? t.duration : t.ramp;
-                x += sign * steps[p];
-                if (p == 2)
-                    t.ramp = std::clamp(t.ramp, 0.05, 0.5);
-                if (p == 1 && t.duration < 4 * dt)
+                double t[3] = {x[0], x[1], x[2]};
+                t[p] += sign * steps[p];
+                t[2] = std::clamp(t[2], 0.05, 0.5);
+                if (t[1] - t[0] < 4 * dt)
                     continue;
-                const double e = sse(t, y, k0, dt);
+                const double e = sse(model(t), y, k0, dt);
                 if (e < best) {
                     best = e;
-                    m = t;
+                    std::copy(t, t + 3, x);
                     improved = true;
                 }
             }
@@ -117,7 +121,7 @@ Trapezoid fitTrapezoid(const std::vector<double>& y, std::size_t k0, double dt, 
             for (double& s : steps)
                 s /= 2;
     }
-    return m;
+    return model(x);
 }
 
 Derivation derivePlan(const Log& log, const LogMap& map, const MachineRef& machineRef,
@@ -194,27 +198,52 @@ Derivation derivePlan(const Log& log, const LogMap& map, const MachineRef& machi
             if (static_cast<double>(r.b - r.a) * dt >= kMinStretch_s)
                 stretches.push_back(r);
         const std::size_t hold = static_cast<std::size_t>(std::lround(kHold_s / dt));
-        DerivedJoint joint{std::string(dof.id), std::string(dof.value_name), 0, 0};
-        // The initial pose: the first smoothed value.
-        for (double x : s)
-            if (std::isfinite(x)) {
-                plan.initial_pose.push_back({std::string(dof.id), std::round(x * 1e4) / 1e4});
-                break;
+        // The hold values: one per stillness (before the first stretch, between two, after the
+        // last), so that a motion starts where the previous one of its joint ended. A stretch
+        // that moves less than the minimum is dropped and its stillnesses joined.
+        const auto holds = [&](const std::vector<Stretch>& st) {
+            std::vector<double> h(st.size() + 1, kNaN);
+            for (std::size_t i = 0; i <= st.size(); ++i) {
+                const std::size_t a0 = i > 0 ? st[i - 1].b : 0;
+                const std::size_t b0 = i < st.size() ? st[i].a : N;
+                // The stillness without its first and last 0.1 s (the ends of the motions),
+                // at most kHold_s on the side of a motion that is averaged.
+                const std::size_t edge =
+                    std::min((b0 - a0) / 4, static_cast<std::size_t>(std::lround(0.1 / dt)));
+                std::size_t lo = a0 + (i > 0 ? edge : 0), hi = b0 - (i < st.size() ? edge : 0);
+                if (i == 0 && hi > lo + hold)
+                    lo = hi - hold; // before the first motion: its last 0.5 s
+                if (i == st.size() && hi > lo + hold)
+                    hi = lo + hold; // after the last: its first 0.5 s
+                h[i] = meanOf(s, lo, std::max(lo + 1, hi));
+                if (!std::isfinite(h[i]))
+                    h[i] = s[std::min(a0, N - 1)];
             }
+            return h;
+        };
+        std::vector<double> h = holds(stretches);
+        {
+            std::vector<Stretch> kept;
+            for (std::size_t i = 0; i < stretches.size(); ++i)
+                if (std::isfinite(h[i]) && std::isfinite(h[i + 1]) &&
+                    std::fabs(h[i + 1] - h[i]) >= minMove)
+                    kept.push_back(stretches[i]);
+            if (kept.size() != stretches.size()) {
+                stretches = std::move(kept);
+                h = holds(stretches);
+            }
+        }
+        DerivedJoint joint{std::string(dof.id), std::string(dof.value_name), 0, 0};
+        // Four decimals (0.0001° or 0.1 mm, 0.1 ms): far below what a log resolves.
+        const auto round4 = [](double x) { return std::round(x * 1e4) / 1e4; };
+        // The initial pose: the hold before the first motion (the first smoothed value).
+        if (std::isfinite(h[0]))
+            plan.initial_pose.push_back({std::string(dof.id), round4(h[0])});
         for (std::size_t i = 0; i < stretches.size(); ++i) {
             const Stretch& r = stretches[i];
             const std::size_t prevEnd = i > 0 ? stretches[i - 1].b : 0;
             const std::size_t nextStart = i + 1 < stretches.size() ? stretches[i + 1].a : N;
-            const std::size_t beforeA = r.a > prevEnd + hold ? r.a - hold : prevEnd;
-            const std::size_t afterB = std::min(nextStart, r.b + hold);
-            double from = meanOf(s, beforeA, std::max(beforeA + 1, r.a));
-            double to = meanOf(s, r.b, std::max(r.b + 1, afterB));
-            if (!std::isfinite(from))
-                from = s[r.a];
-            if (!std::isfinite(to))
-                to = s[std::min(r.b, N - 1)];
-            if (!std::isfinite(from) || !std::isfinite(to) || std::fabs(to - from) < minMove)
-                continue;
+            const double from = round4(h[i]), to = round4(h[i + 1]);
             // Fit window: the stretch widened by 1 s, not past the middle of the stillness.
             const std::size_t widen = static_cast<std::size_t>(std::lround(kWiden_s / dt));
             const std::size_t lo = std::max(
@@ -238,12 +267,10 @@ Derivation derivePlan(const Log& log, const LogMap& map, const MachineRef& machi
             Task t;
             t.name = std::string(kind->name);
             t.start = StartMode::Absolute;
-            // Four decimals (0.0001° or 0.1 mm, 0.1 ms): far below what a log resolves.
-            const auto round4 = [](double x) { return std::round(x * 1e4) / 1e4; };
             t.time_ini_s = std::max(0.0, round4(std::round(m.start / dt) * dt));
             t.duration_s = round4(m.duration);
-            t.value_ini = round4(from);
-            t.value_fin = round4(to);
+            t.value_ini = from;
+            t.value_fin = to;
             t.ramp = round4(m.ramp);
             // Not rounded: D, r and S give it exactly, or the plan check would adjust it.
             t.velocity_max =
