@@ -2999,6 +2999,14 @@
         <source>the log has fewer than two data rows</source>
         <translation>die Messung hat weniger als zwei Datenzeilen</translation>
     </message>
+    <message>
+        <source>Derived from %1</source>
+        <translation>Abgeleitet aus %1</translation>
+    </message>
+    <message>
+        <source>no payload_kg channel is mapped: every task&apos;s load is 0</source>
+        <translation>kein payload_kg-Kanal zugeordnet: die Last jeder Aufgabe ist 0</translation>
+    </message>
 </context>
 <context>
     <name>Mechanics</name>
