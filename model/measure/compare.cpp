@@ -332,6 +332,27 @@ json::Value optionalNumber(const std::optional<double>& v) {
     return v ? numberOrNull(*v) : json::Value();
 }
 
+//! The metric keys of §4 in their order, each read from its member.
+struct MetricKey {
+    const char* key;
+    double ChannelMetrics::*value;
+    std::optional<double> ChannelMetrics::*optional;
+};
+constexpr MetricKey kMetricKeys[] = {
+    {"rmse", &ChannelMetrics::rmse, nullptr},
+    {"mae", &ChannelMetrics::mae, nullptr},
+    {"max_abs_error", &ChannelMetrics::max_abs_error, nullptr},
+    {"bias", &ChannelMetrics::bias, nullptr},
+    {"nrmse", &ChannelMetrics::nrmse, nullptr},
+    {"r", &ChannelMetrics::r, nullptr},
+    {"r2", &ChannelMetrics::r2, nullptr},
+    {"energy_sim_kWh", nullptr, &ChannelMetrics::energy_sim_kWh},
+    {"energy_meas_kWh", nullptr, &ChannelMetrics::energy_meas_kWh},
+    {"energy_error", nullptr, &ChannelMetrics::energy_error},
+    {"peak_sim", &ChannelMetrics::peak_sim, nullptr},
+    {"peak_meas", &ChannelMetrics::peak_meas, nullptr},
+};
+
 } // namespace
 
 json::Value comparisonJson(const Comparison& c, const std::string& plan, const std::string& log) {
@@ -352,18 +373,8 @@ json::Value comparisonJson(const Comparison& c, const std::string& plan, const s
         v.set("channel", m.channel);
         v.set("column", m.column);
         v.set("n", static_cast<double>(m.n));
-        v.set("rmse", numberOrNull(m.rmse));
-        v.set("mae", numberOrNull(m.mae));
-        v.set("max_abs_error", numberOrNull(m.max_abs_error));
-        v.set("bias", numberOrNull(m.bias));
-        v.set("nrmse", numberOrNull(m.nrmse));
-        v.set("r", numberOrNull(m.r));
-        v.set("r2", numberOrNull(m.r2));
-        v.set("energy_sim_kWh", optionalNumber(m.energy_sim_kWh));
-        v.set("energy_meas_kWh", optionalNumber(m.energy_meas_kWh));
-        v.set("energy_error", optionalNumber(m.energy_error));
-        v.set("peak_sim", numberOrNull(m.peak_sim));
-        v.set("peak_meas", numberOrNull(m.peak_meas));
+        for (const MetricKey& k : kMetricKeys)
+            v.set(k.key, k.value ? numberOrNull(m.*k.value) : optionalNumber(m.*k.optional));
         channels.push_back(std::move(v));
     }
     o.set("channels", json::Value(std::move(channels)));
