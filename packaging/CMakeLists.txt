@@ -104,6 +104,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${PROJECT_HOMEPAGE_URL}")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
+# tzdata: the fleet calendar in local time (QTimeZone reads /usr/share/zoneinfo).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, tzdata")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

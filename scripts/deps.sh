@@ -9,6 +9,7 @@ packages=(
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6 qt6-translations-l10n
   fonts-dejavu-core xvfb xauth
   dpkg-dev file desktop-file-utils appstream clang-format lintian
+  tzdata # QTimeZone: the fleet calendar in local time (test_fleet, lpg-cli fleet)
   poppler-utils # pdfinfo and pdftotext read the PDF report back (test_ui_reportpdf)
   python3-pandas # reads lpg-cli fleet's hourly CSV back (test_cli_fleet)
 )
