@@ -5,6 +5,7 @@
 // rows, --lag, --align, and the exit codes 1 (bad mapping or log), 2 (bad options) and 3 (a
 // file that cannot be read) with nothing written.
 
+#include "checknear.h"
 #include "clitest.h"
 
 #include <QtTest>
@@ -63,20 +64,6 @@ const QStringList kChannelKeys = {"channel",
                                   "energy_error",
                                   "peak_sim",
                                   "peak_meas"};
-
-bool near(double a, double b, double tol) {
-    return std::fabs(a - b) <= tol * std::max(1.0, std::fabs(b));
-}
-
-QString text(double a, double b) {
-    return QStringLiteral("got %1, expected %2").arg(a, 0, 'g', 17).arg(b, 0, 'g', 17);
-}
-
-#define CHECK_NEAR(a, b, tol)                                                                      \
-    do {                                                                                           \
-        const double a_ = (a), b_ = (b);                                                           \
-        QVERIFY2(near(a_, b_, tol), qPrintable(QStringLiteral(#a ": ") + text(a_, b_)));           \
-    } while (false)
 
 QJsonObject readJson(const QString& path) {
     return QJsonDocument::fromJson(readAll(path)).object();

@@ -6,6 +6,7 @@
 // column and nothing read; the mapping file's errors; resample() and laggedCorrelation() on tiny
 // hand-made arrays.
 
+#include "checknear.h"
 #include "modeltest.h"
 
 #include "io/library.h"
@@ -41,20 +42,6 @@ using namespace lpg::meas;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-bool near(double a, double b, double tol) {
-    return std::fabs(a - b) <= tol * std::max(1.0, std::fabs(b));
-}
-
-QString text(double a, double b) {
-    return QStringLiteral("got %1, expected %2").arg(a, 0, 'g', 17).arg(b, 0, 'g', 17);
-}
-
-#define CHECK_NEAR(a, b, tol)                                                                      \
-    do {                                                                                           \
-        const double a_ = (a), b_ = (b);                                                           \
-        QVERIFY2(near(a_, b_, tol), qPrintable(QStringLiteral(#a ": ") + text(a_, b_)));           \
-    } while (false)
 
 json::Value parseJson(const std::string& t) {
     const json::ParseResult r = json::parse(t);
@@ -410,7 +397,7 @@ void TestLogCompare::lagOfWholeSamples() {
         checkMetrics(r.cmp.channels[i], want);
         // The noise is the error: σ back within a few percent, r close to 1.
         QVERIFY2(std::fabs(r.cmp.channels[i].rmse / c.sigma - 1) < 0.05,
-                 qPrintable(text(r.cmp.channels[i].rmse, c.sigma)));
+                 qPrintable(lpgtest::gotExpected(r.cmp.channels[i].rmse, c.sigma)));
         QVERIFY(r.cmp.channels[i].r > 0.99);
     }
     // The aligned series the CSV writes are the test's own.
@@ -432,7 +419,8 @@ void TestLogCompare::lagNotAMultiple() {
         const TruthLog t = truthLog(o);
         const Compared r = compareTruth(dir, t);
         QVERIFY2(!r.messages.hasErrors(), qPrintable(lpgtest::allTexts(r.messages)));
-        QVERIFY2(std::fabs(r.cmp.lag_s - lag) <= dt + 1e-12, qPrintable(text(r.cmp.lag_s, lag)));
+        QVERIFY2(std::fabs(r.cmp.lag_s - lag) <= dt + 1e-12,
+                 qPrintable(lpgtest::gotExpected(r.cmp.lag_s, lag)));
         // A lag of −0.8333 s: the plan's first 0.84 s are before the log.
         if (lag < 0) {
             CHECK_NEAR(r.cmp.t0, -r.cmp.lag_s, 1e-12);
@@ -666,7 +654,7 @@ void TestLogCompare::iso8601() {
         double s = -1;
         QVERIFY2(parseIso8601(c.text, s), c.text);
         QVERIFY2(std::fabs(s - c.want) < 1e-6,
-                 qPrintable(QString(c.text) + ": " + text(s, c.want)));
+                 qPrintable(QString(c.text) + ": " + lpgtest::gotExpected(s, c.want)));
     }
     for (const char* bad : {"", "2026-05-04", "2026-05-04T10:00", "2026-13-04T10:00:00Z",
                             "2026-05-04T24:00:00Z", "2026-05-04X10:00:00", "2026-05-04T10:00:00.Z",
@@ -871,8 +859,9 @@ void TestLogCompare::unitErrors() {
         Messages mm;
         resolveUnits(one, channelUnit, mm);
         QVERIFY2(mm.empty(), qPrintable(QString(c.unit) + ": " + lpgtest::allTexts(mm)));
-        QVERIFY2(near(one.channels[0].scale, c.scale, 1e-14),
-                 qPrintable(QString(c.unit) + ": " + text(one.channels[0].scale, c.scale)));
+        QVERIFY2(lpgtest::nearRel(one.channels[0].scale, c.scale, 1e-14),
+                 qPrintable(QString(c.unit) + ": " +
+                            lpgtest::gotExpected(one.channels[0].scale, c.scale)));
     }
 }
 
